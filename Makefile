@@ -1,0 +1,75 @@
+# portnet — make | make demo | make test | make asan | make bench | make golden-update | make clean
+# Sources are found by wildcard: a new .c in runtime/ or compiler/ joins the build by itself.
+CC      ?= cc
+BUILD   ?= build
+CFLAGS  ?= -O2 -g
+WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+CPPFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Iruntime -Icompiler -I$(BUILD)/gen
+LDLIBS  := -llapacke -llapack -lblas -lm
+
+RUNTIME_SRC  := $(wildcard runtime/*.c)
+COMPILER_SRC := $(filter-out compiler/main.c,$(wildcard compiler/*.c))
+GEN_SRC      := $(BUILD)/gen/parser.c $(BUILD)/gen/lexer.c
+UNIT_SRC     := $(wildcard tests/unit/test_*.c)
+
+RUNTIME_OBJ  := $(RUNTIME_SRC:%.c=$(BUILD)/obj/%.o)
+COMPILER_OBJ := $(COMPILER_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/parser.o $(BUILD)/obj/gen/lexer.o
+UNIT_BIN     := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+
+.PHONY: all deps demo test asan bench golden-update clean
+all: $(BUILD)/portnet
+
+deps:
+	@./scripts/deps.sh
+
+# Generated parser and lexer (grouped targets: one bison run makes both files).
+$(BUILD)/gen/parser.c $(BUILD)/gen/parser.h &: grammar/parser.y
+	@mkdir -p $(BUILD)/gen
+	bison -Wall -Werror --defines=$(BUILD)/gen/parser.h -o $(BUILD)/gen/parser.c $<
+$(BUILD)/gen/lexer.c $(BUILD)/gen/lexer.h &: grammar/lexer.l
+	@mkdir -p $(BUILD)/gen
+	flex --header-file=$(BUILD)/gen/lexer.h -o $(BUILD)/gen/lexer.c $<
+
+# Generated code is not held to -Wshadow and friends, only to correctness.
+$(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -Wall -Wno-unused-function -Wno-sign-compare -c -o $@ $<
+
+$(BUILD)/obj/%.o: %.c $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
+
+$(BUILD)/libportnet.a: $(RUNTIME_OBJ)
+	$(AR) rcs $@ $^
+$(BUILD)/libpncompiler.a: $(COMPILER_OBJ)
+	$(AR) rcs $@ $^
+
+$(BUILD)/portnet: $(BUILD)/obj/compiler/main.o $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/assert_close.h $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -Itests/unit -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a -lcmocka $(LDLIBS)
+
+demo: deps
+	@$(MAKE) --no-print-directory all
+	@./scripts/demo.sh $(BUILD)/portnet
+
+test: $(BUILD)/portnet $(UNIT_BIN)
+	@LC_ALL=C ./tests/run.sh $(BUILD)
+
+# The whole suite again, built with AddressSanitizer and UBSan in a separate tree.
+asan:
+	@$(MAKE) --no-print-directory BUILD=build/asan CC=clang \
+		CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" test
+
+bench: $(BUILD)/portnet
+	@./bench/run.sh $(BUILD)
+
+golden-update: $(BUILD)/portnet
+	@LC_ALL=C ./tests/run.sh $(BUILD) --update
+
+clean:
+	rm -rf build
+
+-include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

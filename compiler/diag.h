@@ -1,0 +1,43 @@
+/* diag.h — the only place that prints diagnostics.
+ *
+ *   file:line:col: error: message
+ *      12 | connect bearing.P -- plate.P3;
+ *         |                      ^~~~~~~~
+ *
+ * The Diag keeps the text of every source file it was given (diag_add_source) so it can
+ * quote the line; it counts errors so a pass can finish and the caller can stop after it.
+ * Output goes to the FILE* given at init (stderr in the CLI, a memory stream in tests). */
+#ifndef PORTNET_DIAG_H
+#define PORTNET_DIAG_H
+
+#include <stdio.h>
+
+typedef struct {
+	const char *file;   /* the path as given or as resolved from an include; NULL: no location */
+	int line, col;      /* 1-based */
+	int len;            /* characters to underline (at least 1 is drawn) */
+} Loc;
+
+typedef struct DiagSource DiagSource;
+typedef struct {
+	FILE *out;
+	int errors, warnings;
+	int max_errors;      /* stop printing after this many (a final note says so) */
+	DiagSource *sources;
+} Diag;
+
+void diag_init(Diag *diag, FILE *out);
+void diag_free(Diag *diag);
+/* Registers a file's text (copied) so that its lines can be quoted. */
+void diag_add_source(Diag *diag, const char *file, const char *text, size_t len);
+
+void diag_error(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void diag_warning(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* A note attached to the previous diagnostic (e.g. "'body plate' opened here"). */
+void diag_note(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* Levenshtein-nearest of candidates[0..n-1] to name, or NULL if none is close enough
+ * (distance <= max(1, len/3)). For "did you mean 'X'?" suggestions. */
+const char *diag_nearest(const char *name, const char *const *candidates, int n);
+
+#endif
