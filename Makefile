@@ -51,6 +51,11 @@ $(BUILD)/tests/%: tests/unit/%.c tests/unit/assert_close.h $(BUILD)/libpncompile
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -Itests/unit -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a -lcmocka $(LDLIBS)
 
+# The oracle test links the independent second-order model and checks the compiler against it.
+$(BUILD)/tests/test_oracle: tests/unit/test_oracle.c tests/unit/oracle.c tests/unit/oracle.h tests/unit/assert_close.h $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -DORACLE_WITH_COMPILER -Itests/unit -o $@ tests/unit/test_oracle.c tests/unit/oracle.c $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a -lcmocka $(LDLIBS)
+
 demo: deps
 	@$(MAKE) --no-print-directory all
 	@./scripts/demo.sh $(BUILD)/portnet

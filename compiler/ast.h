@@ -43,6 +43,8 @@ struct Expr {
 	int n;               /* number of entries in a[] */
 	int rows, cols;      /* EX_MATRIX */
 	Expr **a;            /* operands / arguments / entries */
+	int depth;           /* height of this subtree, 1 for a leaf; the parser reports trees
+	                      * deeper than 256, so passes may recurse on expressions */
 };
 
 /* ---- items inside a block ------------------------------------------------------- */
@@ -151,5 +153,9 @@ int parse_file(Arena *arena, Diag *diag, const char *path, const Loc *from_loc, 
 
 /* Same from a string already in memory (tests); name is used in diagnostics. */
 int parse_string(Arena *arena, Diag *diag, const char *name, const char *text, Unit *unit);
+
+/* Parses text as one expression (e.g. the VALUE of --param NAME=VALUE, "30 Hz"); name is
+ * used in diagnostics. Returns NULL after reporting an error. */
+Expr *parse_expr_string(Arena *arena, Diag *diag, const char *name, const char *text);
 
 #endif

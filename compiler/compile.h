@@ -29,6 +29,10 @@ typedef struct {
 	int n_inputs, n_outputs;   /* groups */
 	SignalGroup *inputs, *outputs;
 	int n_removed_states;      /* unobservable states left out (free spring DOFs), see info */
+	int n_forms;               /* one line per element: its chosen form and inversions */
+	const char **forms;        /* e.g. "plate: free-free, channel P inverted (rcond 2.1e-02)" */
+	const char **removed;      /* n_removed_states names of the states left out */
+	double wellposed_rcond;    /* rcond of I - D M in the interconnection */
 } Model;
 
 struct Netlist;   /* resolved netlist, see resolve.h */
@@ -36,6 +40,8 @@ struct Netlist;   /* resolved netlist, see resolve.h */
 /* Parses, resolves and assembles path with the given overrides. Returns 0 on success. */
 int compile_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
                  int n_overrides, Model *model);
+/* The last three passes on an already resolved netlist. */
+int compile_netlist(Arena *arena, Diag *diag, const struct Netlist *net, Model *model);
 void model_free(Model *model);
 
 #endif

@@ -22,8 +22,9 @@ typedef struct DiagSource DiagSource;
 typedef struct {
 	FILE *out;
 	int errors, warnings;
-	int max_errors;      /* stop printing after this many (a final note says so) */
+	int max_errors;      /* stop printing after this many (a final note says so); 0: no limit */
 	DiagSource *sources;
+	int muted;           /* the last error or warning was not printed, so neither are its notes */
 } Diag;
 
 void diag_init(Diag *diag, FILE *out);

@@ -49,17 +49,21 @@ int pn_ss_append(pn_ss *out, const pn_ss *a, const pn_ss *b);
 /* Partial channel inversion (MODEL.md §1). The channel is formed by inputs in_idx[0..k-1]
  * and outputs out_idx[0..k-1] (0-based, distinct); the input in_idx[i] swaps place with the
  * output out_idx[i], keeping the positions of every signal in the input and output vectors.
- * D22 = D(out_idx, in_idx) must be invertible: its reciprocal condition number is written to
- * *rcond (may be NULL) and PN_ESINGULAR is returned when it is below PN_RCOND_TOL.
- * *out is created (same nx, nu, ny). */
+ * D22 = D(out_idx, in_idx) must be invertible: its reciprocal condition number (1-norm,
+ * dgecon; 0 when exactly singular, 1 for k = 0) is written to *rcond (may be NULL) and
+ * PN_ESINGULAR is returned when it is below PN_RCOND_TOL.
+ * *out is created (same nx, nu, ny); on any failure it is zeroed and owns nothing. */
 int pn_ss_invert_channels(const pn_ss *sys, const int *in_idx, const int *out_idx, int k,
                           pn_ss *out, double *rcond);
 
 /* Linear-fractional closure (MODEL.md §5): the stacked blocks sys are wired by
  * u = M y + N w and observed by z = P y + Q w, with w the nw external inputs and z the nz
- * external outputs. M is nu*ny, N nu*nw, P nz*ny, Q nz*nw (column-major).
- * The loop is well posed when I - D M is invertible; its rcond goes to *rcond (may be NULL)
- * and PN_EILLPOSED is returned below PN_RCOND_TOL. *out is created (nx, nw, nz). */
+ * external outputs. M is nu*ny, N nu*nw, P nz*ny, Q nz*nw (column-major; NULL when empty).
+ * The loop is well posed when E = I - D M is invertible. *rcond (may be NULL) receives
+ * rcond_1(E) * ||E||_1 / max(1, ||D M||_1) = 1 / (||E^-1||_1 max(1, ||D M||_1)): plain
+ * rcond is scale-invariant and would accept E = 1e-15 I, a loop gain of one up to
+ * rounding. PN_EILLPOSED is returned below PN_RCOND_TOL (0 when E is exactly singular).
+ * *out is created (nx, nw, nz); on any failure it is zeroed and owns nothing. */
 int pn_ss_interconnect(const pn_ss *sys, const double *M, const double *N, const double *P,
                        const double *Q, int nw, int nz, pn_ss *out, double *rcond);
 
@@ -72,9 +76,52 @@ typedef struct {
 	                         (by modulus, descending); -1 where fewer states exist */
 } pn_mode;
 
-/* Eigenvalues of A (dgeev) as modes sorted by frequency, then by damping. modes must hold
- * nx entries; *count receives the number written (pairs counted once). */
+/* Relative tolerance within which two mode frequencies count as equal for sorting. */
+#define PN_MODE_FREQ_TIE 1e-9
+
+/* Eigenvalues of A (dgeev) as modes sorted by frequency, then by damping (frequencies equal
+ * to PN_MODE_FREQ_TIE relative are ordered by damping). modes must hold nx entries (may be
+ * NULL when nx = 0); *count receives the number written (pairs counted once). A with a NaN
+ * or Inf entry is PN_EARG; PN_ELAPACK when dgeev does not converge. */
 int pn_modes(const pn_ss *sys, pn_mode *modes, int *count);
+
+/* ---- frequency response ----------------------------------------------------------------
+ * Complex matrices are interleaved doubles, column-major: element (i, j) of an r x c matrix
+ * G is G[2*(i + r*j)] (real part) and G[2*(i + r*j) + 1] (imaginary part), so the same
+ * buffer is a double _Complex[] in C99 and a std::complex<double>[] in C++.
+ * A frequency omega is in rad/s. */
+
+/* Reciprocal condition number (1-norm) of j*omega*I - A below which a frequency is taken to
+ * be on a pole (PN_EPOLE): the relative error bound of the solve, eps / rcond, is then
+ * above 2 %. */
+#define PN_FR_RCOND_TOL 1e-14
+
+/* Workspace for many frequencies of one model: A balanced (dgebal) and reduced to upper
+ * Hessenberg form once, then O(nx^2 (1 + nu)) per frequency. Holds a copy of the model, so
+ * sys may change or be freed after pn_fr_create. One pn_fr must not be used by two threads
+ * at once (pn_fr_eval writes its workspace); pn_fr_destroy frees it. */
+typedef struct pn_fr pn_fr;
+
+/* *fr is set to a new workspace (NULL on failure). Non-finite entries in sys are PN_EARG. */
+int pn_fr_create(pn_fr **fr, const pn_ss *sys);
+/* Frees a workspace; NULL is allowed. */
+void pn_fr_destroy(pn_fr *fr);
+
+/* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
+ * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of
+ * j omega I - H (H the balanced Hessenberg form of A; 1 when nx = 0). When it is below
+ * PN_FR_RCOND_TOL, or the result would not be finite, PN_EPOLE is returned and G is left
+ * untouched: never an inf or NaN. */
+int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond);
+
+/* The same G by a dense complex LU of j omega I - A (zgetrf, zgecon, zgetrs): O(nx^3) per
+ * frequency, no balancing. The test oracle for pn_fr_eval; same statuses and rcond meaning
+ * (here of j omega I - A itself). */
+int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond);
+
+/* Singular values of the ny*nu complex matrix G (interleaved, as above), descending, into
+ * sv[0 .. min(ny, nu) - 1] (zgesvd, values only). */
+int pn_sigma(int ny, int nu, const double *G, double *sv);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,141 @@
+/* assemble_common.c — element models, signal counts and names shared by both assembly
+ * routes (assemble_internal.h). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "assemble_internal.h"
+
+static const char *const dof_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+static const char *const wrench_names[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
+static const char *const disturbance_names[5] = {"Fx", "Fy", "Fz", "Tx", "Ty"};
+
+static const char *port_label(const Element *e, int k) { return k < e->n_ports ? e->ports[k].name : "load"; }
+
+int asm_load_port(const AsmCommon *a, int e)
+{
+	return a->c->port_offset[e] + a->net->elements[e].n_ports;
+}
+
+int asm_build_models(AsmCommon *a)
+{
+	const Netlist *net = a->net;
+	int n = net->n_elements;
+	a->models = calloc((size_t)n + 1, sizeof *a->models);
+	a->forms = arena_alloc(a->arena, sizeof *a->forms * (size_t)(n + 1));
+	a->state_offset = arena_alloc(a->arena, sizeof(int) * (size_t)(n + 1));
+	if (!a->models) {
+		diag_error(a->diag, NULL, "out of memory building element models");
+		return -1;
+	}
+	a->nx = 0;
+	for (int e = 0; e < n; e++) {
+		const Element *el = &net->elements[e];
+		int status = element_model(el, a->roles + a->c->port_offset[e], &a->models[e], &a->forms[e]);
+		if (status == PN_ESINGULAR) {
+			diag_error(a->diag, &el->loc, "channel inversion of %s '%s' at port %s is singular (rcond %.2e): its mass matrix there is not invertible",
+			           el->kind_name, el->path, port_label(el, a->forms[e].inverted_port < 0 ? 0 : a->forms[e].inverted_port),
+			           a->forms[e].rcond);
+			return -1;
+		}
+		if (status) {
+			diag_error(a->diag, &el->loc, "model of %s '%s': %s", el->kind_name, el->path, pn_strerror(status));
+			return -1;
+		}
+		a->state_offset[e] = a->nx;
+		a->nx += a->models[e].nx;
+	}
+	a->state_offset[n] = a->nx;
+	return 0;
+}
+
+void asm_free_models(AsmCommon *a)
+{
+	if (!a->models)
+		return;
+	for (int e = 0; e < a->net->n_elements; e++)
+		pn_ss_destroy(&a->models[e]);
+	free(a->models);
+	a->models = NULL;
+}
+
+void asm_count_signals(AsmCommon *a)
+{
+	const Netlist *net = a->net;
+	a->input_offset = arena_alloc(a->arena, sizeof(int) * (size_t)(net->n_inputs + 1));
+	a->nw = 0;
+	for (int i = 0; i < net->n_inputs; i++) {
+		a->input_offset[i] = a->nw;
+		a->nw += net->sources[net->inputs[i].source].channels;
+	}
+	a->nz = 6 * net->n_outputs;
+}
+
+int asm_check_sources(AsmCommon *a)
+{
+	const Netlist *net = a->net;
+	double map[36];
+	int status = 0;
+	for (int i = 0; i < net->n_inputs; i++) {
+		const Source *src = &net->sources[net->inputs[i].source];
+		for (int e = 0; e < net->n_elements; e++)
+			if (source_load_map(net, src, e, map) && !element_has_load(&net->elements[e])) {
+				diag_error(a->diag, &net->inputs[i].loc, "input '%s': a load needs a body or flywheel, and '%s' is a %s",
+				           net->inputs[i].name, net->elements[e].path, net->elements[e].kind_name);
+				status = -1;
+			}
+	}
+	return status;
+}
+
+static void name_signals(AsmCommon *a)
+{
+	const Netlist *net = a->net;
+	Model *m = a->model;
+	m->input_names = arena_alloc(a->arena, sizeof(char *) * (size_t)(a->nw + 1));
+	m->inputs = arena_alloc(a->arena, sizeof(SignalGroup) * (size_t)(net->n_inputs + 1));
+	m->n_inputs = net->n_inputs;
+	for (int i = 0; i < net->n_inputs; i++) {
+		const Source *src = &net->sources[net->inputs[i].source];
+		m->inputs[i] = (SignalGroup){net->inputs[i].name, a->input_offset[i], src->channels};
+		for (int ch = 0; ch < src->channels; ch++)
+			m->input_names[a->input_offset[i] + ch] =
+				src->channels == 1 ? net->inputs[i].name
+				: arena_printf(a->arena, "%s.%s", net->inputs[i].name,
+				               src->kind == SRC_DISTURBANCE ? disturbance_names[ch] : wrench_names[ch]);
+	}
+	m->output_names = arena_alloc(a->arena, sizeof(char *) * (size_t)(a->nz + 1));
+	m->outputs = arena_alloc(a->arena, sizeof(SignalGroup) * (size_t)(net->n_outputs + 1));
+	m->n_outputs = net->n_outputs;
+	for (int o = 0; o < net->n_outputs; o++) {
+		const Probe *pr = &net->probes[net->outputs[o].probe];
+		m->outputs[o] = (SignalGroup){net->outputs[o].name, 6 * o, 6};
+		for (int i = 0; i < 6; i++)
+			m->output_names[6 * o + i] = arena_printf(a->arena, "%s.%s", net->outputs[o].name,
+			                                          pr->quantity == OUT_ACC ? dof_names[i] : wrench_names[i]);
+	}
+}
+
+void asm_name_model(AsmCommon *a)
+{
+	const Netlist *net = a->net;
+	Model *m = a->model;
+	name_signals(a);
+	m->state_names = arena_alloc(a->arena, sizeof(char *) * (size_t)(a->nx + 1));
+	m->forms = a->descriptions;
+	m->removed = arena_alloc(a->arena, sizeof(char *) * (size_t)(12 * net->n_elements + 1));
+	m->n_forms = net->n_elements;
+	for (int e = 0; e < net->n_elements; e++) {
+		const Element *el = &net->elements[e];
+		element_state_names(a->arena, el, &a->forms[e], m->state_names + a->state_offset[e]);
+		if (el->kind != EL_SPRING)
+			continue;
+		for (int d = 0, s = 0; d < 6; d++) {
+			if (s < a->forms[e].n_kept && a->forms[e].kept_dof[s] == d) {
+				s++;
+				continue;
+			}
+			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dq.%s", el->path, dof_names[d]);
+			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dqdot.%s", el->path, dof_names[d]);
+		}
+	}
+}

@@ -1,0 +1,36 @@
+/* assemble_internal.h — what the two assembly routes share: the tree route (assemble_tree.c,
+ * the compiler's) and the dense linear-fractional route (assemble_lft.c, its test oracle). */
+#ifndef PORTNET_ASSEMBLE_INTERNAL_H
+#define PORTNET_ASSEMBLE_INTERNAL_H
+
+#include "assemble.h"
+#include "elements.h"
+
+typedef struct {
+	Arena *arena;
+	Diag *diag;
+	const Netlist *net;
+	const Causality *c;
+	Model *model;
+	const unsigned char *roles;  /* per signal port: the roles the element models are built with */
+	pn_ss *models;               /* per element (malloc'ed, freed by asm_free_models) */
+	ElementForm *forms;          /* per element */
+	int *state_offset;           /* per element, and nx at [n_elements] */
+	int nx, nw, nz;
+	int *input_offset;           /* per top-level input */
+	const char **descriptions;   /* per element, for info */
+} AsmCommon;
+
+/* Builds every element's model with a->roles; reports failures. Returns 0 or -1. */
+int asm_build_models(AsmCommon *a);
+void asm_free_models(AsmCommon *a);
+/* Input offsets, nw and nz from the netlist's top-level inputs and outputs. */
+void asm_count_signals(AsmCommon *a);
+/* Checks that every source acts on elements that can take a load. Returns 0 or -1. */
+int asm_check_sources(AsmCommon *a);
+/* The load port's signal-port index of element e (bodies and flywheels). */
+int asm_load_port(const AsmCommon *a, int e);
+/* State, input and output names, element forms and removed states into the model. */
+void asm_name_model(AsmCommon *a);
+
+#endif

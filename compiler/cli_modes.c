@@ -1,0 +1,168 @@
+/* cli_modes.c — `portnet modes`: eigenvalues of the assembled model as modes (frequency,
+ * damping, dominant states), optionally for each value of a --vary sweep. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "resolve.h"
+
+enum { VARY_MAX_POINTS = 10000 };
+
+static const Param *find_param(const Netlist *net, const char *name)
+{
+	for (int i = 0; i < net->n_params; i++)
+		if (!strcmp(net->params[i].name, name))
+			return &net->params[i];
+	return NULL;
+}
+
+int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spec, Vary *vary)
+{
+	memset(vary, 0, sizeof *vary);
+	const char *eq = strchr(spec, '=');
+	char *parts[3] = {0};
+	if (eq) {
+		char *rest = arena_strdup(arena, eq + 1);
+		for (int i = 0; i < 3 && rest; i++) {
+			parts[i] = rest;
+			rest = strchr(rest, ':');
+			if (rest)
+				*rest++ = '\0';
+			if (i == 2 && rest)
+				parts[2] = NULL;
+		}
+	}
+	if (!eq || !parts[2]) {
+		diag_error(diag, NULL, "--vary needs NAME=START:STEP:STOP, got '%s'", spec);
+		return -1;
+	}
+	vary->name = arena_strndup(arena, spec, (size_t)(eq - spec));
+	const Param *p = find_param(net, vary->name);
+	if (!p) {
+		diag_error(diag, NULL, "--vary %s: the netlist has no top-level param '%s'", vary->name, vary->name);
+		return -1;
+	}
+	double v[3];
+	for (int i = 0; i < 3; i++)
+		if (resolve_param_text(arena, diag, p, parts[i], &v[i]))
+			return -1;
+	if (v[1] == 0 || (v[2] - v[0]) / v[1] < -1e-9) {
+		diag_error(diag, NULL, "--vary %s: the step must be non-zero and lead from START to STOP", vary->name);
+		return -1;
+	}
+	double count = floor((v[2] - v[0]) / v[1] + 1e-9) + 1;
+	if (count > VARY_MAX_POINTS) {
+		diag_error(diag, NULL, "--vary %s: %.0f values is more than the limit of %d", vary->name, count, VARY_MAX_POINTS);
+		return -1;
+	}
+	vary->n = (int)count;
+	vary->unit = p->unit;
+	vary->si = arena_alloc(arena, sizeof(double) * (size_t)vary->n);
+	vary->declared = arena_alloc(arena, sizeof(double) * (size_t)vary->n);
+	for (int k = 0; k < vary->n; k++) {
+		vary->si[k] = v[0] + k * v[1];
+		vary->declared[k] = vary->si[k] / p->unit_scale;
+	}
+	return 0;
+}
+
+int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out)
+{
+	int n = opt->n_overrides;
+	ParamOverride *ov = arena_alloc(arena, sizeof *ov * (size_t)(n + 1));
+	memcpy(ov, opt->overrides, sizeof *ov * (size_t)n);
+	ov[n].name = vary->name;
+	ov[n].value = vary->unit ? arena_printf(arena, "%.17g %s", vary->declared[k], vary->unit)
+	                         : arena_printf(arena, "%.17g", vary->declared[k]);
+	*out = ov;
+	return n + 1;
+}
+
+static const char *dominant_text(Arena *arena, const Model *m, const pn_mode *md)
+{
+	const char *text = "";
+	for (int i = 0; i < 3 && md->dominant[i] >= 0; i++)
+		text = arena_printf(arena, "%s%s%s", text, i ? " " : "", m->state_names[md->dominant[i]]);
+	return text;
+}
+
+static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model *m,
+                        const pn_mode *modes, int count, const Vary *vary, int k)
+{
+	int csv = opt->format && !strcmp(opt->format, "csv");
+	for (int i = 0; i < count; i++) {
+		const char *dom = dominant_text(arena, m, &modes[i]);
+		if (csv) {
+			if (vary)
+				fprintf(fp, "%.12e,", vary->declared[k]);
+			fprintf(fp, "%d,%.12e,%.12e,%s\n", i + 1, modes[i].freq_hz, modes[i].damping, dom);
+		} else {
+			if (vary)
+				fprintf(fp, "%12.6g  ", vary->declared[k]);
+			fprintf(fp, "%5d  %14.6f  %12.6e  %s\n", i + 1, modes[i].freq_hz, modes[i].damping, dom);
+		}
+	}
+}
+
+static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary *vary)
+{
+	if (opt->format && !strcmp(opt->format, "csv")) {
+		fprintf(fp, "%s%smode,freq_hz,damping,dominant\n", vary ? vary->name : "", vary ? "," : "");
+		return;
+	}
+	if (vary)
+		fprintf(fp, "%12s  ", arena_printf(arena, "%s[%s]", vary->name, vary->unit ? vary->unit : "SI"));
+	fprintf(fp, "%5s  %14s  %12s  %s\n", "mode", "freq_hz", "damping", "dominant states");
+}
+
+/* Modes of one compiled model; returns 0 or EXIT_MODEL with a message. */
+static int modes_of(Arena *arena, Diag *diag, const ParamOverride *ov, int n_ov, const char *file,
+                    Model *model, pn_mode **modes, int *count)
+{
+	if (compile_file(arena, diag, file, ov, n_ov, model))
+		return EXIT_MODEL;
+	*modes = arena_alloc(arena, sizeof **modes * (size_t)(model->sys.nx + 1));
+	int status = pn_modes(&model->sys, *modes, count);
+	if (status) {
+		diag_error(diag, NULL, "eigenvalues of the model: %s", pn_strerror(status));
+		model_free(model);
+		return EXIT_MODEL;
+	}
+	return 0;
+}
+
+int cli_modes(const Options *opt, Arena *arena, Diag *diag)
+{
+	if (opt->format && strcmp(opt->format, "csv") && strcmp(opt->format, "table")) {
+		fprintf(stderr, "portnet: --format must be table or csv, got '%s'\n", opt->format);
+		return EXIT_USAGE;
+	}
+	Vary vary, *vp = NULL;
+	if (opt->vary) {
+		Netlist net;
+		if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ||
+		    cli_parse_vary(arena, diag, &net, opt->vary, &vary))
+			return EXIT_MODEL;
+		vp = &vary;
+	}
+	OutFile out;
+	if (outfile_open(&out, opt->output))
+		return EXIT_MODEL;
+	print_header(out.fp, arena, opt, vp);
+	int n_points = vp ? vp->n : 1;
+	for (int k = 0; k < n_points; k++) {
+		ParamOverride *ov = (ParamOverride *)opt->overrides;
+		int n_ov = vp ? cli_overrides_with(arena, opt, vp, k, &ov) : opt->n_overrides;
+		Model model;
+		pn_mode *modes;
+		int count;
+		if (modes_of(arena, diag, ov, n_ov, opt->file, &model, &modes, &count)) {
+			outfile_abort(&out);
+			return EXIT_MODEL;
+		}
+		print_modes(out.fp, arena, opt, &model, modes, count, vp, k);
+		model_free(&model);
+	}
+	return outfile_commit(&out) ? EXIT_MODEL : 0;
+}

@@ -1,0 +1,232 @@
+/* cli_report.c — `portnet check` (inventory, rigid totals, --dump=resolved) and
+ * `portnet info` (states, inputs, outputs, forms and inversions; --json). */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "resolve.h"
+
+static void print_vec(FILE *fp, const double v[3])
+{
+	fprintf(fp, "(%.6g, %.6g, %.6g)", v[0], v[1], v[2]);
+}
+
+static void print_element(FILE *fp, const Element *e)
+{
+	fprintf(fp, "  %-9s %s\n", e->kind_name, e->path);
+	if (element_is_rigid(e)) {
+		fprintf(fp, "            mass %.6g kg, CoM ", e->mass);
+		print_vec(fp, e->com);
+		fprintf(fp, " m\n");
+	}
+	if (e->kind == EL_FLYWHEEL)
+		fprintf(fp, "            Jr %.6g kg*m^2, Jz %.6g kg*m^2, spin %.6g rad/s (%.6g Hz) about (%.6g, %.6g, %.6g)\n",
+		        e->Jr, e->Jz, e->speed, e->speed / (2 * PN_PI), e->axis[0], e->axis[1], e->axis[2]);
+	if (e->kind == EL_SPRING) {
+		fprintf(fp, "            acting at ");
+		print_vec(fp, e->at);
+		fprintf(fp, " m, diagonal stiffness");
+		for (int i = 0; i < 6; i++)
+			fprintf(fp, " %.6g", e->stiffness[i * 7]);
+		fprintf(fp, "\n");
+	}
+	if (e->kind == EL_APPENDAGE)
+		for (int m = 0; m < e->n_modes; m++)
+			fprintf(fp, "            mode %d: %.6g Hz, damping %.6g\n", m + 1,
+			        e->modes[m].omega / (2 * PN_PI), e->modes[m].zeta);
+	for (int k = 0; k < e->n_ports; k++) {
+		fprintf(fp, "            port %-6s ", e->ports[k].name);
+		print_vec(fp, e->ports[k].pos);
+		fprintf(fp, " m\n");
+	}
+}
+
+static const char *port_text(Arena *arena, const Netlist *net, PortRef p)
+{
+	const Element *e = &net->elements[p.element];
+	return arena_printf(arena, "%s.%s", e->path, e->ports[p.port].name);
+}
+
+static void print_totals(FILE *fp, const Netlist *net)
+{
+	RigidTotals t;
+	resolve_rigid_totals(net, &t);
+	fprintf(fp, "rigid totals (bodies, flywheels, appendages as rigid):\n");
+	fprintf(fp, "  mass %.10g kg\n  CoM ", t.mass);
+	fprintf(fp, "(%.10g, %.10g, %.10g) m\n", t.com[0], t.com[1], t.com[2]);
+	fprintf(fp, "  inertia at the CoM (kg*m^2):\n");
+	for (int i = 0; i < 3; i++)
+		fprintf(fp, "    [%16.10g %16.10g %16.10g]\n", t.inertia[i * 3], t.inertia[i * 3 + 1], t.inertia[i * 3 + 2]);
+}
+
+static void print_signals(FILE *fp, Arena *arena, const Netlist *net)
+{
+	static const char *const kinds[] = {"wheel disturbance [Fx Fy Fz Tx Ty]", "motor torque", "load wrench"};
+	for (int i = 0; i < net->n_inputs; i++) {
+		const Source *s = &net->sources[net->inputs[i].source];
+		fprintf(fp, "input  %-8s %d channel%s: %s on %s\n", net->inputs[i].name, s->channels,
+		        s->channels == 1 ? "" : "s", kinds[s->kind], net->elements[s->element].path);
+	}
+	for (int i = 0; i < net->n_outputs; i++) {
+		const Probe *p = &net->probes[net->outputs[i].probe];
+		fprintf(fp, "output %-8s 6 channels: %s at %s\n", net->outputs[i].name,
+		        p->quantity == OUT_ACC ? "acceleration" : "wrench applied through", port_text(arena, net, p->at));
+	}
+}
+
+static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const char *file)
+{
+	fprintf(fp, "%s: %d elements, %d connections, %d clamps\n", file, net->n_elements,
+	        net->n_connections, net->n_clamps);
+	for (int i = 0; i < net->n_params; i++) {
+		const Param *p = &net->params[i];
+		if (value_is_scalar(&p->value))
+			fprintf(fp, "param  %s = %.10g %s\n", p->name, p->value.v[0] / p->unit_scale, p->unit ? p->unit : "(SI)");
+	}
+	for (int i = 0; i < net->n_elements; i++)
+		print_element(fp, &net->elements[i]);
+	for (int i = 0; i < net->n_connections; i++)
+		fprintf(fp, "connect %s -- %s\n", port_text(arena, net, net->connections[i].a),
+		        port_text(arena, net, net->connections[i].b));
+	for (int i = 0; i < net->n_clamps; i++)
+		fprintf(fp, "clamp  %s\n", port_text(arena, net, net->clamps[i].at));
+	print_signals(fp, arena, net);
+	print_totals(fp, net);
+}
+
+/* The expanded netlist in the global frame, in the language itself (SI units). */
+static void print_resolved(FILE *fp, Arena *arena, const Netlist *net)
+{
+	fprintf(fp, "# resolved netlist: global frame, SI units\n");
+	for (int i = 0; i < net->n_elements; i++) {
+		const Element *e = &net->elements[i];
+		fprintf(fp, "%s %s {\n", e->kind_name, e->path);
+		if (element_is_rigid(e)) {
+			fprintf(fp, "  mass = %.17g kg;\n  %s = (%.17g, %.17g, %.17g) m;\n", e->mass,
+			        e->kind == EL_FLYWHEEL ? "centre" : "com", e->com[0], e->com[1], e->com[2]);
+			const double *J = e->inertia;
+			fprintf(fp, "  # inertia at the CoM, global axes\n  inertia = [%.17g, %.17g, %.17g; %.17g, %.17g, %.17g; %.17g, %.17g, %.17g] kg*m^2;\n",
+			        J[0], J[1], J[2], J[3], J[4], J[5], J[6], J[7], J[8]);
+		}
+		if (e->kind == EL_FLYWHEEL)
+			fprintf(fp, "  Jr = %.17g kg*m^2; Jz = %.17g kg*m^2; speed = %.17g rad/s; axis = (%.17g, %.17g, %.17g);\n",
+			        e->Jr, e->Jz, e->speed, e->axis[0], e->axis[1], e->axis[2]);
+		if (e->kind == EL_SPRING) {
+			fprintf(fp, "  at = (%.17g, %.17g, %.17g) m;\n  axes = [", e->at[0], e->at[1], e->at[2]);
+			for (int k = 0; k < 9; k++)
+				fprintf(fp, "%.17g%s", e->R[k], k == 8 ? "];\n" : k % 3 == 2 ? "; " : ", ");
+			fprintf(fp, "  stiffness_diagonal_SI = (");
+			for (int k = 0; k < 6; k++)
+				fprintf(fp, "%.17g%s", e->stiffness[k * 7], k == 5 ? ");\n" : ", ");
+		}
+		for (int m = 0; m < e->n_modes; m++) {
+			const double *l = e->modes[m].participation;
+			fprintf(fp, "  mode { freq = %.17g rad/s; damping = %.17g; participation = (%.17g, %.17g, %.17g, %.17g, %.17g, %.17g); }\n",
+			        e->modes[m].omega, e->modes[m].zeta, l[0], l[1], l[2], l[3], l[4], l[5]);
+		}
+		for (int k = 0; k < e->n_ports; k++)
+			fprintf(fp, "  port %s = (%.17g, %.17g, %.17g) m;\n", e->ports[k].name, e->ports[k].pos[0],
+			        e->ports[k].pos[1], e->ports[k].pos[2]);
+		fprintf(fp, "}\n");
+	}
+	for (int i = 0; i < net->n_connections; i++)
+		fprintf(fp, "connect %s -- %s;\n", port_text(arena, net, net->connections[i].a),
+		        port_text(arena, net, net->connections[i].b));
+	for (int i = 0; i < net->n_clamps; i++)
+		fprintf(fp, "clamp %s;\n", port_text(arena, net, net->clamps[i].at));
+}
+
+int cli_check(const Options *opt, Arena *arena, Diag *diag)
+{
+	if (opt->dump && strcmp(opt->dump, "resolved")) {
+		fprintf(stderr, "portnet: unknown --dump stage '%s' (known: resolved)\n", opt->dump);
+		return EXIT_USAGE;
+	}
+	Netlist net;
+	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
+		return EXIT_MODEL;
+	OutFile out;
+	if (outfile_open(&out, opt->output))
+		return EXIT_MODEL;
+	if (opt->dump)
+		print_resolved(out.fp, arena, &net);
+	else
+		print_inventory(out.fp, arena, &net, opt->file);
+	return outfile_commit(&out) ? EXIT_MODEL : 0;
+}
+
+/* ---- info ----------------------------------------------------------------------------- */
+static void json_string(FILE *fp, const char *s)
+{
+	fputc('"', fp);
+	for (; *s; s++) {
+		if (*s == '"' || *s == '\\')
+			fputc('\\', fp);
+		fputc(*s, fp);
+	}
+	fputc('"', fp);
+}
+
+static void json_list(FILE *fp, const char *key, const char *const *items, int n, int last)
+{
+	fprintf(fp, "  \"%s\": [", key);
+	for (int i = 0; i < n; i++) {
+		fputs(i ? ", " : "", fp);
+		json_string(fp, items[i]);
+	}
+	fprintf(fp, "]%s\n", last ? "" : ",");
+}
+
+static void print_info_json(FILE *fp, const Model *m)
+{
+	fprintf(fp, "{\n  \"nx\": %d, \"nu\": %d, \"ny\": %d,\n", m->sys.nx, m->sys.nu, m->sys.ny);
+	json_list(fp, "states", m->state_names, m->sys.nx, 0);
+	json_list(fp, "inputs", m->input_names, m->sys.nu, 0);
+	json_list(fp, "outputs", m->output_names, m->sys.ny, 0);
+	json_list(fp, "removed_states", m->removed, m->n_removed_states, 0);
+	fprintf(fp, "  \"wellposed_rcond\": %.6e,\n", m->wellposed_rcond);
+	json_list(fp, "forms", m->forms, m->n_forms, 1);
+	fprintf(fp, "}\n");
+}
+
+static void print_info_text(FILE *fp, const Model *m, const char *file)
+{
+	fprintf(fp, "%s: %d states, %d inputs, %d outputs\n", file, m->sys.nx, m->sys.nu, m->sys.ny);
+	fprintf(fp, "element forms:\n");
+	for (int i = 0; i < m->n_forms; i++)
+		fprintf(fp, "  %s\n", m->forms[i]);
+	fprintf(fp, "interconnection: well posed, rcond(I - D M) = %.2e\n", m->wellposed_rcond);
+	if (m->n_removed_states) {
+		fprintf(fp, "removed %d unobservable states (free spring DOFs: a Jordan block at 0 that no output sees):\n",
+		        m->n_removed_states);
+		for (int i = 0; i < m->n_removed_states; i++)
+			fprintf(fp, "  %s\n", m->removed[i]);
+	}
+	fprintf(fp, "states:\n");
+	for (int i = 0; i < m->sys.nx; i++)
+		fprintf(fp, "  %4d %s\n", i + 1, m->state_names[i]);
+	fprintf(fp, "inputs:\n");
+	for (int i = 0; i < m->sys.nu; i++)
+		fprintf(fp, "  %4d %s\n", i + 1, m->input_names[i]);
+	fprintf(fp, "outputs:\n");
+	for (int i = 0; i < m->sys.ny; i++)
+		fprintf(fp, "  %4d %s\n", i + 1, m->output_names[i]);
+}
+
+int cli_info(const Options *opt, Arena *arena, Diag *diag)
+{
+	Model model;
+	if (compile_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &model))
+		return EXIT_MODEL;
+	OutFile out;
+	int status = outfile_open(&out, opt->output);
+	if (!status) {
+		if (opt->json)
+			print_info_json(out.fp, &model);
+		else
+			print_info_text(out.fp, &model, opt->file);
+		status = outfile_commit(&out);
+	}
+	model_free(&model);
+	return status ? EXIT_MODEL : 0;
+}

@@ -1,0 +1,32 @@
+/* compile.c — the pipeline in one call: parse -> resolve -> causality -> assemble. */
+#include "compile.h"
+
+#include <string.h>
+
+#include "assemble.h"
+#include "causality.h"
+#include "resolve.h"
+
+int compile_netlist(Arena *arena, Diag *diag, const Netlist *net, Model *model)
+{
+	Causality causality;
+	if (causality_assign(arena, diag, net, &causality))
+		return -1;
+	return assemble_model(arena, diag, net, &causality, model);
+}
+
+int compile_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
+                 int n_overrides, Model *model)
+{
+	memset(model, 0, sizeof *model);
+	Netlist net;
+	if (resolve_file(arena, diag, path, overrides, n_overrides, &net))
+		return -1;
+	return compile_netlist(arena, diag, &net, model);
+}
+
+void model_free(Model *model)
+{
+	pn_ss_destroy(&model->sys);
+	memset(model, 0, sizeof *model);
+}

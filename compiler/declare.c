@@ -1,0 +1,603 @@
+/* declare.c — element and frame declarations: field tables per kind, dimensions and shapes,
+ * physical sanity (positive mass, positive-definite inertia, non-negative stiffness, positive
+ * residual mass of appendages), and the transformation of everything to the global frame. */
+#include <lapacke.h>
+#include <math.h>
+#include <string.h>
+
+#include "scope.h"
+
+typedef struct {
+	const char *name;
+	const char *unit;     /* expected unit text; NULL: 6x6 stiffness/damping, or a bare SI vector */
+	int rows, cols;
+	int required;
+} FieldSpec;
+
+typedef enum { SHAPE_ANY, SHAPE_STIFFNESS, SHAPE_DAMPING, SHAPE_PARTICIPATION } SpecialShape;
+
+static const FieldSpec body_fields[] = {
+	{"mass", "kg", 1, 1, 1}, {"inertia", "kg*m^2", 3, 3, 1}, {"com", "m", 3, 1, 0}, {NULL, NULL, 0, 0, 0}};
+static const FieldSpec spring_fields[] = {
+	{"stiffness", NULL, 6, 6, 1}, {"damping", NULL, 6, 6, 0}, {"at", "m", 3, 1, 1},
+	{"axes", "1", 3, 3, 0}, {NULL, NULL, 0, 0, 0}};
+static const FieldSpec flywheel_fields[] = {
+	{"mass", "kg", 1, 1, 1}, {"Jr", "kg*m^2", 1, 1, 1}, {"Jz", "kg*m^2", 1, 1, 1},
+	{"centre", "m", 3, 1, 1}, {"axis", "1", 3, 1, 0}, {"speed", "rad/s", 1, 1, 1}, {NULL, NULL, 0, 0, 0}};
+static const FieldSpec appendage_fields[] = {
+	{"mass", "kg", 1, 1, 1}, {"inertia", "kg*m^2", 3, 3, 1}, {"com", "m", 3, 1, 1}, {NULL, NULL, 0, 0, 0}};
+static const FieldSpec mode_fields[] = {
+	{"freq", "rad/s", 1, 1, 1}, {"damping", "1", 1, 1, 1}, {"participation", NULL, 6, 1, 1},
+	{NULL, NULL, 0, 0, 0}};
+static const FieldSpec frame_fields[] = {
+	{"origin", "m", 3, 1, 0}, {"rotation", "1", 3, 3, 0}, {NULL, NULL, 0, 0, 0}};
+
+static const Dim dim_metre = {{2, 0, 0, 0}};
+
+typedef struct {          /* the fields and ports of one block, evaluated in order */
+	LocalField fields[32];
+	int n_fields;
+	const Item *ports[64];
+	Value port_values[64];
+	int n_ports;
+	const Item *blocks[256];
+	int n_blocks;
+	Transform frame;
+	const char *what;     /* "body 'plate'" for messages */
+} BlockValues;
+
+/* ---- reading a block ----------------------------------------------------------------- */
+static const FieldSpec *find_spec(const FieldSpec *specs, const char *name)
+{
+	for (; specs->name; specs++)
+		if (!strcmp(specs->name, name))
+			return specs;
+	return NULL;
+}
+
+static void error_unknown_field(Resolver *r, const Item *it, const FieldSpec *specs, const char *what)
+{
+	const char *names[16];
+	int n = 0;
+	for (const FieldSpec *s = specs; s->name && n < 15; s++)
+		names[n++] = s->name;
+	names[n++] = "frame";
+	const char *near = diag_nearest(it->name, names, n);
+	if (near)
+		diag_error(r->diag, &it->name_loc, "%s has no field '%s' (did you mean '%s'?)", what, it->name, near);
+	else
+		diag_error(r->diag, &it->name_loc, "%s has no field '%s'", what, it->name);
+}
+
+/* `frame = F;` is read before the other fields: it sets the coordinates they are written in. */
+static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *bv)
+{
+	bv->frame = s->frame;
+	for (int i = 0; i < b->n_items; i++) {
+		const Item *it = b->items[i];
+		if (it->kind != IT_FIELD || strcmp(it->name, "frame"))
+			continue;
+		const Expr *e = it->value;
+		Symbol *f = e->kind == EX_NAME && e->path->n == 1 ? scope_find(s, e->path->names[0]) : NULL;
+		if (!f || f->kind != SYM_FRAME) {
+			diag_error(r->diag, &e->loc, "%s: 'frame' must name a frame declared before", bv->what);
+			return -1;
+		}
+		bv->frame = f->frame;
+	}
+	return 0;
+}
+
+static int read_block(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
+{
+	int status = read_frame_field(r, s, b, bv);
+	for (int i = 0; i < b->n_items; i++) {
+		const Item *it = b->items[i];
+		if (it->kind == IT_BLOCK) {
+			if (bv->n_blocks < 256)
+				bv->blocks[bv->n_blocks++] = it;
+			continue;
+		}
+		if (it->kind == IT_FIELD && !strcmp(it->name, "frame"))
+			continue;
+		if (it->kind == IT_QUALIFIED && strcmp(it->qualifier, "port")) {
+			diag_error(r->diag, &it->qualifier_loc, "%s: unexpected '%s %s' (only 'port NAME = point;' is qualified here)",
+			           bv->what, it->qualifier, it->name);
+			status = -1;
+			continue;
+		}
+		if (it->kind == IT_FIELD && !find_spec(specs, it->name)) {
+			error_unknown_field(r, it, specs, bv->what);
+			status = -1;
+			continue;
+		}
+		for (int k = 0; k < bv->n_fields && it->kind == IT_FIELD; k++)
+			if (!strcmp(bv->fields[k].name, it->name)) {
+				diag_error(r->diag, &it->name_loc, "%s: field '%s' is given twice", bv->what, it->name);
+				status = -1;
+			}
+		for (int k = 0; k < bv->n_ports && it->kind == IT_QUALIFIED; k++)
+			if (!strcmp(bv->ports[k]->name, it->name)) {
+				diag_error(r->diag, &it->name_loc, "%s: port '%s' is declared twice", bv->what, it->name);
+				status = -1;
+			}
+		Value v;
+		if (scope_eval(r, s, &bv->frame, bv->fields, bv->n_fields, it->value, &v)) {
+			status = -1;
+			continue;
+		}
+		if (it->kind == IT_FIELD && bv->n_fields < 32)
+			bv->fields[bv->n_fields++] = (LocalField){it->name, v, it->name_loc, 0};
+		else if (it->kind == IT_QUALIFIED && bv->n_ports < 64) {
+			bv->ports[bv->n_ports] = it;
+			bv->port_values[bv->n_ports++] = v;
+		}
+	}
+	return status;
+}
+
+static const LocalField *field(const BlockValues *bv, const char *name)
+{
+	for (int i = 0; i < bv->n_fields; i++)
+		if (!strcmp(bv->fields[i].name, name))
+			return &bv->fields[i];
+	return NULL;
+}
+
+/* Expected dimension of entry (row, col) of a 6x6 stiffness (or, with per_second, damping):
+ * rows are forces then torques, columns displacements then rotations. */
+static Dim six_by_six_dim(int row, int col, int per_second)
+{
+	Dim d = {{(signed char)(row < 3 ? 2 : 4), 2, (signed char)(per_second ? -2 : -4), 0}};
+	d.half[DIM_M] = (signed char)(d.half[DIM_M] - (col < 3 ? 2 : 0));
+	d.half[DIM_RAD] = (signed char)(col < 3 ? 0 : -2);
+	return d;
+}
+
+static int check_six_by_six(Resolver *r, const LocalField *f, const char *what, int per_second)
+{
+	for (int i = 0; i < 36; i++) {
+		int row = i / 6, col = i % 6;
+		Dim want = six_by_six_dim(row, col, per_second);
+		if (f->value.v[i] == 0.0 || dim_equal(f->value.dim[i], want))
+			continue;
+		static const char *const stiff[4] = {"N/m", "N/rad", "N", "N*m/rad"};
+		static const char *const damp[4] = {"N*s/m", "N*s/rad", "N*s", "N*m*s/rad"};
+		int k = (row < 3 ? 0 : 2) + (col < 3 ? 0 : 1);
+		char found[64];
+		diag_error(r->diag, &f->loc, "%s: %s entry (%d, %d) expected %s, found %s", what, f->name,
+		           row + 1, col + 1, per_second ? damp[k] : stiff[k],
+		           dim_is_none(f->value.dim[i]) ? "a bare number" : dim_format(f->value.dim[i], found, sizeof found));
+		return -1;
+	}
+	return 0;
+}
+
+/* Participation factors: sqrt(kg) for translations, sqrt(kg)*m for rotations; bare numbers
+ * are read as SI (the only documented place where a bare number means SI units). */
+static int check_participation(Resolver *r, const LocalField *f, const char *what)
+{
+	for (int i = 0; i < 6; i++) {
+		Dim want = {{(signed char)(i < 3 ? 0 : 2), 1, 0, 0}};
+		Dim d = f->value.dim[i];
+		if (f->value.v[i] == 0.0 || dim_is_none(d) || dim_equal(d, want))
+			continue;
+		char found[64];
+		diag_error(r->diag, &f->loc, "%s: participation entry %d expected %s, found %s", what, i + 1,
+		           i < 3 ? "kg^(1/2)" : "kg^(1/2)*m", dim_format(d, found, sizeof found));
+		return -1;
+	}
+	return 0;
+}
+
+static int check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv)
+{
+	int status = 0;
+	for (const FieldSpec *s = specs; s->name; s++) {
+		const LocalField *f = field(bv, s->name);
+		if (!f) {
+			if (s->required) {
+				diag_error(r->diag, loc, "%s needs a field '%s' (%s)", bv->what, s->name, s->unit ? s->unit : "see docs/LANGUAGE.md");
+				status = -1;
+			}
+			continue;
+		}
+		if (f->value.rows != s->rows || f->value.cols != s->cols) {
+			diag_error(r->diag, &f->loc, "%s: '%s' must be %s, found a %dx%d value", bv->what, s->name,
+			           s->rows == 1 && s->cols == 1 ? "a scalar" : s->cols == 1 ? (s->rows == 3 ? "a 3-vector" : "a 6-vector")
+			           : s->rows == 3 ? "a 3x3 matrix (or diag(a, b, c))" : "a 6x6 matrix (or diag(...) of 6)",
+			           f->value.rows, f->value.cols);
+			status = -1;
+			continue;
+		}
+		if (!s->unit) {
+			if (!strcmp(s->name, "participation"))
+				status |= check_participation(r, f, bv->what);
+			else
+				status |= check_six_by_six(r, f, bv->what, !strcmp(s->name, "damping"));
+			continue;
+		}
+		char what[128];
+		snprintf(what, sizeof what, "%s: %s", bv->what, s->name);
+		status |= value_check_dim(r->diag, &f->loc, what, &f->value, strcmp(s->unit, "1") ? units_dim(s->unit) : dim_none, s->unit);
+	}
+	return status;
+}
+
+static double scalar(const BlockValues *bv, const char *name, double fallback)
+{
+	const LocalField *f = field(bv, name);
+	return f ? f->value.v[0] : fallback;
+}
+
+static void vector3(const BlockValues *bv, const char *name, double out[3])
+{
+	const LocalField *f = field(bv, name);
+	for (int i = 0; i < 3; i++)
+		out[i] = f ? f->value.v[i] : 0;
+}
+
+/* ---- physical checks ------------------------------------------------------------------ */
+/* Smallest eigenvalue of a symmetric n x n (row-major) matrix, n <= 6. */
+static double min_eigenvalue(const double *a, int n)
+{
+	double w[6], copy[36];
+	memcpy(copy, a, sizeof(double) * (size_t)(n * n));
+	if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'N', 'U', n, copy, n, w) != 0)
+		return NAN;
+	return w[0];
+}
+
+static double asymmetry(const double *a, int n)
+{
+	double worst = 0, scale = 0;
+	for (int i = 0; i < n * n; i++)
+		scale = fmax(scale, fabs(a[i]));
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < i; j++)
+			worst = fmax(worst, fabs(a[i * n + j] - a[j * n + i]));
+	return scale > 0 ? worst / scale : 0;
+}
+
+static int check_inertia(Resolver *r, const Loc *loc, const char *what, const double J[9], double mass)
+{
+	if (!(mass > 0)) {
+		diag_error(r->diag, loc, "%s: mass must be positive, found %g kg", what, mass);
+		return -1;
+	}
+	if (asymmetry(J, 3) > 1e-12) {
+		diag_error(r->diag, loc, "%s: inertia is not symmetric", what);
+		return -1;
+	}
+	double lmin = min_eigenvalue(J, 3);
+	if (!(lmin > 0)) {
+		diag_error(r->diag, loc, "%s: inertia is not positive definite (smallest principal moment %g kg*m^2)",
+		           what, lmin);
+		return -1;
+	}
+	return 0;
+}
+
+static int check_stiffness(Resolver *r, const LocalField *f, const char *what)
+{
+	if (!f)
+		return 0;
+	const double *k = f->value.v;
+	if (asymmetry(k, 6) > 1e-12)
+		diag_warning(r->diag, &f->loc, "%s: %s is not symmetric (the model uses it as given)", what, f->name);
+	double scale = 0;
+	for (int i = 0; i < 36; i++)
+		scale = fmax(scale, fabs(k[i]));
+	double sym[36];
+	for (int i = 0; i < 6; i++)
+		for (int j = 0; j < 6; j++)
+			sym[i * 6 + j] = 0.5 * (k[i * 6 + j] + k[j * 6 + i]);
+	double lmin = min_eigenvalue(sym, 6);
+	if (lmin < -1e-12 * scale) {
+		diag_error(r->diag, &f->loc, "%s: %s is negative in some direction (smallest eigenvalue %g): a passive element cannot have negative %s",
+		           what, f->name, lmin, f->name);
+		return -1;
+	}
+	return 0;
+}
+
+/* ---- rotations and frames ------------------------------------------------------------- */
+int declare_rotation(Resolver *r, const Loc *loc, const Value *v, double R[9])
+{
+	if (v->rows != 3 || v->cols != 3) {
+		diag_error(r->diag, loc, "a rotation must be a 3x3 matrix, e.g. rot(z, 45 deg)");
+		return -1;
+	}
+	memcpy(R, v->v, 9 * sizeof *R);
+	double err = mat3_orthonormal_error(R);
+	if (err > 1e-9) {
+		diag_error(r->diag, loc, "rotation matrix is not orthonormal (|R^T R - I| = %.3g)", err);
+		return -1;
+	}
+	if (mat3_det(R) < 0) {
+		diag_error(r->diag, loc, "rotation matrix is a reflection (determinant -1)");
+		return -1;
+	}
+	return 0;
+}
+
+int declare_frame(Resolver *r, Scope *s, const Block *b, Transform *out)
+{
+	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
+	bv->what = arena_printf(r->arena, "frame '%s'", b->name);
+	if (read_block(r, s, b, frame_fields, bv) || check_fields(r, &b->name_loc, frame_fields, bv))
+		return -1;
+	Transform local;
+	transform_identity(&local);
+	vector3(bv, "origin", local.origin);
+	const LocalField *rot = field(bv, "rotation");
+	if (rot && declare_rotation(r, &rot->loc, &rot->value, local.R))
+		return -1;
+	transform_compose(&bv->frame, &local, out);
+	return 0;
+}
+
+/* ---- elements ------------------------------------------------------------------------- */
+static int add_ports(Resolver *r, const BlockValues *bv, Element *e)
+{
+	e->n_ports = bv->n_ports;
+	e->ports = arena_alloc(r->arena, sizeof *e->ports * (size_t)(bv->n_ports + 1));
+	for (int i = 0; i < bv->n_ports; i++) {
+		const Value *v = &bv->port_values[i];
+		if (v->rows != 3 || v->cols != 1 || value_check_dim(r->diag, &bv->ports[i]->value->loc,
+		                                                   arena_printf(r->arena, "%s: port %s", bv->what, bv->ports[i]->name),
+		                                                   v, dim_metre, "m")) {
+			if (v->rows != 3 || v->cols != 1)
+				diag_error(r->diag, &bv->ports[i]->value->loc, "%s: port '%s' must be a point (x, y, z)",
+				           bv->what, bv->ports[i]->name);
+			return -1;
+		}
+		e->ports[i].name = bv->ports[i]->name;
+		e->ports[i].loc = bv->ports[i]->name_loc;
+		transform_point(&bv->frame, v->v, e->ports[i].pos);
+	}
+	return 0;
+}
+
+static void rigid_data(const BlockValues *bv, Element *e, const double J_local[9])
+{
+	double com[3];
+	vector3(bv, e->kind == EL_FLYWHEEL ? "centre" : "com", com);
+	transform_point(&bv->frame, com, e->com);
+	e->mass = scalar(bv, "mass", 0);
+	mat3_rotate(bv->frame.R, J_local, e->inertia);
+}
+
+static int declare_body(Resolver *r, const BlockValues *bv, Element *e)
+{
+	const LocalField *J = field(bv, "inertia");
+	rigid_data(bv, e, J->value.v);
+	return check_inertia(r, &J->loc, bv->what, J->value.v, e->mass);
+}
+
+static int declare_spring(Resolver *r, const BlockValues *bv, Element *e, const Loc *loc)
+{
+	if (e->n_ports != 2) {
+		diag_error(r->diag, loc, "%s needs exactly two ports (the first is its P side, the second its C side), found %d",
+		           bv->what, e->n_ports);
+		return -1;
+	}
+	const LocalField *K = field(bv, "stiffness"), *C = field(bv, "damping"), *axes = field(bv, "axes");
+	double local_at[3], R_local[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+	vector3(bv, "at", local_at);
+	transform_point(&bv->frame, local_at, e->at);
+	if (axes && declare_rotation(r, &axes->loc, &axes->value, R_local))
+		return -1;
+	mat3_mul(bv->frame.R, R_local, e->R);
+	memcpy(e->stiffness, K->value.v, sizeof e->stiffness);
+	if (C)
+		memcpy(e->damping, C->value.v, sizeof e->damping);
+	return check_stiffness(r, K, bv->what) | check_stiffness(r, C, bv->what);
+}
+
+/* e1, e2 complete the spin axis n to a right-handed frame: the disturbance axes (a, b, c).
+ * e1 is the element frame's axis least aligned with the local spin axis, made orthogonal to
+ * it: for axis = z that is the frame's x axis, and e2 its y axis. */
+static void spin_frame(const double R[9], const double axis_local[3], Element *e)
+{
+	double len = sqrt(axis_local[0] * axis_local[0] + axis_local[1] * axis_local[1] +
+	                  axis_local[2] * axis_local[2]);
+	double a[3] = {axis_local[0] / len, axis_local[1] / len, axis_local[2] / len};
+	int k = 0;
+	for (int i = 1; i < 3; i++)
+		if (fabs(a[i]) < fabs(a[k]))
+			k = i;
+	double seed[3] = {0, 0, 0}, e1_local[3], e1[3], n[3];
+	seed[k] = 1;
+	for (int i = 0; i < 3; i++)
+		e1_local[i] = seed[i] - a[k] * a[i];
+	len = sqrt(e1_local[0] * e1_local[0] + e1_local[1] * e1_local[1] + e1_local[2] * e1_local[2]);
+	for (int i = 0; i < 3; i++)
+		e1_local[i] /= len;
+	mat3_vec(R, a, n);
+	mat3_vec(R, e1_local, e1);
+	double e2[3] = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]};
+	memcpy(e->axis, n, sizeof n);
+	memcpy(e->e1, e1, sizeof e1);
+	memcpy(e->e2, e2, sizeof e2);
+}
+
+static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, const Loc *loc)
+{
+	double axis[3] = {0, 0, 1};
+	const LocalField *a = field(bv, "axis");
+	if (a) {
+		memcpy(axis, a->value.v, sizeof axis);
+		if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) {
+			diag_error(r->diag, &a->loc, "%s: the spin axis is the zero vector", bv->what);
+			return -1;
+		}
+	}
+	spin_frame(bv->frame.R, axis, e);
+	e->Jr = scalar(bv, "Jr", 0);
+	e->Jz = scalar(bv, "Jz", 0);
+	e->speed = scalar(bv, "speed", 0);
+	/* J = Jr (I - n n^T) + Jz n n^T in global axes */
+	double J[9];
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			J[i * 3 + j] = e->Jr * ((i == j) - e->axis[i] * e->axis[j]) + e->Jz * e->axis[i] * e->axis[j];
+	double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+	rigid_data(bv, e, identity);
+	memcpy(e->inertia, J, sizeof J);   /* already global: built from the global axis */
+	if (e->n_ports == 0) {   /* the wheel's own port at its centre */
+		e->n_ports = 1;
+		e->ports[0] = (Port){"P", {e->com[0], e->com[1], e->com[2]}, *loc};
+	}
+	if (!(e->Jr > 0) || !(e->Jz > 0)) {
+		diag_error(r->diag, loc, "%s: Jr and Jz must be positive", bv->what);
+		return -1;
+	}
+	return check_inertia(r, loc, bv->what, J, e->mass);
+}
+
+/* D_P0 - sum l^T l must stay positive definite: the modes cannot carry more than the mass. */
+static int check_residual_mass(Resolver *r, const Loc *loc, const char *what, const Element *e)
+{
+	double tau[36], D[36] = {0}, tmp[36], tauT[36], DP[36];
+	for (int i = 0; i < 3; i++) {
+		D[i * 6 + i] = e->mass;
+		for (int j = 0; j < 3; j++)
+			D[(3 + i) * 6 + 3 + j] = e->inertia[i * 3 + j];
+	}
+	tau6(e->com, e->ports[0].pos, tau);   /* tau_{G P} */
+	mat6_transpose(tau, tauT);
+	mat6_mul(D, tau, tmp);
+	mat6_mul(tauT, tmp, DP);
+	for (int m = 0; m < e->n_modes; m++)
+		for (int i = 0; i < 6; i++)
+			for (int j = 0; j < 6; j++)
+				DP[i * 6 + j] -= e->modes[m].participation[i] * e->modes[m].participation[j];
+	double lmin = min_eigenvalue(DP, 6);
+	if (!(lmin > 0)) {
+		diag_error(r->diag, loc, "%s: the participation factors exceed the rigid mass (residual mass D_P0 - L^T L is not positive definite, smallest eigenvalue %g)",
+		           what, lmin);
+		return -1;
+	}
+	return 0;
+}
+
+static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const Item *it, Mode *m)
+{
+	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
+	bv->what = arena_printf(r->arena, "%s, mode", owner->what);
+	bv->frame = owner->frame;
+	if (strcmp(it->block->keyword, "mode")) {
+		diag_error(r->diag, &it->block->keyword_loc, "%s: unexpected block '%s' (only 'mode { }' blocks)",
+		           owner->what, it->block->keyword);
+		return -1;
+	}
+	if (read_block(r, s, it->block, mode_fields, bv) || check_fields(r, &it->block->keyword_loc, mode_fields, bv))
+		return -1;
+	m->omega = scalar(bv, "freq", 0);
+	m->zeta = scalar(bv, "damping", 0);
+	m->loc = it->block->keyword_loc;
+	if (!(m->omega > 0) || m->zeta < 0) {
+		diag_error(r->diag, &it->block->keyword_loc, "%s: frequency must be positive and damping non-negative",
+		           bv->what);
+		return -1;
+	}
+	const double *l = field(bv, "participation")->value.v, *R = owner->frame.R;
+	for (int b = 0; b < 2; b++)   /* l_global = blkdiag(R, R) l_local */
+		for (int i = 0; i < 3; i++)
+			m->participation[3 * b + i] = R[i * 3] * l[3 * b] + R[i * 3 + 1] * l[3 * b + 1] + R[i * 3 + 2] * l[3 * b + 2];
+	return 0;
+}
+
+static int declare_appendage(Resolver *r, Scope *s, const BlockValues *bv, Element *e, const Loc *loc)
+{
+	if (e->n_ports != 1) {
+		diag_error(r->diag, loc, "%s needs exactly one port (its root), found %d", bv->what, e->n_ports);
+		return -1;
+	}
+	const LocalField *J = field(bv, "inertia");
+	rigid_data(bv, e, J->value.v);
+	if (check_inertia(r, &J->loc, bv->what, J->value.v, e->mass))
+		return -1;
+	e->modes = arena_alloc(r->arena, sizeof *e->modes * (size_t)(bv->n_blocks + 1));
+	int status = 0;
+	for (int i = 0; i < bv->n_blocks; i++)
+		status |= declare_mode(r, s, bv, bv->blocks[i], &e->modes[e->n_modes++]);
+	return status ? -1 : check_residual_mass(r, loc, bv->what, e);
+}
+
+static const struct {
+	const char *keyword;
+	ElementKind kind;
+	const FieldSpec *fields;
+} element_kinds[] = {
+	{"body", EL_BODY, body_fields},           {"spring", EL_SPRING, spring_fields},
+	{"isolator", EL_SPRING, spring_fields},   {"flywheel", EL_FLYWHEEL, flywheel_fields},
+	{"appendage", EL_APPENDAGE, appendage_fields},
+};
+enum { N_KINDS = sizeof element_kinds / sizeof element_kinds[0] };
+
+static int find_kind(Resolver *r, const Block *b)
+{
+	const char *names[N_KINDS];
+	for (int i = 0; i < N_KINDS; i++) {
+		names[i] = element_kinds[i].keyword;
+		if (!strcmp(b->keyword, names[i]))
+			return i;
+	}
+	const char *near = diag_nearest(b->keyword, names, N_KINDS);
+	if (near)
+		diag_error(r->diag, &b->keyword_loc, "unknown element kind '%s' (did you mean '%s'?)", b->keyword, near);
+	else
+		diag_error(r->diag, &b->keyword_loc, "unknown element kind '%s' (known: body, spring, isolator, flywheel, appendage)",
+		           b->keyword);
+	return -1;
+}
+
+static int declare_kind(Resolver *r, Scope *s, const Block *b, int kind, BlockValues *bv, Element *e)
+{
+	const FieldSpec *specs = element_kinds[kind].fields;
+	if (read_block(r, s, b, specs, bv) | check_fields(r, &b->name_loc, specs, bv) | add_ports(r, bv, e))
+		return -1;
+	if (e->kind != EL_APPENDAGE && bv->n_blocks) {
+		diag_error(r->diag, &bv->blocks[0]->block->keyword_loc, "%s: unexpected block '%s'", bv->what,
+		           bv->blocks[0]->block->keyword);
+		return -1;
+	}
+	switch (e->kind) {
+	case EL_BODY:
+		return declare_body(r, bv, e);
+	case EL_SPRING:
+		return declare_spring(r, bv, e, &b->name_loc);
+	case EL_FLYWHEEL:
+		return declare_flywheel(r, bv, e, &b->name_loc);
+	case EL_APPENDAGE:
+		return declare_appendage(r, s, bv, e, &b->name_loc);
+	}
+	return -1;
+}
+
+int declare_element(Resolver *r, Scope *s, const Stmt *st)
+{
+	const Block *b = st->block;
+	int kind = find_kind(r, b);
+	if (kind < 0)
+		return -1;
+	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
+	bv->what = arena_printf(r->arena, "%s '%s%s'", b->keyword, s->prefix, b->name);
+	Element e = {0};
+	e.kind = element_kinds[kind].kind;
+	e.kind_name = element_kinds[kind].keyword;
+	e.path = arena_printf(r->arena, "%s%s", s->prefix, b->name);
+	e.loc = b->name_loc;
+	if (declare_kind(r, s, b, kind, bv, &e))
+		return -1;
+	Symbol *sym = scope_add(r, s, b->name, SYM_ELEMENT, &b->name_loc);
+	if (!sym)
+		return -1;
+	Netlist *net = r->net;
+	Element *slot = resolver_push(r, (void **)&net->elements, &net->n_elements, &r->cap_elements, sizeof *slot);
+	*slot = e;
+	sym->index = net->n_elements - 1;
+	return 0;
+}

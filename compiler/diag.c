@@ -1,0 +1,285 @@
+/* diag.c — prints diagnostics gcc-style, quoting the source line under a caret:
+ *
+ *   netlists/rwa.pn:12:17: error: unknown port 'P3' of body 'plate' (it has P, C)
+ *      12 | connect bearing.P -- plate.P3;
+ *         |                      ^~~~~~~~
+ *
+ * Columns count bytes (a tab is one column; the caret line copies tabs so it lines up).
+ * When quoting, a valid UTF-8 sequence is shown as is and takes one column of the caret
+ * line; control characters and bytes that are not valid UTF-8 are shown as '?'.
+ * A line longer than QUOTE_WIDTH bytes is quoted as a QUOTE_WIDTH-byte window that starts
+ * QUOTE_LEAD bytes before the column (shifted left near the end of the line), with "..."
+ * where the line was cut. */
+#include "diag.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "arena.h"
+
+enum { QUOTE_WIDTH = 200, QUOTE_LEAD = 80, DEFAULT_MAX_ERRORS = 20 };
+
+struct DiagSource {
+	DiagSource *next;
+	char *file;
+	char *text;
+	size_t len;
+	size_t *line_start;   /* byte offset of each line */
+	int n_lines;
+};
+
+void diag_init(Diag *diag, FILE *out)
+{
+	memset(diag, 0, sizeof *diag);
+	diag->out = out;
+	diag->max_errors = DEFAULT_MAX_ERRORS;
+}
+
+void diag_free(Diag *diag)
+{
+	DiagSource *s = diag->sources;
+	while (s) {
+		DiagSource *next = s->next;
+		free(s->file);
+		free(s->text);
+		free(s->line_start);
+		free(s);
+		s = next;
+	}
+	diag->sources = NULL;
+}
+
+static void *xmalloc(size_t n)
+{
+	void *p = malloc(n ? n : 1);
+	if (!p)
+		die("out of memory (%zu bytes)", n);
+	return p;
+}
+
+/* The newest registration of a file wins (it is pushed in front). */
+void diag_add_source(Diag *diag, const char *file, const char *text, size_t len)
+{
+	if (!file)
+		return;
+	DiagSource *s = xmalloc(sizeof *s);
+	s->file = xmalloc(strlen(file) + 1);
+	strcpy(s->file, file);
+	s->text = xmalloc(len + 1);
+	memcpy(s->text, text, len);
+	s->text[len] = '\0';
+	s->len = len;
+	int n = 1;
+	for (size_t i = 0; i < len; i++)
+		n += text[i] == '\n';
+	s->line_start = xmalloc((size_t)n * sizeof *s->line_start);
+	s->line_start[0] = 0;
+	s->n_lines = 1;
+	for (size_t i = 0; i < len; i++)
+		if (text[i] == '\n')
+			s->line_start[s->n_lines++] = i + 1;
+	s->next = diag->sources;
+	diag->sources = s;
+}
+
+static const DiagSource *find_source(const Diag *diag, const char *file)
+{
+	for (const DiagSource *s = diag->sources; s; s = s->next)
+		if (strcmp(s->file, file) == 0)
+			return s;
+	return NULL;
+}
+
+/* Length of the character at s[i] (i < n): a whole valid UTF-8 sequence, else one byte.
+ * *shown says whether it can be printed as is. */
+static size_t char_at(const unsigned char *s, size_t i, size_t n, int *shown)
+{
+	unsigned char c = s[i];
+	*shown = c == '\t' || (c >= 0x20 && c < 0x7f);
+	if (c < 0xc2 || c > 0xf4)
+		return 1;
+	size_t k = c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
+	if (i + k > n)
+		return 1;
+	for (size_t j = 1; j < k; j++)
+		if ((s[i + j] & 0xc0) != 0x80)
+			return 1;
+	*shown = 1;
+	return k;
+}
+
+static void put_line(FILE *out, const unsigned char *line, size_t from, size_t to)
+{
+	for (size_t i = from; i < to;) {
+		int shown;
+		size_t k = char_at(line, i, to, &shown);
+		if (shown)
+			fwrite(line + i, 1, k, out);
+		else
+			fputc('?', out);
+		i += k;
+	}
+}
+
+/* The caret line: padding that copies tabs, '^' at col, '~' under the rest of len. */
+static void put_caret(FILE *out, const unsigned char *line, size_t from, size_t to,
+                      size_t col, size_t len)
+{
+	size_t i = from;
+	while (i < to && i < col) {
+		int shown;
+		size_t k = char_at(line, i, to, &shown);
+		fputc(line[i] == '\t' ? '\t' : ' ', out);
+		i += k;
+	}
+	for (; i < col; i++)          /* the column is past the end of the line */
+		fputc(' ', out);
+	fputc('^', out);
+	size_t end = col + len < to ? col + len : to;
+	int first = 1;
+	for (i = col; i < end;) {
+		int shown;
+		i += char_at(line, i, to, &shown);
+		if (!first)
+			fputc('~', out);
+		first = 0;
+	}
+}
+
+static void quote(const Diag *diag, const Loc *loc)
+{
+	const DiagSource *src = find_source(diag, loc->file);
+	if (!src || loc->line < 1 || loc->line > src->n_lines)
+		return;
+	const unsigned char *line = (const unsigned char *)src->text + src->line_start[loc->line - 1];
+	size_t n = 0, rest = src->len - src->line_start[loc->line - 1];
+	while (n < rest && line[n] != '\n')
+		n++;
+	if (n > 0 && line[n - 1] == '\r')
+		n--;
+	size_t col = loc->col > 1 ? (size_t)loc->col - 1 : 0;
+	size_t len = loc->len > 1 ? (size_t)loc->len : 1;
+	size_t from = 0, to = n;
+	if (n > QUOTE_WIDTH) {
+		from = col > QUOTE_LEAD ? col - QUOTE_LEAD : 0;
+		if (from + QUOTE_WIDTH > n)
+			from = n - QUOTE_WIDTH;
+		to = from + QUOTE_WIDTH;
+	}
+	fprintf(diag->out, "%5d | %s", loc->line, from > 0 ? "..." : "");
+	put_line(diag->out, line, from, to);
+	fputs(to < n ? "...\n" : "\n", diag->out);
+	fputs(from > 0 ? "      |    " : "      | ", diag->out);
+	put_caret(diag->out, line, from, to, col, len);
+	fputc('\n', diag->out);
+}
+
+static void report(Diag *diag, const char *kind, const Loc *loc, const char *fmt, va_list ap)
+{
+	if (loc && loc->file && loc->line > 0)
+		fprintf(diag->out, "%s:%d:%d: %s: ", loc->file, loc->line, loc->col, kind);
+	else if (loc && loc->file)
+		fprintf(diag->out, "%s: %s: ", loc->file, kind);
+	else
+		fprintf(diag->out, "portnet: %s: ", kind);
+	vfprintf(diag->out, fmt, ap);
+	fputc('\n', diag->out);
+	if (loc && loc->file)
+		quote(diag, loc);
+}
+
+static int over_limit(const Diag *diag)
+{
+	return diag->max_errors > 0 && diag->errors > diag->max_errors;
+}
+
+void diag_error(Diag *diag, const Loc *loc, const char *fmt, ...)
+{
+	diag->errors++;
+	diag->muted = over_limit(diag);
+	if (diag->muted) {
+		if (diag->errors == diag->max_errors + 1)
+			fprintf(diag->out, "portnet: note: stopping after %d errors\n", diag->max_errors);
+		return;
+	}
+	va_list ap;
+	va_start(ap, fmt);
+	report(diag, "error", loc, fmt, ap);
+	va_end(ap);
+}
+
+void diag_warning(Diag *diag, const Loc *loc, const char *fmt, ...)
+{
+	diag->warnings++;
+	diag->muted = over_limit(diag);
+	if (diag->muted)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	report(diag, "warning", loc, fmt, ap);
+	va_end(ap);
+}
+
+void diag_note(Diag *diag, const Loc *loc, const char *fmt, ...)
+{
+	if (diag->muted)
+		return;
+	va_list ap;
+	va_start(ap, fmt);
+	report(diag, "note", loc, fmt, ap);
+	va_end(ap);
+}
+
+/* Edit distance with two rows; gives up (returns limit + 1) once every entry of a row
+ * exceeds limit. */
+static size_t levenshtein(const char *a, const char *b, size_t limit)
+{
+	size_t na = strlen(a), nb = strlen(b);
+	if ((na > nb ? na - nb : nb - na) > limit)
+		return limit + 1;
+	size_t *row = xmalloc((nb + 1) * sizeof *row), *next = xmalloc((nb + 1) * sizeof *next);
+	for (size_t j = 0; j <= nb; j++)
+		row[j] = j;
+	for (size_t i = 1; i <= na; i++) {
+		next[0] = i;
+		size_t best = next[0];
+		for (size_t j = 1; j <= nb; j++) {
+			size_t sub = row[j - 1] + (a[i - 1] != b[j - 1]);
+			size_t del = row[j] + 1, ins = next[j - 1] + 1;
+			next[j] = sub < del ? sub : del;
+			if (ins < next[j])
+				next[j] = ins;
+			if (next[j] < best)
+				best = next[j];
+		}
+		size_t *t = row;
+		row = next;
+		next = t;
+		if (best > limit)
+			break;
+	}
+	size_t d = row[nb];
+	free(row);
+	free(next);
+	return d;
+}
+
+const char *diag_nearest(const char *name, const char *const *candidates, int n)
+{
+	size_t limit = strlen(name) / 3;
+	if (limit < 1)
+		limit = 1;
+	const char *best = NULL;
+	size_t best_d = limit + 1;
+	for (int i = 0; i < n; i++) {
+		if (!candidates[i])
+			continue;
+		size_t d = levenshtein(name, candidates[i], limit);
+		if (d < best_d) {
+			best_d = d;
+			best = candidates[i];
+		}
+	}
+	return best;
+}

@@ -1,0 +1,44 @@
+/* eval.h — evaluation of expressions to dimensioned values.
+ *
+ * A Value is a matrix (scalars are 1x1, vectors n x 1) of SI numbers, each entry with its own
+ * dimension, so that diag(k N/m, ..., kt N*m/rad) keeps both. Entries are row-major. Names are
+ * looked up through a callback (params, fields of the element being read, port positions);
+ * after it, the builtins pi and the axes x, y, z. Errors are reported through diag at the
+ * offending sub-expression; the value is then unusable. Values live in the arena. */
+#ifndef PORTNET_EVAL_H
+#define PORTNET_EVAL_H
+
+#include "ast.h"
+#include "units.h"
+
+typedef struct {
+	int rows, cols;
+	double *v;    /* rows*cols, row-major */
+	Dim *dim;     /* per entry */
+} Value;
+
+/* Returns 1 (found: *out set), 0 (not a known name), or -1 (error already reported). */
+typedef int (*NameLookup)(void *ctx, const Path *path, Value *out);
+
+typedef struct {
+	Arena *arena;
+	Diag *diag;
+	NameLookup lookup;
+	void *ctx;
+	int depth;          /* recursion guard */
+} EvalEnv;
+
+enum { EVAL_MAX_DEPTH = 256 };
+
+int eval_expr(EvalEnv *env, const Expr *e, Value *out);
+
+Value value_scalar(Arena *arena, double v, Dim dim);
+Value value_matrix(Arena *arena, int rows, int cols);   /* zero, dimensionless */
+int value_is_scalar(const Value *v);
+
+/* Checks that every non-zero entry has dimension want (a literal 0 fits every unit);
+ * reports "FIELD: expected WANT_TEXT, found ..." at loc otherwise. Returns 0 if it fits. */
+int value_check_dim(Diag *diag, const Loc *loc, const char *what, const Value *v, Dim want,
+                    const char *want_text);
+
+#endif

@@ -1,0 +1,128 @@
+/* netlist.h — the resolved netlist: every element flattened out of its modules, named by its
+ * dotted path, with all points, inertias and stiffnesses in the global frame and SI units.
+ * Built by resolve (resolve.c), read by causality, assembly and the CLI. Arena-owned. */
+#ifndef PORTNET_NETLIST_H
+#define PORTNET_NETLIST_H
+
+#include "ast.h"
+#include "eval.h"
+
+typedef enum { EL_BODY, EL_SPRING, EL_FLYWHEEL, EL_APPENDAGE } ElementKind;
+
+typedef struct {
+	const char *name;
+	double pos[3];        /* global position, m */
+	Loc loc;
+} Port;
+
+typedef struct {
+	double omega;         /* natural angular frequency, rad/s */
+	double zeta;          /* damping ratio */
+	double participation[6]; /* at the root, global axes: sqrt(kg), sqrt(kg)*m */
+	Loc loc;
+} Mode;
+
+/* Every element; which fields are used depends on kind. Rigid kinds (body, flywheel,
+ * appendage) carry mass, com and inertia. */
+typedef struct {
+	ElementKind kind;
+	const char *kind_name;   /* as written: "body", "spring", "isolator", ... */
+	const char *path;        /* "rw1.bearing" */
+	Loc loc;                 /* the element's name in its declaration */
+	int n_ports;
+	Port *ports;
+	/* rigid */
+	double mass, com[3], inertia[9];   /* kg, m, kg*m^2 at the CoM, global, row-major */
+	/* flywheel: spin axis n and two axes completing a right-handed frame (e1 x e2 = n) */
+	double axis[3], e1[3], e2[3];
+	double Jr, Jz, speed;              /* kg*m^2, kg*m^2, rad/s */
+	/* spring: K, C expressed at point `at` in the element's own axes R (local -> global) */
+	double at[3], R[9], stiffness[36], damping[36];
+	/* appendage */
+	int n_modes;
+	Mode *modes;
+} Element;
+
+typedef struct {           /* one port of one element */
+	int element, port;
+} PortRef;
+
+typedef struct {
+	PortRef a, b;
+	Loc loc;
+} Connection;
+
+typedef struct {
+	const char *name;        /* may be NULL */
+	PortRef at;
+	Loc loc;
+} Clamp;
+
+/* An external input: a named group of channels acting on elements. */
+typedef enum { SRC_DISTURBANCE, SRC_MOTOR, SRC_LOAD } SourceKind;
+typedef struct {
+	SourceKind kind;
+	const char *path;        /* "rw1.wheel.disturbance", "rw1.Tm", "hub.O.load" */
+	int element;             /* the wheel (disturbance, motor) or the loaded element */
+	int reaction;            /* SRC_MOTOR: the body taking -Tm */
+	int port;                /* SRC_LOAD: the point where the wrench acts */
+	int channels;            /* 5, 1, 6 */
+	Loc loc;
+} Source;
+
+typedef enum { OUT_ACC, OUT_WRENCH } OutputQuantity;
+typedef struct {
+	OutputQuantity quantity;
+	PortRef at;
+	const char *path;
+	Loc loc;
+} Probe;
+
+typedef struct {
+	const char *name;
+	int source;              /* index into sources */
+	Loc loc;
+} InputDecl;
+
+typedef struct {
+	const char *name;
+	int probe;               /* index into probes */
+	Loc loc;
+} OutputDecl;
+
+typedef struct {
+	const char *name;
+	Value value;
+	const char *unit;        /* the unit it was declared with ("Hz"), NULL for SI */
+	double unit_scale;       /* SI value of one declared unit */
+	Loc loc;
+} Param;
+
+typedef struct {           /* an exported port of an instance, for `info` */
+	const char *path;        /* "rw1.base" */
+	PortRef ref;
+} ExportedPort;
+
+typedef struct Netlist {
+	int n_elements, n_connections, n_clamps, n_sources, n_probes;
+	int n_inputs, n_outputs, n_params, n_exports;
+	Element *elements;
+	Connection *connections;
+	Clamp *clamps;
+	Source *sources;
+	Probe *probes;
+	InputDecl *inputs;       /* top-level inputs: the model's inputs, in order */
+	OutputDecl *outputs;     /* top-level outputs */
+	Param *params;           /* top-level params */
+	ExportedPort *exports;
+	int n_analyses;
+	const Block **analyses;  /* parsed, checked later */
+} Netlist;
+
+static inline int element_is_rigid(const Element *e) { return e->kind != EL_SPRING; }
+/* Bodies and flywheels have an implicit load port at their CoM, index n_ports, through which
+ * external wrenches (motor torques, disturbances, declared loads) reach them. */
+static inline int element_has_load(const Element *e) { return e->kind == EL_BODY || e->kind == EL_FLYWHEEL; }
+static inline int element_signal_ports(const Element *e) { return e->n_ports + element_has_load(e); }
+
+#endif

@@ -1,0 +1,62 @@
+/* outfile.c — see outfile.h. */
+#define _XOPEN_SOURCE 700 /* mkstemp, fdopen */
+#include "outfile.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int outfile_open(OutFile *out, const char *path)
+{
+	memset(out, 0, sizeof *out);
+	if (!path || !strcmp(path, "-")) {
+		out->fp = stdout;
+		return 0;
+	}
+	out->path = path;
+	if (snprintf(out->tmp, sizeof out->tmp, "%s.tmp.XXXXXX", path) >= (int)sizeof out->tmp) {
+		fprintf(stderr, "portnet: error: output path too long: %s\n", path);
+		return -1;
+	}
+	int fd = mkstemp(out->tmp);
+	if (fd < 0 || !(out->fp = fdopen(fd, "w"))) {
+		fprintf(stderr, "portnet: error: cannot write '%s': %s\n", path, strerror(errno));
+		if (fd >= 0) {
+			close(fd);
+			unlink(out->tmp);
+		}
+		return -1;
+	}
+	return 0;
+}
+
+int outfile_commit(OutFile *out)
+{
+	if (!out->path) {
+		if (fflush(stdout) || ferror(stdout)) {
+			fprintf(stderr, "portnet: error: writing standard output failed: %s\n", strerror(errno));
+			return -1;
+		}
+		return 0;
+	}
+	int failed = fflush(out->fp) != 0 || ferror(out->fp);
+	int saved = errno;
+	failed |= fclose(out->fp) != 0;
+	out->fp = NULL;
+	if (failed || rename(out->tmp, out->path)) {
+		fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(failed ? saved : errno));
+		unlink(out->tmp);
+		return -1;
+	}
+	return 0;
+}
+
+void outfile_abort(OutFile *out)
+{
+	if (!out->path || !out->fp)
+		return;
+	fclose(out->fp);
+	out->fp = NULL;
+	unlink(out->tmp);
+}

@@ -1,0 +1,22 @@
+/* outfile.h — output files written whole or not at all: the text goes to a temporary file
+ * in the same folder, renamed into place by outfile_commit; outfile_abort (or a failed
+ * commit) removes it, so a failing run leaves the previous output untouched.
+ * The path "-" (or NULL) is standard output. */
+#ifndef PORTNET_OUTFILE_H
+#define PORTNET_OUTFILE_H
+
+#include <stdio.h>
+
+typedef struct {
+	FILE *fp;
+	const char *path;      /* final path, NULL for stdout */
+	char tmp[4096];
+} OutFile;
+
+/* Returns 0, or -1 with a message printed to stderr. */
+int outfile_open(OutFile *out, const char *path);
+/* Flushes, checks for write errors (a full disk), renames. Returns 0, or -1 with a message. */
+int outfile_commit(OutFile *out);
+void outfile_abort(OutFile *out);
+
+#endif

@@ -1,0 +1,110 @@
+/* parse.c — runs the scanner (grammar/lexer.l) and the parser (grammar/parser.y) over a
+ * file or a string and hands back the tree; see parse_file in ast.h. */
+#include "ast.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ast_build.h"
+#include "parser.h"
+#include "lexer.h"
+
+/* Parses text[0..len) (NUL bytes included: they are reported as stray characters).
+ * start is 0 for a file, TOK_START_EXPR for a single expression. */
+static int parse_text(Arena *arena, Diag *diag, const char *name, const char *text, size_t len,
+                      int start, Unit *unit, Expr **expr)
+{
+	int errors = diag->errors;
+	ParseCtx *ctx = arena_alloc(arena, sizeof *ctx);
+	ctx->arena = arena;
+	ctx->diag = diag;
+	ctx->file = arena_strdup(arena, name);
+	ctx->src = text;
+	ctx->src_len = (int)len;
+	ctx->start_token = start;
+	ctx->line = ctx->col = 1;
+	if (unit) {
+		unit->path = ctx->file;
+		unit->n_stmts = 0;
+		unit->stmts = NULL;
+	}
+	diag_add_source(diag, ctx->file, text, len);
+	if (len > INT_MAX / 2) {
+		diag_error(diag, NULL, "'%s' is too large to parse (%zu bytes)", name, len);
+		return -1;
+	}
+	if (yylex_init_extra(ctx, &ctx->scanner) != 0)
+		die("cannot create the scanner: %s", strerror(errno));
+	YY_BUFFER_STATE buffer = yy_scan_bytes(text, (int)len, ctx->scanner);
+	int status = yyparse(ctx);
+	yy_delete_buffer(buffer, ctx->scanner);
+	yylex_destroy(ctx->scanner);
+	if (unit) {
+		unit->n_stmts = ctx->n_stmts;
+		unit->stmts = ctx->stmts;
+	}
+	if (expr)
+		*expr = ctx->expr;
+	return status == 0 && diag->errors == errors ? 0 : -1;
+}
+
+/* Reads the whole file into a malloc'd buffer; NULL with errno set on failure. */
+static char *read_file(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	size_t cap = 1 << 16, n = 0;
+	char *buf = malloc(cap);
+	while (buf) {
+		n += fread(buf + n, 1, cap - n, f);
+		if (n < cap)
+			break;
+		char *bigger = realloc(buf, cap *= 2);
+		if (!bigger)
+			free(buf);
+		buf = bigger;
+	}
+	int failed = !buf || ferror(f);
+	int saved = errno;
+	fclose(f);
+	if (failed) {
+		free(buf);
+		errno = saved ? saved : EIO;
+		return NULL;
+	}
+	*len = n;
+	return buf;
+}
+
+int parse_file(Arena *arena, Diag *diag, const char *path, const Loc *from_loc, Unit *unit)
+{
+	size_t len;
+	errno = 0;
+	char *text = read_file(path, &len);
+	if (!text) {
+		diag_error(diag, from_loc, "cannot read '%s': %s", path, strerror(errno));
+		unit->path = arena_strdup(arena, path);
+		unit->n_stmts = 0;
+		unit->stmts = NULL;
+		return -1;
+	}
+	int status = parse_text(arena, diag, path, text, len, 0, unit, NULL);
+	free(text);
+	return status;
+}
+
+int parse_string(Arena *arena, Diag *diag, const char *name, const char *text, Unit *unit)
+{
+	return parse_text(arena, diag, name, text, strlen(text), 0, unit, NULL);
+}
+
+Expr *parse_expr_string(Arena *arena, Diag *diag, const char *name, const char *text)
+{
+	Expr *expr = NULL;
+	if (parse_text(arena, diag, name, text, strlen(text), TOK_START_EXPR, NULL, &expr) != 0)
+		return NULL;
+	return expr;
+}

@@ -1,0 +1,916 @@
+/* resolve.c — statements to the resolved netlist: scopes, params, includes, modules,
+ * instances and their placement, connections, clamps, motors, inputs and outputs.
+ * Element declarations themselves are read by declare.c. */
+#define _XOPEN_SOURCE 700 /* realpath */
+#include "resolve.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scope.h"
+
+/* ---- scopes -------------------------------------------------------------------------- */
+Symbol *scope_find_local(Scope *s, const char *name)
+{
+	for (int i = 0; i < s->n_symbols; i++)
+		if (!strcmp(s->symbols[i].name, name))
+			return &s->symbols[i];
+	return NULL;
+}
+
+Symbol *scope_find(Scope *s, const char *name)
+{
+	for (; s; s = s->lexical) {
+		Symbol *sym = scope_find_local(s, name);
+		if (sym)
+			return sym;
+	}
+	return NULL;
+}
+
+void *resolver_push(Resolver *r, void **array, int *n, int *cap, size_t size)
+{
+	if (*n == *cap) {
+		int grown = *cap ? 2 * *cap : 8;
+		void *bigger = arena_alloc(r->arena, size * (size_t)grown);
+		if (*n)
+			memcpy(bigger, *array, size * (size_t)*n);
+		*array = bigger;
+		*cap = grown;
+	}
+	return (char *)*array + size * (size_t)(*n)++;
+}
+
+Symbol *scope_add(Resolver *r, Scope *s, const char *name, SymbolKind kind, const Loc *loc)
+{
+	Symbol *old = scope_find_local(s, name);
+	if (old) {
+		diag_error(r->diag, loc, "'%s' is already defined in this scope", name);
+		diag_note(r->diag, &old->loc, "'%s' was defined here", name);
+		return NULL;
+	}
+	Symbol *sym = resolver_push(r, (void **)&s->symbols, &s->n_symbols, &s->cap, sizeof *sym);
+	sym->name = name;
+	sym->kind = kind;
+	sym->loc = *loc;
+	return sym;
+}
+
+/* Names of one scope and its lexical parents, for "did you mean". */
+static const char *nearest_in_scope(Resolver *r, Scope *s, const char *name)
+{
+	int n = 0;
+	for (Scope *t = s; t; t = t->lexical)
+		n += t->n_symbols;
+	const char **names = arena_alloc(r->arena, sizeof *names * (size_t)(n + 1));
+	n = 0;
+	for (Scope *t = s; t; t = t->lexical)
+		for (int i = 0; i < t->n_symbols; i++)
+			names[n++] = t->symbols[i].name;
+	return diag_nearest(name, names, n);
+}
+
+static void error_unknown(Resolver *r, Scope *s, const Loc *loc, const char *what, const char *name)
+{
+	const char *near = nearest_in_scope(r, s, name);
+	if (near)
+		diag_error(r->diag, loc, "unknown %s '%s' (did you mean '%s'?)", what, name, near);
+	else
+		diag_error(r->diag, loc, "unknown %s '%s'", what, name);
+}
+
+/* ---- paths ---------------------------------------------------------------------------- */
+typedef enum { REF_NONE, REF_PORT, REF_SOURCE, REF_PROBE, REF_ELEMENT, REF_CLAMP } RefKind;
+typedef struct {
+	RefKind kind;
+	PortRef port;
+	int index;        /* source, probe, element or clamp */
+	int consumed;     /* path parts used */
+} Ref;
+
+static const char *path_text(Resolver *r, const Path *p, int n)
+{
+	size_t len = 0;
+	for (int i = 0; i < n; i++)
+		len += strlen(p->names[i]) + 1;
+	char *text = arena_alloc(r->arena, len + 1);
+	for (int i = 0; i < n; i++) {
+		if (i)
+			strcat(text, ".");
+		strcat(text, p->names[i]);
+	}
+	return text;
+}
+
+static int element_port_index(const Element *e, const char *name)
+{
+	for (int i = 0; i < e->n_ports; i++)
+		if (!strcmp(e->ports[i].name, name))
+			return i;
+	return -1;
+}
+
+static void error_unknown_port(Resolver *r, const Loc *loc, const Element *e, const char *name)
+{
+	char list[256] = "";
+	size_t len = 0;
+	for (int i = 0; i < e->n_ports && len < sizeof list - 40; i++)
+		len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", e->ports[i].name);
+	diag_error(r->diag, loc, "unknown port '%s' of %s '%s' (it has %s)", name, e->kind_name,
+	           e->path, e->n_ports ? list : "no ports");
+}
+
+static int add_source(Resolver *r, SourceKind kind, const char *path, int element, int port,
+                      int channels, const Loc *loc)
+{
+	Netlist *net = r->net;
+	Source *src = resolver_push(r, (void **)&net->sources, &net->n_sources, &r->cap_sources, sizeof *src);
+	*src = (Source){kind, path, element, -1, port, channels, *loc};
+	return net->n_sources - 1;
+}
+
+static int add_probe(Resolver *r, OutputQuantity q, PortRef at, const char *path, const Loc *loc)
+{
+	Netlist *net = r->net;
+	Probe *p = resolver_push(r, (void **)&net->probes, &net->n_probes, &r->cap_probes, sizeof *p);
+	*p = (Probe){q, at, path, *loc};
+	return net->n_probes - 1;
+}
+
+/* What follows an element's port in a path: acc, wrench, load. */
+static int resolve_port_suffix(Resolver *r, const Path *p, int i, Ref *ref)
+{
+	const char *what = p->names[i];
+	const char *path = path_text(r, p, i + 1);
+	if (!strcmp(what, "acc") || !strcmp(what, "wrench")) {
+		ref->kind = REF_PROBE;
+		ref->index = add_probe(r, what[0] == 'a' ? OUT_ACC : OUT_WRENCH, ref->port, path, &p->loc);
+	} else if (!strcmp(what, "load")) {
+		ref->kind = REF_SOURCE;
+		ref->index = add_source(r, SRC_LOAD, path, ref->port.element, ref->port.port, 6, &p->loc);
+	} else {
+		diag_error(r->diag, &p->locs[i], "unknown signal '%s' of port '%s' (it has acc, wrench, load)",
+		           what, path_text(r, p, i));
+		return -1;
+	}
+	ref->consumed = i + 1;
+	return 0;
+}
+
+/* Inside an element: a port, the flywheel's disturbance, or (one port) the element itself. */
+static int resolve_in_element(Resolver *r, const Path *p, int i, int element, Ref *ref)
+{
+	const Element *e = &r->net->elements[element];
+	ref->kind = REF_ELEMENT;
+	ref->index = element;
+	ref->consumed = i;
+	if (i == p->n)
+		return 0;
+	const char *name = p->names[i];
+	if (e->kind == EL_FLYWHEEL && !strcmp(name, "disturbance")) {
+		ref->kind = REF_SOURCE;
+		ref->index = add_source(r, SRC_DISTURBANCE, path_text(r, p, i + 1), element, -1, 5, &p->loc);
+		ref->consumed = i + 1;
+		return 0;
+	}
+	int port = element_port_index(e, name);
+	if (port < 0) {
+		error_unknown_port(r, &p->locs[i], e, name);
+		return -1;
+	}
+	ref->kind = REF_PORT;
+	ref->port = (PortRef){element, port};
+	ref->consumed = i + 1;
+	if (i + 1 < p->n)
+		return resolve_port_suffix(r, p, i + 1, ref);
+	return 0;
+}
+
+/* Walks a dotted path through instances down to an element, port, source or probe. */
+static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
+{
+	memset(ref, 0, sizeof *ref);
+	for (int i = 0; i < p->n; i++) {
+		Symbol *sym = scope_find_local(s, p->names[i]);
+		if (!sym) {
+			error_unknown(r, s, &p->locs[i], i ? "name inside the instance" : "name", p->names[i]);
+			return -1;
+		}
+		switch (sym->kind) {
+		case SYM_INSTANCE:
+			s = sym->instance;
+			continue;
+		case SYM_ELEMENT:
+			return resolve_in_element(r, p, i + 1, sym->index, ref);
+		case SYM_PORT:
+			ref->kind = REF_PORT;
+			ref->port = sym->port;
+			ref->consumed = i + 1;
+			return i + 1 < p->n ? resolve_port_suffix(r, p, i + 1, ref) : 0;
+		case SYM_INPUT:
+		case SYM_MOTOR:
+			ref->kind = REF_SOURCE;
+			ref->index = sym->index;
+			ref->consumed = i + 1;
+			return 0;
+		case SYM_OUTPUT:
+			ref->kind = REF_PROBE;
+			ref->index = sym->index;
+			ref->consumed = i + 1;
+			return 0;
+		case SYM_CLAMP:
+			ref->kind = REF_CLAMP;
+			ref->index = sym->index;
+			ref->port = r->net->clamps[sym->index].at;
+			ref->consumed = i + 1;
+			if (i + 1 < p->n && !strcmp(p->names[i + 1], "wrench")) {
+				ref->kind = REF_PROBE;
+				ref->index = add_probe(r, OUT_WRENCH, ref->port, path_text(r, p, i + 2), &p->loc);
+				ref->consumed = i + 2;
+			}
+			return 0;
+		default:
+			diag_error(r->diag, &p->locs[i], "'%s' is a %s, not part of the mechanism", p->names[i],
+			           sym->kind == SYM_PARAM ? "param" : sym->kind == SYM_MODULE ? "module" : "frame");
+			return -1;
+		}
+	}
+	diag_error(r->diag, &p->loc, "'%s' is an instance; name one of its ports or signals",
+	           path_text(r, p, p->n));
+	return -1;
+}
+
+static int expect_all_consumed(Resolver *r, const Path *p, const Ref *ref)
+{
+	if (ref->consumed == p->n)
+		return 0;
+	diag_error(r->diag, &p->locs[ref->consumed], "unexpected '%s' after '%s'",
+	           p->names[ref->consumed], path_text(r, p, ref->consumed));
+	return -1;
+}
+
+/* A path that must name a port (connect, clamp, port, mate, motor bodies). */
+static int resolve_port(Resolver *r, Scope *s, const Path *p, PortRef *out)
+{
+	Ref ref;
+	if (resolve_path(r, s, p, &ref))
+		return -1;
+	if (ref.kind == REF_ELEMENT) {
+		const Element *e = &r->net->elements[ref.index];
+		if (e->n_ports != 1) {
+			diag_error(r->diag, &p->loc, "%s '%s' has %d ports: name one", e->kind_name, e->path, e->n_ports);
+			return -1;
+		}
+		ref.kind = REF_PORT;
+		ref.port = (PortRef){ref.index, 0};
+	}
+	if (ref.kind == REF_CLAMP)
+		ref.kind = REF_PORT;
+	if (ref.kind != REF_PORT) {
+		diag_error(r->diag, &p->loc, "'%s' is not a port", path_text(r, p, p->n));
+		return -1;
+	}
+	*out = ref.port;
+	return expect_all_consumed(r, p, &ref);
+}
+
+static int resolve_element(Resolver *r, Scope *s, const Path *p, int *element)
+{
+	Ref ref;
+	if (resolve_path(r, s, p, &ref))
+		return -1;
+	if (ref.kind != REF_ELEMENT) {
+		diag_error(r->diag, &p->loc, "'%s' is not an element", path_text(r, p, p->n));
+		return -1;
+	}
+	*element = ref.index;
+	return 0;
+}
+
+/* ---- expression names ------------------------------------------------------------------ */
+typedef struct {
+	Resolver *r;
+	Scope *s;
+	const Transform *frame;
+	LocalField *fields;
+	int n_fields;
+} LookupCtx;
+
+static Value port_position_value(LookupCtx *c, PortRef ref)
+{
+	const double *g = c->r->net->elements[ref.element].ports[ref.port].pos;
+	Value v = value_matrix(c->r->arena, 3, 1);
+	Dim metre = {{2, 0, 0, 0}};
+	transform_point_inverse(c->frame, g, v.v);
+	for (int i = 0; i < 3; i++)
+		v.dim[i] = metre;
+	return v;
+}
+
+static int lookup_name(void *ctx, const Path *p, Value *out)
+{
+	LookupCtx *c = ctx;
+	if (p->n == 1) {
+		for (int i = c->n_fields - 1; i >= 0; i--)
+			if (!strcmp(c->fields[i].name, p->names[0])) {
+				c->fields[i].used = 1;
+				*out = c->fields[i].value;
+				return 1;
+			}
+		Symbol *sym = scope_find(c->s, p->names[0]);
+		if (sym && sym->kind == SYM_PARAM) {
+			*out = sym->param.value;
+			return 1;
+		}
+		if (!sym || (sym->kind != SYM_ELEMENT && sym->kind != SYM_PORT && sym->kind != SYM_INSTANCE))
+			return 0;
+	}
+	Symbol *first = scope_find_local(c->s, p->names[0]);
+	if (!first || (first->kind != SYM_ELEMENT && first->kind != SYM_PORT &&
+	               first->kind != SYM_INSTANCE && first->kind != SYM_CLAMP))
+		return 0;
+	PortRef ref;
+	if (resolve_port(c->r, c->s, p, &ref))
+		return -1;
+	*out = port_position_value(c, ref);
+	return 1;
+}
+
+int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields, int n_fields,
+               const Expr *e, Value *out)
+{
+	LookupCtx ctx = {r, s, frame, fields, n_fields};
+	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0};
+	return eval_expr(&env, e, out);
+}
+
+/* ---- params ------------------------------------------------------------------------------ */
+/* The unit a param was written in, so that a bare command-line value can use it. */
+static void declared_unit(const Expr *e, Param *p)
+{
+	p->unit = NULL;
+	p->unit_scale = 1;
+	if (e->kind == EX_NEG)
+		e = e->a[0];
+	if (e->kind != EX_WITHUNIT)
+		return;
+	Dim dim;
+	char bad[32];
+	if (units_parse(e->a[1]->text, &p->unit_scale, &dim, bad, sizeof bad) == 0)
+		p->unit = e->a[1]->text;
+	else
+		p->unit_scale = 1;
+}
+
+static const ParamOverride *find_override(Resolver *r, const char *name)
+{
+	for (int i = 0; i < r->n_overrides; i++)
+		if (!strcmp(r->overrides[i].name, name)) {
+			r->override_used[i] = 1;
+			return &r->overrides[i];
+		}
+	return NULL;
+}
+
+/* VALUE text as typed on the command line, parsed as an expression in scope s; a bare
+ * number is read in the unit p was declared with. */
+static int value_from_text(Resolver *r, Scope *s, const Param *p, const char *text, Value *out)
+{
+	char *source = arena_printf(r->arena, "param %s = %s;\n", p->name, text);
+	char *label = arena_printf(r->arena, "--param %s", p->name);
+	Unit unit;
+	if (parse_string(r->arena, r->diag, label, source, &unit) || unit.n_stmts != 1 ||
+	    unit.stmts[0]->kind != ST_PARAM) {
+		diag_error(r->diag, NULL, "--param %s=%s: not a value", p->name, text);
+		return -1;
+	}
+	Value v;
+	if (scope_eval(r, s, &s->frame, NULL, 0, unit.stmts[0]->value, &v))
+		return -1;
+	if (value_is_scalar(&v) && dim_is_none(v.dim[0]) && value_is_scalar(&p->value) &&
+	    !dim_is_none(p->value.dim[0])) {
+		v.v[0] *= p->unit_scale;
+		v.dim[0] = p->value.dim[0];
+	}
+	if (v.rows != p->value.rows || v.cols != p->value.cols ||
+	    (value_is_scalar(&v) && !dim_equal(v.dim[0], p->value.dim[0]))) {
+		char want[64], got[64];
+		diag_error(r->diag, NULL, "--param %s=%s: expected %s, found %s", p->name, text,
+		           dim_format(p->value.dim[0], want, sizeof want), dim_format(v.dim[0], got, sizeof got));
+		return -1;
+	}
+	*out = v;
+	return 0;
+}
+
+int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si)
+{
+	Resolver r = {0};
+	r.arena = arena;
+	r.diag = diag;
+	Scope top = {0};
+	top.prefix = "";
+	transform_identity(&top.frame);
+	Value v;
+	if (!value_is_scalar(&p->value)) {
+		diag_error(diag, NULL, "param '%s' is not a scalar", p->name);
+		return -1;
+	}
+	if (value_from_text(&r, &top, p, text, &v))
+		return -1;
+	*si = v.v[0];
+	return 0;
+}
+
+static int apply_override(Resolver *r, Scope *s, const ParamOverride *ov, Param *p)
+{
+	return value_from_text(r, s, p, ov->value, &p->value);
+}
+
+static int resolve_param(Resolver *r, Scope *s, const Stmt *st, int top)
+{
+	Value v;
+	if (scope_eval(r, s, &s->frame, NULL, 0, st->value, &v))
+		return -1;
+	Symbol *sym = scope_add(r, s, st->name, SYM_PARAM, &st->name_loc);
+	if (!sym)
+		return -1;
+	sym->param.name = st->name;
+	sym->param.value = v;
+	sym->param.loc = st->name_loc;
+	declared_unit(st->value, &sym->param);
+	const ParamOverride *ov = top ? find_override(r, st->name) : NULL;
+	if (ov && apply_override(r, s, ov, &sym->param))
+		return -1;
+	if (top) {
+		Netlist *net = r->net;
+		Param *p = resolver_push(r, (void **)&net->params, &net->n_params, &r->cap_params, sizeof *p);
+		*p = sym->param;
+	}
+	return 0;
+}
+
+/* ---- statements ---------------------------------------------------------------------------- */
+static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top);
+
+static const char *dir_of(Resolver *r, const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	return slash ? arena_strndup(r->arena, path, (size_t)(slash - path + 1)) : "";
+}
+
+static int resolve_include(Resolver *r, Scope *s, const Stmt *st, int top)
+{
+	const char *from = st->loc.file ? st->loc.file : "";
+	const char *path = st->name[0] == '/' ? st->name : arena_printf(r->arena, "%s%s", dir_of(r, from), st->name);
+	char *real = realpath(path, NULL);
+	const char *key = real ? arena_strdup(r->arena, real) : path;
+	free(real);
+	for (int i = 0; i < r->n_files; i++)
+		if (!strcmp(r->files[i], key)) {
+			diag_error(r->diag, &st->loc, "include cycle: '%s' includes itself", st->name);
+			return -1;
+		}
+	if (r->n_files >= RESOLVE_MAX_INCLUDES) {
+		diag_error(r->diag, &st->loc, "includes nested too deeply (limit %d)", RESOLVE_MAX_INCLUDES);
+		return -1;
+	}
+	Unit unit;
+	if (parse_file(r->arena, r->diag, path, &st->loc, &unit))
+		return -1;
+	r->files[r->n_files++] = key;
+	int status = resolve_stmts(r, s, unit.stmts, unit.n_stmts, top);
+	r->n_files--;
+	return status;
+}
+
+static int resolve_connect(Resolver *r, Scope *s, const Stmt *st)
+{
+	PortRef a, b;
+	if (resolve_port(r, s, st->a, &a) | resolve_port(r, s, st->b, &b))
+		return -1;
+	const Element *ea = &r->net->elements[a.element], *eb = &r->net->elements[b.element];
+	const Port *pa = &ea->ports[a.port], *pb = &eb->ports[b.port];
+	double dist = vec3_dist(pa->pos, pb->pos);
+	if (dist > 1e-9 * fmax(1, fmax(fabs(pa->pos[0]) + fabs(pa->pos[1]) + fabs(pa->pos[2]), 1))) {
+		diag_error(r->diag, &st->loc,
+		           "ports do not coincide: %s.%s is at (%.6g, %.6g, %.6g) m and %s.%s at (%.6g, %.6g, %.6g) m, %.6g m apart",
+		           ea->path, pa->name, pa->pos[0], pa->pos[1], pa->pos[2], eb->path, pb->name,
+		           pb->pos[0], pb->pos[1], pb->pos[2], dist);
+		return -1;
+	}
+	if (a.element == b.element) {
+		diag_error(r->diag, &st->loc, "%s '%s' is connected to itself", ea->kind_name, ea->path);
+		return -1;
+	}
+	Netlist *net = r->net;
+	Connection *c = resolver_push(r, (void **)&net->connections, &net->n_connections,
+	                              &r->cap_connections, sizeof *c);
+	*c = (Connection){a, b, st->loc};
+	return 0;
+}
+
+static int resolve_clamp(Resolver *r, Scope *s, const Stmt *st)
+{
+	PortRef at;
+	if (resolve_port(r, s, st->a, &at))
+		return -1;
+	Netlist *net = r->net;
+	Clamp *c = resolver_push(r, (void **)&net->clamps, &net->n_clamps, &r->cap_clamps, sizeof *c);
+	*c = (Clamp){st->name ? arena_printf(r->arena, "%s%s", s->prefix, st->name) : NULL, at, st->loc};
+	if (st->name) {
+		Symbol *sym = scope_add(r, s, st->name, SYM_CLAMP, &st->name_loc);
+		if (!sym)
+			return -1;
+		sym->index = net->n_clamps - 1;
+	}
+	return 0;
+}
+
+static int resolve_motor(Resolver *r, Scope *s, const Stmt *st)
+{
+	int wheel, body;
+	if (resolve_element(r, s, st->a, &wheel) | resolve_element(r, s, st->b, &body))
+		return -1;
+	const Element *w = &r->net->elements[wheel], *b = &r->net->elements[body];
+	if (w->kind != EL_FLYWHEEL) {
+		diag_error(r->diag, &st->a->loc, "motor '%s' must drive a flywheel, and '%s' is a %s",
+		           st->name, w->path, w->kind_name);
+		return -1;
+	}
+	if (!element_is_rigid(b) || b->kind == EL_APPENDAGE) {
+		diag_error(r->diag, &st->b->loc, "motor '%s' must react on a body, and '%s' is a %s",
+		           st->name, b->path, b->kind_name);
+		return -1;
+	}
+	int src = add_source(r, SRC_MOTOR, arena_printf(r->arena, "%s%s", s->prefix, st->name), wheel,
+	                     -1, 1, &st->loc);
+	r->net->sources[src].reaction = body;
+	Symbol *sym = scope_add(r, s, st->name, SYM_MOTOR, &st->name_loc);
+	if (!sym)
+		return -1;
+	sym->index = src;
+	return 0;
+}
+
+static int resolve_export_port(Resolver *r, Scope *s, const Stmt *st)
+{
+	PortRef ref;
+	if (resolve_port(r, s, st->a, &ref))
+		return -1;
+	Symbol *sym = scope_add(r, s, st->name, SYM_PORT, &st->name_loc);
+	if (!sym)
+		return -1;
+	sym->port = ref;
+	Netlist *net = r->net;
+	ExportedPort *e = resolver_push(r, (void **)&net->exports, &net->n_exports, &r->cap_exports, sizeof *e);
+	*e = (ExportedPort){arena_printf(r->arena, "%s%s", s->prefix, st->name), ref};
+	return 0;
+}
+
+static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
+{
+	int source;
+	if (!st->a) {   /* input NAME;  exports the motor (or input) NAME of this scope */
+		Symbol *sym = scope_find_local(s, st->name);
+		if (!sym || sym->kind != SYM_MOTOR) {
+			diag_error(r->diag, &st->name_loc, "input '%s' names no motor here; write 'input %s = SOURCE;'",
+			           st->name, st->name);
+			return -1;
+		}
+		source = sym->index;
+		sym->kind = SYM_INPUT;   /* the motor is now seen under its input name */
+	} else {
+		Ref ref;
+		if (resolve_path(r, s, st->a, &ref) || expect_all_consumed(r, st->a, &ref))
+			return -1;
+		if (ref.kind != REF_SOURCE) {
+			diag_error(r->diag, &st->a->loc, "input '%s' needs a source: a flywheel's disturbance, a motor, or a port's load",
+			           st->name);
+			return -1;
+		}
+		source = ref.index;
+		Symbol *sym = scope_add(r, s, st->name, SYM_INPUT, &st->name_loc);
+		if (!sym)
+			return -1;
+		sym->index = source;
+	}
+	if (top) {
+		Netlist *net = r->net;
+		for (int i = 0; i < net->n_inputs; i++)
+			if (!strcmp(net->inputs[i].name, st->name)) {
+				diag_error(r->diag, &st->name_loc, "input '%s' is declared twice", st->name);
+				return -1;
+			}
+		InputDecl *in = resolver_push(r, (void **)&net->inputs, &net->n_inputs, &r->cap_inputs, sizeof *in);
+		*in = (InputDecl){st->name, source, st->name_loc};
+	}
+	return 0;
+}
+
+static int resolve_output(Resolver *r, Scope *s, const Stmt *st, int top)
+{
+	Ref ref;
+	if (resolve_path(r, s, st->a, &ref) || expect_all_consumed(r, st->a, &ref))
+		return -1;
+	if (ref.kind != REF_PROBE) {
+		diag_error(r->diag, &st->a->loc, "output '%s' needs a signal: PORT.acc, PORT.wrench or CLAMP.wrench",
+		           st->name);
+		return -1;
+	}
+	Symbol *sym = scope_add(r, s, st->name, SYM_OUTPUT, &st->name_loc);
+	if (!sym)
+		return -1;
+	sym->index = ref.index;
+	if (top) {
+		Netlist *net = r->net;
+		OutputDecl *o = resolver_push(r, (void **)&net->outputs, &net->n_outputs, &r->cap_outputs, sizeof *o);
+		*o = (OutputDecl){st->name, ref.index, st->name_loc};
+	}
+	return 0;
+}
+
+/* ---- instances ------------------------------------------------------------------------- */
+static int bind_arguments(Resolver *r, Scope *caller, Scope *inner, const Stmt *st, const Module *m)
+{
+	int status = 0;
+	for (int i = 0; i < m->n_formals; i++) {
+		const Arg *formal = &m->formals[i];
+		const Expr *value = i < st->n_args && !st->args[i].name ? st->args[i].value : NULL;
+		for (int j = 0; j < st->n_args; j++)
+			if (st->args[j].name && !strcmp(st->args[j].name, formal->name))
+				value = st->args[j].value;
+		Scope *where = value ? caller : inner->lexical;
+		if (!value)
+			value = formal->value;
+		if (!value) {
+			diag_error(r->diag, &st->name_loc, "instance '%s': module '%s' needs a value for '%s'",
+			           st->name, st->module_name, formal->name);
+			status = -1;
+			continue;
+		}
+		Value v;
+		Symbol *sym;
+		if (scope_eval(r, where, &where->frame, NULL, 0, value, &v) ||
+		    !(sym = scope_add(r, inner, formal->name, SYM_PARAM, &formal->name_loc))) {
+			status = -1;
+			continue;
+		}
+		sym->param = (Param){formal->name, v, NULL, 1, formal->name_loc};
+	}
+	for (int j = 0; j < st->n_args; j++) {
+		int known = !st->args[j].name && j < m->n_formals;
+		for (int i = 0; st->args[j].name && i < m->n_formals; i++)
+			known |= !strcmp(st->args[j].name, m->formals[i].name);
+		if (!known) {
+			diag_error(r->diag, st->args[j].name ? &st->args[j].name_loc : &st->args[j].value->loc,
+			           "module '%s' has no parameter %s%s%s", st->module_name,
+			           st->args[j].name ? "'" : "number ", st->args[j].name ? st->args[j].name : "",
+			           st->args[j].name ? "'" : "beyond its list");
+			status = -1;
+		}
+	}
+	return status;
+}
+
+/* at/rotate/frame clauses, in order, give the instance frame in the caller's coordinates. */
+static int place_instance(Resolver *r, Scope *caller, const Stmt *st, Transform *local)
+{
+	transform_identity(local);
+	for (int i = 0; i < st->n_placements; i++) {
+		const Placement *pl = &st->placements[i];
+		Value v;
+		if (pl->kind == PL_MATE)
+			continue;
+		if (pl->kind == PL_IN_FRAME) {
+			Symbol *f = scope_find(caller, pl->name);
+			if (!f || f->kind != SYM_FRAME) {
+				error_unknown(r, caller, &pl->name_loc, "frame", pl->name);
+				return -1;
+			}
+			Transform in_caller = f->frame;   /* global; bring it to caller coordinates */
+			Transform inv;
+			mat3_transpose(caller->frame.R, inv.R);
+			transform_point_inverse(&caller->frame, f->frame.origin, inv.origin);
+			mat3_mul(inv.R, f->frame.R, in_caller.R);
+			memcpy(in_caller.origin, inv.origin, sizeof inv.origin);
+			*local = in_caller;
+			continue;
+		}
+		if (scope_eval(r, caller, &caller->frame, NULL, 0, pl->value, &v))
+			return -1;
+		if (pl->kind == PL_AT) {
+			Dim metre = {{2, 0, 0, 0}};
+			if (v.rows != 3 || v.cols != 1) {
+				diag_error(r->diag, &pl->value->loc, "'at' needs a point (x, y, z) or a port");
+				return -1;
+			}
+			if (value_check_dim(r->diag, &pl->value->loc, "at", &v, metre, "m"))
+				return -1;
+			memcpy(local->origin, v.v, sizeof local->origin);
+		} else {
+			double R[9];
+			if (declare_rotation(r, &pl->value->loc, &v, R))
+				return -1;
+			mat3_mul(R, local->R, local->R);
+		}
+	}
+	return 0;
+}
+
+/* mate PORT on TARGET: shift the whole instance so that its port lands on the target. */
+static int mate_instance(Resolver *r, Scope *caller, Scope *inner, const Stmt *st, int first_element)
+{
+	for (int i = 0; i < st->n_placements; i++) {
+		const Placement *pl = &st->placements[i];
+		if (pl->kind != PL_MATE)
+			continue;
+		Symbol *own = scope_find_local(inner, pl->name);
+		PortRef target;
+		if (!own || own->kind != SYM_PORT) {
+			error_unknown(r, inner, &pl->name_loc, "exported port", pl->name);
+			return -1;
+		}
+		if (resolve_port(r, caller, pl->target, &target))
+			return -1;
+		Netlist *net = r->net;
+		const double *from = net->elements[own->port.element].ports[own->port.port].pos;
+		const double *to = net->elements[target.element].ports[target.port].pos;
+		double shift[3] = {to[0] - from[0], to[1] - from[1], to[2] - from[2]};
+		for (int e = first_element; e < net->n_elements; e++) {
+			Element *el = &net->elements[e];
+			for (int k = 0; k < 3; k++) {
+				el->com[k] += shift[k];
+				el->at[k] += shift[k];
+				for (int p = 0; p < el->n_ports; p++)
+					el->ports[p].pos[k] += shift[k];
+			}
+		}
+	}
+	return 0;
+}
+
+static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
+{
+	Symbol *msym = scope_find(s, st->module_name);
+	if (!msym || msym->kind != SYM_MODULE) {
+		error_unknown(r, s, &st->module_loc, "module", st->module_name);
+		return -1;
+	}
+	if (r->depth >= RESOLVE_MAX_DEPTH) {
+		diag_error(r->diag, &st->loc, "modules nested too deeply (limit %d): is '%s' instantiating itself?",
+		           RESOLVE_MAX_DEPTH, st->module_name);
+		return -1;
+	}
+	const Module *m = msym->module->module;
+	Scope *inner = arena_alloc(r->arena, sizeof *inner);
+	inner->lexical = s;
+	inner->prefix = arena_printf(r->arena, "%s%s.", s->prefix, st->name);
+	Transform local;
+	if (place_instance(r, s, st, &local))
+		return -1;
+	transform_compose(&s->frame, &local, &inner->frame);
+	Symbol *sym = scope_add(r, s, st->name, SYM_INSTANCE, &st->name_loc);
+	if (!sym || bind_arguments(r, s, inner, st, m))
+		return -1;
+	sym->instance = inner;
+	int first = r->net->n_elements;
+	r->depth++;
+	int status = resolve_stmts(r, inner, m->stmts, m->n_stmts, 0);
+	r->depth--;
+	if (status)
+		return -1;
+	/* after the body: names inside stay reachable through the instance, params do not leak */
+	return mate_instance(r, s, inner, st, first);
+}
+
+static int resolve_frame(Resolver *r, Scope *s, const Stmt *st)
+{
+	Transform t;
+	if (declare_frame(r, s, st->block, &t))
+		return -1;
+	Symbol *sym = scope_add(r, s, st->block->name, SYM_FRAME, &st->block->name_loc);
+	if (!sym)
+		return -1;
+	sym->frame = t;
+	return 0;
+}
+
+static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
+{
+	switch (st->kind) {
+	case ST_PARAM:
+		return resolve_param(r, s, st, top);
+	case ST_INCLUDE:
+		return resolve_include(r, s, st, top);
+	case ST_MODULE: {
+		Symbol *sym = scope_add(r, s, st->name, SYM_MODULE, &st->name_loc);
+		if (sym)
+			sym->module = st;
+		return sym ? 0 : -1;
+	}
+	case ST_ELEMENT:
+		return declare_element(r, s, st);
+	case ST_FRAME:
+		return resolve_frame(r, s, st);
+	case ST_INSTANCE:
+		return resolve_instance(r, s, st);
+	case ST_CONNECT:
+		return resolve_connect(r, s, st);
+	case ST_CLAMP:
+		return resolve_clamp(r, s, st);
+	case ST_MOTOR:
+		return resolve_motor(r, s, st);
+	case ST_PORT:
+		return resolve_export_port(r, s, st);
+	case ST_INPUT:
+		return resolve_input(r, s, st, top);
+	case ST_OUTPUT:
+		return resolve_output(r, s, st, top);
+	case ST_ANALYSIS: {
+		if (!top) {
+			diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
+			return -1;
+		}
+		Netlist *net = r->net;
+		const Block **slot = resolver_push(r, (void **)&net->analyses, &net->n_analyses,
+		                                   &r->cap_analyses, sizeof *slot);
+		*slot = st->block;
+		return 0;
+	}
+	}
+	die("unknown statement kind %d", (int)st->kind);
+}
+
+static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)
+{
+	int status = 0;
+	for (int i = 0; i < n; i++)
+		if (resolve_stmt(r, s, stmts[i], top))
+			status = -1;
+	return status;
+}
+
+/* ---- entry point ------------------------------------------------------------------------ */
+int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
+                 int n_overrides, Netlist *net)
+{
+	memset(net, 0, sizeof *net);
+	Resolver r = {0};
+	r.arena = arena;
+	r.diag = diag;
+	r.net = net;
+	r.overrides = overrides;
+	r.n_overrides = n_overrides;
+	r.override_used = arena_alloc(arena, sizeof(int) * (size_t)(n_overrides + 1));
+	r.files = arena_alloc(arena, sizeof(char *) * (RESOLVE_MAX_INCLUDES + 1));
+	Unit unit;
+	if (parse_file(arena, diag, path, NULL, &unit))
+		return -1;
+	char *real = realpath(path, NULL);
+	r.files[r.n_files++] = real ? arena_strdup(arena, real) : path;
+	free(real);
+	Scope *top = arena_alloc(arena, sizeof *top);
+	top->prefix = "";
+	transform_identity(&top->frame);
+	int status = resolve_stmts(&r, top, unit.stmts, unit.n_stmts, 1);
+	for (int i = 0; i < n_overrides; i++)
+		if (!r.override_used[i]) {
+			const char **names = arena_alloc(arena, sizeof *names * (size_t)(net->n_params + 1));
+			for (int k = 0; k < net->n_params; k++)
+				names[k] = net->params[k].name;
+			const char *near = diag_nearest(overrides[i].name, names, net->n_params);
+			diag_error(diag, NULL, "--param %s: the netlist has no top-level param '%s'%s%s%s",
+			           overrides[i].name, overrides[i].name, near ? " (did you mean '" : "",
+			           near ? near : "", near ? "'?)" : "");
+			status = -1;
+		}
+	return status || diag->errors ? -1 : 0;
+}
+
+void resolve_rigid_totals(const Netlist *net, RigidTotals *t)
+{
+	memset(t, 0, sizeof *t);
+	for (int i = 0; i < net->n_elements; i++) {
+		const Element *e = &net->elements[i];
+		if (!element_is_rigid(e))
+			continue;
+		t->mass += e->mass;
+		for (int k = 0; k < 3; k++)
+			t->com[k] += e->mass * e->com[k];
+	}
+	if (t->mass > 0)
+		for (int k = 0; k < 3; k++)
+			t->com[k] /= t->mass;
+	for (int i = 0; i < net->n_elements; i++) {
+		const Element *e = &net->elements[i];
+		if (!element_is_rigid(e))
+			continue;
+		double d[3] = {e->com[0] - t->com[0], e->com[1] - t->com[1], e->com[2] - t->com[2]};
+		double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+		for (int a = 0; a < 3; a++)   /* parallel-axis theorem */
+			for (int b = 0; b < 3; b++)
+				t->inertia[a * 3 + b] += e->inertia[a * 3 + b] + e->mass * ((a == b ? d2 : 0) - d[a] * d[b]);
+	}
+}

@@ -1,0 +1,27 @@
+/* resolve.h — from parsed units to the resolved netlist (netlist.h).
+ *
+ * Evaluates params (with command-line overrides), expands includes and module instances,
+ * transforms every point, inertia, stiffness and participation factor to the global frame,
+ * checks fields, dimensions and names, and records connections, clamps, sources and probes.
+ * Errors are reported through diag; the pass finishes what it can before returning. */
+#ifndef PORTNET_RESOLVE_H
+#define PORTNET_RESOLVE_H
+
+#include "compile.h"
+#include "netlist.h"
+
+/* Returns 0 when the netlist resolved without error. */
+int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
+                 int n_overrides, Netlist *net);
+
+/* A scalar param's value from command-line text ("40", "2400rpm", "30 Hz"): a bare number is
+ * in the unit the param was declared with. Result in SI. Returns 0, or -1 with a diagnostic. */
+int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si);
+
+/* Rigid totals of the resolved netlist (bodies, flywheels, appendages as rigid). */
+typedef struct {
+	double mass, com[3], inertia[9];   /* inertia at the composite CoM, global axes */
+} RigidTotals;
+void resolve_rigid_totals(const Netlist *net, RigidTotals *totals);
+
+#endif

@@ -1,0 +1,469 @@
+/* freqresp.c — frequency response G(jω) = C (jωI − A)^-1 B + D and its singular values.
+ *
+ * pn_fr is the fast path (as SLICOT TB05AD and MATLAB freqresp): once per model, balance A
+ * (dgebal, permute and scale) and reduce it to upper Hessenberg form H = Qᵀ T⁻¹ A T Q
+ * (dgehrd, dorghr), carrying B and C along; then each frequency costs one pivoted complex
+ * Hessenberg LU of jωI − H, O(nx²), and O(nx²) per input column for the solves.
+ * A 1-norm condition estimate (Hager/Higham, zlacn2) of jωI − H is computed at every point:
+ * a point on or numerically at a pole is refused with PN_EPOLE instead of producing inf/NaN.
+ * pn_fr_dense is the dense-LU oracle (zgetrf/zgecon/zgetrs of jωI − A) for the tests. */
+#include "portnet.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct pn_fr {
+	int nx, nu, ny;
+	double *H;              /* nx*nx upper Hessenberg (zeros below the subdiagonal) */
+	double *B, *C, *D;      /* Qᵀ T⁻¹ B (nx*nu), C T Q (ny*nx), D (ny*nu) */
+	double complex *Z;      /* nx*nx: jωI − H, then its LU factors */
+	double complex *mult;   /* nx: elimination multiplier of step k */
+	unsigned char *swapped; /* nx: rows k and k+1 were interchanged at step k */
+	double complex *X;      /* nx*nu: (jωI − H)^-1 B */
+	double complex *v, *w;  /* nx each: zlacn2 work vectors */
+	double complex *G;      /* ny*nu: the response before it is checked and copied out */
+};
+
+static int from_lapack(lapack_int info)
+{
+	if (info == LAPACK_WORK_MEMORY_ERROR || info == LAPACK_TRANSPOSE_MEMORY_ERROR)
+		return PN_ENOMEM;
+	if (info < 0)
+		return PN_EARG;   /* sizes are validated: LAPACKE's NaN check refused a matrix */
+	return info > 0 ? PN_ELAPACK : PN_OK;
+}
+
+/* CMPLX is C11 but glibc hides it from clang. re + im*I differs from it only when im is
+ * infinite or NaN, and every value that reaches here is finite (inputs are checked). */
+static double complex make_complex(double re, double im) { return re + im * I; }
+
+static size_t count(int rows, int cols) { return (size_t)rows * (size_t)cols; }
+
+static int ld(int rows) { return rows > 0 ? rows : 1; }
+
+static int matrix_ok(const double *m, int rows, int cols)
+{
+	return rows >= 0 && cols >= 0 && (m != NULL || rows == 0 || cols == 0);
+}
+
+static int all_finite(const double *a, size_t n)
+{
+	for (size_t i = 0; i < n; i++)
+		if (!isfinite(a[i]))
+			return 0;
+	return 1;
+}
+
+/* A model whose matrices exist and hold only finite numbers: LAPACK would otherwise turn
+ * a NaN into a silent garbage response. */
+static int ss_ok(const pn_ss *s)
+{
+	return s != NULL && matrix_ok(s->A, s->nx, s->nx) && matrix_ok(s->B, s->nx, s->nu)
+	       && matrix_ok(s->C, s->ny, s->nx) && matrix_ok(s->D, s->ny, s->nu)
+	       && all_finite(s->A, count(s->nx, s->nx)) && all_finite(s->B, count(s->nx, s->nu))
+	       && all_finite(s->C, count(s->ny, s->nx)) && all_finite(s->D, count(s->ny, s->nu));
+}
+
+/* Zeroed storage that does not count an empty request (NULL) as a failure. */
+static void *take(size_t n, size_t size, int *failed)
+{
+	if (n == 0)
+		return NULL;
+	void *p = calloc(n, size);
+	*failed |= p == NULL;
+	return p;
+}
+
+static int response_to_user(int ny, int nu, const double complex *G, double *out)
+{
+	size_t n = count(ny, nu);
+	for (size_t i = 0; i < n; i++)
+		if (!isfinite(creal(G[i])) || !isfinite(cimag(G[i])))
+			return PN_EPOLE;   /* overflow on a near-pole point; nothing is written */
+	for (size_t i = 0; i < n; i++) {
+		out[2 * i] = creal(G[i]);
+		out[2 * i + 1] = cimag(G[i]);
+	}
+	return PN_OK;
+}
+
+/* G = C X + D, X complex nx*nu. */
+static void output_map(int nx, int nu, int ny, const double *C, const double complex *X,
+                       const double *D, double complex *G)
+{
+	for (int j = 0; j < nu; j++)
+		for (int i = 0; i < ny; i++) {
+			double complex s = D[i + count(ny, j)];
+			for (int p = 0; p < nx; p++)
+				s += C[i + count(ny, p)] * X[p + count(nx, j)];
+			G[i + count(ny, j)] = s;
+		}
+}
+
+/* ---- balancing and Hessenberg reduction (once per model) ------------------------------ */
+
+/* B ← Qᵀ B and C ← C Q, through tmp (nx * max(nu, ny)). */
+static void transform_inputs_outputs(struct pn_fr *fr, const double *Q, double *tmp)
+{
+	int n = fr->nx, nu = fr->nu, ny = fr->ny;
+	for (int c = 0; c < nu; c++)
+		for (int i = 0; i < n; i++) {
+			double s = 0.0;
+			for (int p = 0; p < n; p++)
+				s += Q[p + count(n, i)] * fr->B[p + count(n, c)];
+			tmp[i + count(n, c)] = s;
+		}
+	if (nu > 0)
+		memcpy(fr->B, tmp, sizeof(double) * count(n, nu));
+	for (int j = 0; j < n; j++)
+		for (int r = 0; r < ny; r++) {
+			double s = 0.0;
+			for (int p = 0; p < n; p++)
+				s += fr->C[r + count(ny, p)] * Q[p + count(n, j)];
+			tmp[r + count(ny, j)] = s;
+		}
+	if (ny > 0)
+		memcpy(fr->C, tmp, sizeof(double) * count(ny, n));
+}
+
+/* H = Qᵀ A_bal Q (dgehrd, then dorghr for Q), and B, C follow. dgehrd works on rows and
+ * columns ilo..ihi only: dgebal has already made the rest triangular. */
+static int hessenberg(struct pn_fr *fr, lapack_int ilo, lapack_int ihi)
+{
+	int n = fr->nx, nu = fr->nu, ny = fr->ny, failed = 0;
+	double *tau = take((size_t)ld(n - 1), sizeof(double), &failed);
+	double *Q = take(count(n, n), sizeof(double), &failed);
+	double *tmp = take(count(n, nu > ny ? nu : ny), sizeof(double), &failed);
+	int status = failed ? PN_ENOMEM : PN_OK;
+	if (status == PN_OK)
+		status = from_lapack(LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, ilo, ihi, fr->H, n, tau));
+	if (status == PN_OK) {
+		memcpy(Q, fr->H, sizeof(double) * count(n, n));
+		status = from_lapack(LAPACKE_dorghr(LAPACK_COL_MAJOR, n, ilo, ihi, Q, n, tau));
+	}
+	if (status == PN_OK) {
+		for (int j = 0; j < n; j++)   /* dgehrd leaves its reflectors below the subdiagonal */
+			for (int i = j + 2; i < n; i++)
+				fr->H[i + count(n, j)] = 0.0;
+		transform_inputs_outputs(fr, Q, tmp);
+	}
+	free(tau);
+	free(Q);
+	free(tmp);
+	return status;
+}
+
+/* dgebal gives A_bal = T⁻¹ A T with T = P Ds (a permutation times a diagonal scaling), so
+ * T e_j = d_j e_perm(j). Rather than replaying dgebal's interchange order, the permutation is
+ * read back by applying dgebak (permutation only, right side) to the vector (0, 1, ..., n−1). */
+static int balance(struct pn_fr *fr, const pn_ss *sys)
+{
+	int n = fr->nx, failed = 0;
+	double *scale = take((size_t)n, sizeof(double), &failed);
+	double *where = take((size_t)n, sizeof(double), &failed);
+	lapack_int ilo, ihi;
+	int status = failed ? PN_ENOMEM : PN_OK;
+	if (status == PN_OK)
+		status = from_lapack(LAPACKE_dgebal(LAPACK_COL_MAJOR, 'B', n, fr->H, n, &ilo, &ihi,
+		                                    scale));
+	for (int i = 0; status == PN_OK && i < n; i++)
+		where[i] = i;
+	if (status == PN_OK)
+		status = from_lapack(LAPACKE_dgebak(LAPACK_COL_MAJOR, 'P', 'R', n, ilo, ihi, scale,
+		                                    1, where, n));
+	for (int i = 0; status == PN_OK && i < n; i++) {
+		int j = (int)where[i];   /* (P v)_i = v_j: row i of P is e_j, i.e. perm(j) = i */
+		double d = j >= ilo - 1 && j <= ihi - 1 ? scale[j] : 1.0;
+		for (int c = 0; c < fr->nu; c++)
+			fr->B[j + count(n, c)] = sys->B[i + count(n, c)] / d;
+		for (int r = 0; r < fr->ny; r++)
+			fr->C[r + count(fr->ny, j)] = sys->C[r + count(fr->ny, i)] * d;
+	}
+	free(scale);
+	free(where);
+	if (status == PN_OK)
+		status = hessenberg(fr, ilo, ihi);
+	return status;
+}
+
+/* ---- pivoted complex Hessenberg LU (once per frequency) ------------------------------- */
+
+/* |re| + |im|: the pivot size zgetrf uses (izamax), cheaper than the modulus. */
+static double cabs1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
+
+/* Z = jωI − H, written on the Hessenberg band only (below it Z stays zero: hess_factor
+ * never fills it in); returns its 1-norm. Only the diagonal is complex, so the modulus
+ * (a hypot) is needed once per column. */
+static double shifted_hessenberg(struct pn_fr *fr, double omega)
+{
+	int n = fr->nx;
+	double norm = 0.0;
+	for (int j = 0; j < n; j++) {
+		const double *h = fr->H + count(n, j);
+		double complex *z = fr->Z + count(n, j);
+		int last = j + 1 < n ? j + 1 : n - 1;
+		double colsum = hypot(h[j], omega);
+		for (int i = 0; i <= last; i++) {
+			z[i] = -h[i];
+			colsum += i != j ? fabs(h[i]) : 0.0;
+		}
+		z[j] = make_complex(-h[j], omega);
+		norm = colsum > norm ? colsum : norm;
+	}
+	return norm;
+}
+
+/* Gaussian elimination with partial pivoting of the upper Hessenberg Z (n x n), in place:
+ * at step k only rows k and k+1 can hold the pivot, so the whole LU costs O(n²) and keeps
+ * one multiplier per step. Returns 1 when a pivot of U is exactly zero (Z singular). */
+static int hess_factor(int n, double complex *Z, double complex *mult, unsigned char *swapped)
+{
+	for (int k = 0; k + 1 < n; k++) {
+		double complex *row = Z + k + count(n, k), *below = row + 1;
+		swapped[k] = cabs1(*below) > cabs1(*row);
+		for (int j = 0; swapped[k] && j < n - k; j++) {
+			double complex t = row[count(n, j)];
+			row[count(n, j)] = below[count(n, j)];
+			below[count(n, j)] = t;
+		}
+		/* A zero pivot here means column k is already eliminated: nothing to do. */
+		mult[k] = *row != 0.0 ? *below / *row : 0.0;
+		*below = 0.0;
+		for (int j = 1; j < n - k; j++)
+			below[count(n, j)] -= mult[k] * row[count(n, j)];
+	}
+	for (int k = 0; k < n; k++)
+		if (Z[k + count(n, k)] == 0.0)
+			return 1;
+	return 0;
+}
+
+/* x ← Z^-1 x with the factors of hess_factor: apply the row operations, then back-substitute. */
+static void hess_solve(int n, const double complex *U, const double complex *mult,
+                       const unsigned char *swapped, double complex *x)
+{
+	for (int k = 0; k + 1 < n; k++) {
+		if (swapped[k]) {
+			double complex t = x[k];
+			x[k] = x[k + 1];
+			x[k + 1] = t;
+		}
+		x[k + 1] -= mult[k] * x[k];
+	}
+	for (int j = n - 1; j >= 0; j--) {
+		x[j] /= U[j + count(n, j)];
+		for (int i = 0; i < j; i++)
+			x[i] -= U[i + count(n, j)] * x[j];
+	}
+}
+
+/* x ← Z^-H x. With E = M_{n-2} P_{n-2} ... M_0 P_0 the row operations, Z = E^-1 U, so
+ * Z^-H = E^H U^-H: forward-substitute with U^H, then apply M_k^H and P_k for k descending. */
+static void hess_solve_h(int n, const double complex *U, const double complex *mult,
+                         const unsigned char *swapped, double complex *x)
+{
+	for (int j = 0; j < n; j++) {
+		double complex s = x[j];
+		for (int i = 0; i < j; i++)
+			s -= conj(U[i + count(n, j)]) * x[i];
+		x[j] = s / conj(U[j + count(n, j)]);
+	}
+	for (int k = n - 2; k >= 0; k--) {
+		x[k] -= conj(mult[k]) * x[k + 1];
+		if (swapped[k]) {
+			double complex t = x[k];
+			x[k] = x[k + 1];
+			x[k + 1] = t;
+		}
+	}
+}
+
+/* 1 / (||Z||_1 est(||Z^-1||_1)), the estimate zgecon would give, from the Hessenberg factors:
+ * zlacn2 asks for a few products with Z^-1 and Z^-H (reverse communication). */
+static double hess_rcond(struct pn_fr *fr, double anorm)
+{
+	int n = fr->nx;
+	double est = 0.0;
+	lapack_int kase = 0, isave[3] = {0, 0, 0};
+	do {
+		LAPACKE_zlacn2(n, fr->v, fr->w, &est, &kase, isave);
+		if (kase == 1)
+			hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->w);
+		else if (kase == 2)
+			hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->w);
+	} while (kase != 0);
+	return est > 0.0 && anorm > 0.0 ? 1.0 / (anorm * est) : 0.0;
+}
+
+/* ---- the workspace --------------------------------------------------------------------- */
+
+void pn_fr_destroy(pn_fr *fr)
+{
+	if (fr == NULL)
+		return;
+	free(fr->H);
+	free(fr->B);
+	free(fr->C);
+	free(fr->D);
+	free(fr->Z);
+	free(fr->mult);
+	free(fr->swapped);
+	free(fr->X);
+	free(fr->v);
+	free(fr->w);
+	free(fr->G);
+	free(fr);
+}
+
+static int allocate(struct pn_fr *fr)
+{
+	int n = fr->nx, failed = 0;
+	fr->H = take(count(n, n), sizeof(double), &failed);
+	fr->B = take(count(n, fr->nu), sizeof(double), &failed);
+	fr->C = take(count(fr->ny, n), sizeof(double), &failed);
+	fr->D = take(count(fr->ny, fr->nu), sizeof(double), &failed);
+	fr->Z = take(count(n, n), sizeof(double complex), &failed);
+	fr->mult = take((size_t)n, sizeof(double complex), &failed);
+	fr->swapped = take((size_t)n, 1, &failed);
+	fr->X = take(count(n, fr->nu), sizeof(double complex), &failed);
+	fr->v = take((size_t)n, sizeof(double complex), &failed);
+	fr->w = take((size_t)n, sizeof(double complex), &failed);
+	fr->G = take(count(fr->ny, fr->nu), sizeof(double complex), &failed);
+	return failed ? PN_ENOMEM : PN_OK;
+}
+
+int pn_fr_create(pn_fr **out, const pn_ss *sys)
+{
+	if (out == NULL)
+		return PN_EARG;
+	*out = NULL;
+	if (!ss_ok(sys))
+		return PN_EARG;
+	struct pn_fr *fr = calloc(1, sizeof *fr);
+	if (fr == NULL)
+		return PN_ENOMEM;
+	fr->nx = sys->nx;
+	fr->nu = sys->nu;
+	fr->ny = sys->ny;
+	int status = allocate(fr);
+	if (status == PN_OK) {
+		if (fr->nx > 0)
+			memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
+		if (fr->ny > 0 && fr->nu > 0)
+			memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
+		if (fr->nx > 0)
+			status = balance(fr, sys);
+	}
+	if (status != PN_OK) {
+		pn_fr_destroy(fr);
+		return status;
+	}
+	*out = fr;
+	return PN_OK;
+}
+
+int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
+{
+	if (rcond)
+		*rcond = 0.0;
+	if (fr == NULL || !isfinite(omega) || (G == NULL && count(fr->ny, fr->nu) > 0))
+		return PN_EARG;
+	int n = fr->nx;
+	double rc = 1.0;   /* no states: G = D, nothing to invert */
+	if (n > 0) {
+		double anorm = shifted_hessenberg(fr, omega);
+		int singular = hess_factor(n, fr->Z, fr->mult, fr->swapped);
+		rc = singular ? 0.0 : hess_rcond(fr, anorm);
+	}
+	if (rcond)
+		*rcond = rc;
+	if (!(rc >= PN_FR_RCOND_TOL))   /* also catches a NaN estimate */
+		return PN_EPOLE;
+	for (int j = 0; j < fr->nu && n > 0; j++) {
+		double complex *x = fr->X + count(n, j);
+		for (int i = 0; i < n; i++)
+			x[i] = fr->B[i + count(n, j)];
+		hess_solve(n, fr->Z, fr->mult, fr->swapped, x);
+	}
+	output_map(n, fr->nu, fr->ny, fr->C, fr->X, fr->D, fr->G);
+	return response_to_user(fr->ny, fr->nu, fr->G, G);
+}
+
+/* ---- the dense oracle ------------------------------------------------------------------ */
+
+/* LU of Z = jωI − A (n x n, complex) with its rcond (0 when exactly singular). */
+static int dense_factor(int n, const double *A, double omega, double complex *Z,
+                        lapack_int *ipiv, double *rcond)
+{
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++)
+			Z[i + count(n, j)] = make_complex(-A[i + count(n, j)], i == j ? omega : 0.0);
+	double anorm = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, Z, n);
+	lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, Z, n, ipiv);
+	*rcond = 0.0;
+	if (info != 0)
+		return info > 0 ? PN_OK : from_lapack(info);
+	return from_lapack(LAPACKE_zgecon(LAPACK_COL_MAJOR, '1', n, Z, n, anorm, rcond));
+}
+
+int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond)
+{
+	if (rcond)
+		*rcond = 0.0;
+	if (!ss_ok(sys) || !isfinite(omega) || (G == NULL && count(sys->ny, sys->nu) > 0))
+		return PN_EARG;
+	int n = sys->nx, nu = sys->nu, ny = sys->ny, failed = 0;
+	double complex *Z = take(count(n, n), sizeof *Z, &failed);
+	double complex *X = take(count(n, nu), sizeof *X, &failed);
+	double complex *Gc = take(count(ny, nu), sizeof *Gc, &failed);
+	lapack_int *ipiv = take((size_t)n, sizeof *ipiv, &failed);
+	double rc = 1.0;
+	int status = failed ? PN_ENOMEM : PN_OK;
+	if (status == PN_OK && n > 0)
+		status = dense_factor(n, sys->A, omega, Z, ipiv, &rc);
+	if (status == PN_OK && !(rc >= PN_FR_RCOND_TOL))
+		status = PN_EPOLE;
+	if (status == PN_OK && n > 0 && nu > 0) {
+		for (size_t i = 0; i < count(n, nu); i++)
+			X[i] = sys->B[i];
+		status = from_lapack(LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', n, nu, Z, n, ipiv, X, n));
+	}
+	if (status == PN_OK) {
+		output_map(n, nu, ny, sys->C, X, sys->D, Gc);
+		status = response_to_user(ny, nu, Gc, G);
+	}
+	if (rcond)
+		*rcond = rc;
+	free(Z);
+	free(X);
+	free(Gc);
+	free(ipiv);
+	return status;
+}
+
+/* ---- singular values ------------------------------------------------------------------- */
+
+int pn_sigma(int ny, int nu, const double *G, double *sv)
+{
+	if (ny < 0 || nu < 0 || (count(ny, nu) > 0 && (G == NULL || sv == NULL)))
+		return PN_EARG;
+	int k = ny < nu ? ny : nu, failed = 0;
+	if (k == 0)
+		return PN_OK;
+	if (!all_finite(G, 2 * count(ny, nu)))
+		return PN_EARG;
+	double complex *a = take(count(ny, nu), sizeof *a, &failed);
+	double *superb = take((size_t)ld(k - 1), sizeof *superb, &failed);
+	int status = failed ? PN_ENOMEM : PN_OK;
+	for (size_t i = 0; status == PN_OK && i < count(ny, nu); i++)
+		a[i] = make_complex(G[2 * i], G[2 * i + 1]);   /* zgesvd overwrites its input */
+	if (status == PN_OK)
+		status = from_lapack(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', ny, nu, a, ny, sv,
+		                                    NULL, 1, NULL, 1, superb));
+	free(a);
+	free(superb);
+	return status;
+}

@@ -1,0 +1,425 @@
+/* test_freqresp.c — frequency response: the Hessenberg path against the dense-LU oracle on a
+ * lightly damped 20-state system in a random basis (and on one that dgebal permutes),
+ * against the closed form 1/(m s² + c s + k), poles hit exactly (PN_EPOLE, G untouched),
+ * and singular values of diagonal systems.
+ * Tolerances: both paths are backward stable, so at a point with condition number κ they
+ * agree to ~ κ eps; near the ζ = 1e-3 resonances κ ~ 1e3..1e6, hence 1e-10 relative to
+ * max |G_ij| at each point. The closed forms are compared with rtol 1e-12 (a few ulps of a
+ * 4-state solve, with κ ~ 1e3 at the ζ = 0.005 resonance). Singular values: rtol 1e-14. */
+#include "assert_close.h"
+#include "portnet.h"
+
+#include <lapacke.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define AT(M, ld, i, j) ((M)[(i) + (size_t)(ld) * (j)])
+#define RE(G, ld, i, j) ((G)[2 * ((i) + (size_t)(ld) * (j))])
+#define IM(G, ld, i, j) ((G)[2 * ((i) + (size_t)(ld) * (j)) + 1])
+
+static const double two_pi = 6.283185307179586476925286766559;
+
+static double rnd(unsigned long long *state)
+{
+	*state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+	return (double)(*state >> 11) / 4503599627370496.0 - 1.0;
+}
+
+static void put_oscillator(double *A, int n, int i, double omega, double zeta)
+{
+	AT(A, n, i, i + 1) = 1.0;
+	AT(A, n, i + 1, i) = -omega * omega;
+	AT(A, n, i + 1, i + 1) = -2.0 * zeta * omega;
+}
+
+/* A = T A0 T^-1 (T random, diagonally weighted so it is reasonably conditioned). */
+static void change_basis(int n, double *A, unsigned long long *seed)
+{
+	double *T = malloc(sizeof(double) * n * n), *Tinv = calloc((size_t)n * n, sizeof(double));
+	double *TA = calloc((size_t)n * n, sizeof(double));
+	lapack_int *ipiv = malloc(sizeof(lapack_int) * n);
+	double *Tlu = malloc(sizeof(double) * n * n);
+	for (int i = 0; i < n * n; i++)
+		T[i] = rnd(seed);
+	for (int i = 0; i < n; i++) {
+		AT(T, n, i, i) += 4.0;
+		AT(Tinv, n, i, i) = 1.0;
+	}
+	memcpy(Tlu, T, sizeof(double) * n * n);
+	assert_int_equal(LAPACKE_dgesv(LAPACK_COL_MAJOR, n, n, Tlu, n, ipiv, Tinv, n), 0);
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++)
+			for (int p = 0; p < n; p++)
+				AT(TA, n, i, j) += AT(T, n, i, p) * AT(A, n, p, j);
+	memset(A, 0, sizeof(double) * n * n);
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++)
+			for (int p = 0; p < n; p++)
+				AT(A, n, i, j) += AT(TA, n, i, p) * AT(Tinv, n, p, j);
+	free(T);
+	free(Tinv);
+	free(TA);
+	free(ipiv);
+	free(Tlu);
+}
+
+/* 10 oscillators, ζ = 1e-3, from 1 Hz to 20 Hz, each in the scaled coordinates
+ * (q, q'/ωn) so that A is O(ωn) rather than O(ωn²): at a resonance rcond(jωI − A) is then
+ * ~ 2ζ ωn / ωmax ~ 1e-4, and the two paths can agree to 1e-10. */
+#define NOSC 10
+static const double osc_hz[NOSC] = {1.0, 1.4, 2.1, 3.0, 4.4, 6.0, 8.5, 11.0, 15.0, 20.0};
+static const double osc_zeta = 1e-3;
+
+static void put_scaled_oscillator(double *A, int n, int i, double omega, double zeta)
+{
+	AT(A, n, i, i + 1) = omega;
+	AT(A, n, i + 1, i) = -omega;
+	AT(A, n, i + 1, i + 1) = -2.0 * zeta * omega;
+}
+
+static void lightly_damped_system(pn_ss *sys)
+{
+	unsigned long long seed = 2018;
+	int n = 2 * NOSC;
+	assert_int_equal(pn_ss_create(sys, n, 3, 2), PN_OK);
+	for (int k = 0; k < NOSC; k++)
+		put_scaled_oscillator(sys->A, n, 2 * k, two_pi * osc_hz[k], osc_zeta);
+	change_basis(n, sys->A, &seed);
+	for (int i = 0; i < n * 3; i++)
+		sys->B[i] = rnd(&seed);
+	for (int i = 0; i < 2 * n; i++)
+		sys->C[i] = rnd(&seed);
+	for (int i = 0; i < 6; i++)
+		sys->D[i] = rnd(&seed);
+}
+
+/* max |Ga_ij − Gb_ij| <= rtol max |Gb_ij| */
+static void assert_response_close(const double *Ga, const double *Gb, int ny, int nu,
+                                  double rtol)
+{
+	double scale = 0.0;
+	for (int i = 0; i < ny * nu; i++)
+		scale = fmax(scale, hypot(Gb[2 * i], Gb[2 * i + 1]));
+	for (int i = 0; i < ny * nu; i++) {
+		assert_close(Ga[2 * i], Gb[2 * i], 0.0, rtol * scale);
+		assert_close(Ga[2 * i + 1], Gb[2 * i + 1], 0.0, rtol * scale);
+	}
+}
+
+static void assert_paths_agree(const pn_ss *sys, pn_fr *fr, double omega)
+{
+	double Gh[2 * 64], Gd[2 * 64], rc_h, rc_d;
+	assert_true(sys->ny * sys->nu <= 64);
+	assert_int_equal(pn_fr_eval(fr, omega, Gh, &rc_h), PN_OK);
+	assert_int_equal(pn_fr_dense(sys, omega, Gd, &rc_d), PN_OK);
+	assert_true(rc_h > 0.0 && rc_h <= 1.0 && rc_d > 0.0 && rc_d <= 1.0);
+	assert_response_close(Gh, Gd, sys->ny, sys->nu, 1e-10);
+}
+
+/* At each resonance: the peak ωn sqrt(1 − 2ζ²), the half-power points ωn (1 ± ζ), and
+ * between resonances. */
+static void test_hessenberg_matches_dense_near_resonance(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_fr *fr;
+	lightly_damped_system(&sys);
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	for (int k = 0; k < NOSC; k++) {
+		double wn = two_pi * osc_hz[k];
+		assert_paths_agree(&sys, fr, wn * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
+		assert_paths_agree(&sys, fr, wn * (1.0 - osc_zeta));
+		assert_paths_agree(&sys, fr, wn * (1.0 + osc_zeta));
+		assert_paths_agree(&sys, fr, wn * 1.37);
+	}
+	assert_paths_agree(&sys, fr, 0.0);
+	assert_paths_agree(&sys, fr, -3.0);   /* negative frequency: the conjugate side */
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+/* Renumbers the states: new state i is old state order[i] (A, B, C permuted alike). */
+static void renumber_states(pn_ss *sys, const int *order)
+{
+	int n = sys->nx;
+	pn_ss old;
+	assert_int_equal(pn_ss_copy(&old, sys), PN_OK);
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++)
+			AT(sys->A, n, i, j) = AT(old.A, n, order[i], order[j]);
+		for (int j = 0; j < sys->nu; j++)
+			AT(sys->B, n, i, j) = AT(old.B, n, order[i], j);
+		for (int r = 0; r < sys->ny; r++)
+			AT(sys->C, sys->ny, r, i) = AT(old.C, sys->ny, r, order[i]);
+	}
+	pn_ss_destroy(&old);
+}
+
+/* x = S z with S = diag(scale): A ← S^-1 A S, B ← S^-1 B, C ← C S. */
+static void rescale_states(pn_ss *sys, const double *scale)
+{
+	int n = sys->nx;
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++)
+			AT(sys->A, n, i, j) *= scale[j] / scale[i];
+		for (int j = 0; j < sys->nu; j++)
+			AT(sys->B, n, i, j) /= scale[i];
+		for (int r = 0; r < sys->ny; r++)
+			AT(sys->C, sys->ny, r, i) *= scale[i];
+	}
+}
+
+/* The 20-state system plus a state whose row is zero off the diagonal (eigenvalue −5) and
+ * one whose column is (−7), moved to states 5 and 21 so that isolating them is a 3-cycle
+ * (not an involution, which would hide a permutation applied backwards), and every state
+ * rescaled by 1e-2 .. 1e2: dgebal must permute and scale, and B and C must follow. */
+static void test_balancing_permutation_matches_dense(void **state)
+{
+	(void)state;
+	pn_ss small, sys;
+	unsigned long long seed = 77;
+	lightly_damped_system(&small);
+	int n = small.nx + 2, m = small.nx, order[22];
+	assert_int_equal(n, 22);
+	assert_int_equal(pn_ss_create(&sys, n, small.nu, small.ny), PN_OK);
+	for (int j = 0; j < m; j++)
+		for (int i = 0; i < m; i++)
+			AT(sys.A, n, i, j) = AT(small.A, m, i, j);
+	for (int i = 0; i < m; i++)
+		AT(sys.A, n, i, m) = rnd(&seed);          /* row m: only the diagonal */
+	AT(sys.A, n, m, m) = -5.0;
+	for (int j = 0; j <= m; j++)
+		AT(sys.A, n, m + 1, j) = rnd(&seed);       /* column m+1: only the diagonal */
+	AT(sys.A, n, m + 1, m + 1) = -7.0;
+	for (int i = 0; i < n * sys.nu; i++)
+		sys.B[i] = rnd(&seed);
+	for (int i = 0; i < n * sys.ny; i++)
+		sys.C[i] = rnd(&seed);
+	for (int i = 0, next = 0; i < n; i++)
+		order[i] = i == 5 ? m : i == n - 1 ? m + 1 : next++;
+	renumber_states(&sys, order);
+	double scale[22];
+	for (int i = 0; i < n; i++)
+		scale[i] = pow(10.0, (i * 7) % 5 - 2);
+	rescale_states(&sys, scale);
+	pn_fr *fr;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	double omegas[] = {0.0, 1.0, 5.0, 7.0, two_pi * 5.0, two_pi * 20.0 * (1.0 + osc_zeta)};
+	for (size_t i = 0; i < sizeof omegas / sizeof omegas[0]; i++)
+		assert_paths_agree(&sys, fr, omegas[i]);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&small);
+	pn_ss_destroy(&sys);
+}
+
+/* States (q, q', θ, θ'): a mass-spring-damper, and a free double integrator (a Jordan block
+ * at 0, driven but unobservable like the bearing spin axis of MODEL.md §3). The transfer from
+ * force to q is 1/(m s² + c s + k) whatever the Jordan block does. */
+static void test_mass_spring_damper_closed_form(void **state)
+{
+	(void)state;
+	const double m = 2.0, k = 800.0, c = 0.4;
+	pn_ss sys;
+	pn_fr *fr;
+	assert_int_equal(pn_ss_create(&sys, 4, 1, 1), PN_OK);
+	AT(sys.A, 4, 0, 1) = 1.0;
+	AT(sys.A, 4, 1, 0) = -k / m;
+	AT(sys.A, 4, 1, 1) = -c / m;
+	AT(sys.A, 4, 2, 3) = 1.0;
+	sys.B[1] = 1.0 / m;
+	sys.B[3] = 1.0;
+	sys.C[0] = 1.0;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	double omegas[] = {0.1, 1.0, 19.0, 19.999, 20.0, 20.001, 21.0, 1e3, 1e5};
+	for (size_t i = 0; i < sizeof omegas / sizeof omegas[0]; i++) {
+		double w = omegas[i], G[2], Gd[2];
+		double den_re = k - m * w * w, den_im = c * w, den2 = den_re * den_re + den_im * den_im;
+		double mag = 1.0 / sqrt(den2);
+		assert_int_equal(pn_fr_eval(fr, w, G, NULL), PN_OK);
+		assert_int_equal(pn_fr_dense(&sys, w, Gd, NULL), PN_OK);
+		assert_close(G[0], den_re / den2, 0.0, 1e-12 * mag);
+		assert_close(G[1], -den_im / den2, 0.0, 1e-12 * mag);
+		assert_close(Gd[0], den_re / den2, 0.0, 1e-12 * mag);
+		assert_close(Gd[1], -den_im / den2, 0.0, 1e-12 * mag);
+	}
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+/* G must stay as it was when the point is refused. */
+static void assert_pole(pn_fr *fr, const pn_ss *sys, double omega)
+{
+	double G[2] = {123.0, 456.0}, rcond = 1.0;
+	assert_int_equal(pn_fr_eval(fr, omega, G, &rcond), PN_EPOLE);
+	assert_true(rcond < PN_FR_RCOND_TOL);
+	assert_true(G[0] == 123.0 && G[1] == 456.0);
+	rcond = 1.0;
+	assert_int_equal(pn_fr_dense(sys, omega, G, &rcond), PN_EPOLE);
+	assert_true(rcond < PN_FR_RCOND_TOL);
+	assert_true(G[0] == 123.0 && G[1] == 456.0);
+}
+
+/* x'' + 4 x = u: poles ±2j. Hit exactly at ω = ±2, in the natural basis (an exactly zero
+ * pivot) and rotated by 30° (rounding leaves a pivot ~ eps: the rcond test catches it).
+ * Near the pole (ω = 2 (1 + 1e-8)) the response is large but fine: 1/(4 − ω²). */
+static void test_pole_hit_exactly(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_fr *fr;
+	assert_int_equal(pn_ss_create(&sys, 2, 1, 1), PN_OK);
+	put_oscillator(sys.A, 2, 0, 2.0, 0.0);
+	sys.B[1] = 1.0;
+	sys.C[0] = 1.0;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_pole(fr, &sys, 2.0);
+	assert_pole(fr, &sys, -2.0);
+	double w = 2.0 * (1.0 + 1e-8), G[2], rcond;
+	assert_int_equal(pn_fr_eval(fr, w, G, &rcond), PN_OK);
+	assert_close(G[0], 1.0 / (4.0 - w * w), 1e-6, 0.0);
+	assert_close(G[1], 0.0, 0.0, 1e-6 * fabs(G[0]));
+	pn_fr_destroy(fr);
+
+	/* x = R z with R a rotation: A_z = Rᵀ A R, B_z = Rᵀ B, C_z = C R. */
+	double cs = cos(two_pi / 12.0), sn = sin(two_pi / 12.0);
+	double R[4] = {cs, sn, -sn, cs}, A[4], B[2], C[2];
+	memcpy(A, sys.A, sizeof A);
+	for (int i = 0; i < 2; i++)
+		for (int j = 0; j < 2; j++) {
+			double s = 0.0;
+			for (int p = 0; p < 2; p++)
+				for (int q = 0; q < 2; q++)
+					s += AT(R, 2, p, i) * AT(A, 2, p, q) * AT(R, 2, q, j);
+			AT(sys.A, 2, i, j) = s;
+		}
+	B[0] = R[1] * sys.B[1];
+	B[1] = R[3] * sys.B[1];
+	C[0] = R[0];
+	C[1] = R[2];
+	memcpy(sys.B, B, sizeof B);
+	memcpy(sys.C, C, sizeof C);
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_pole(fr, &sys, 2.0);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+/* A double integrator has a double pole at 0: ω = 0 is refused, ω = 0.5 gives −1/ω². */
+static void test_rigid_mode_at_zero_frequency(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_fr *fr;
+	double G[2];
+	assert_int_equal(pn_ss_create(&sys, 2, 1, 1), PN_OK);
+	AT(sys.A, 2, 0, 1) = 1.0;
+	sys.B[1] = 1.0;
+	sys.C[0] = 1.0;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_pole(fr, &sys, 0.0);
+	assert_int_equal(pn_fr_eval(fr, 0.5, G, NULL), PN_OK);
+	assert_close(G[0], -4.0, 1e-14, 0.0);
+	assert_close(G[1], 0.0, 0.0, 1e-14);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+/* A = diag(−1, −2, −3), B = C = I: G = diag(1/(jω + k)), singular values 1/sqrt(ω² + k²),
+ * descending. */
+static void test_sigma_of_diagonal_system(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_fr *fr;
+	double G[18], sv[3], w = 1.5;
+	assert_int_equal(pn_ss_create(&sys, 3, 3, 3), PN_OK);
+	for (int i = 0; i < 3; i++) {
+		AT(sys.A, 3, i, i) = -(i + 1.0);
+		AT(sys.B, 3, i, i) = 1.0;
+		AT(sys.C, 3, i, i) = 1.0;
+	}
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_int_equal(pn_fr_eval(fr, w, G, NULL), PN_OK);
+	for (int i = 0; i < 3; i++) {
+		double k = i + 1.0;
+		assert_close(RE(G, 3, i, i), k / (k * k + w * w), 1e-14, 0.0);
+		assert_close(IM(G, 3, i, i), -w / (k * k + w * w), 1e-14, 0.0);
+	}
+	assert_int_equal(pn_sigma(3, 3, G, sv), PN_OK);
+	for (int i = 0; i < 3; i++)
+		assert_close(sv[i], 1.0 / sqrt(w * w + (i + 1.0) * (i + 1.0)), 1e-14, 0.0);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+
+	/* 2 x 3: [3 0 0; 0 0 4j] has singular values 4, 3. */
+	double R[12] = {0};
+	RE(R, 2, 0, 0) = 3.0;
+	IM(R, 2, 1, 2) = 4.0;
+	assert_int_equal(pn_sigma(2, 3, R, sv), PN_OK);
+	assert_close(sv[0], 4.0, 1e-14, 0.0);
+	assert_close(sv[1], 3.0, 1e-14, 0.0);
+}
+
+/* No states: G = D at every frequency, rcond 1. */
+static void test_static_system(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_fr *fr;
+	double G[4], rcond = 0.0;
+	assert_int_equal(pn_ss_create(&sys, 0, 1, 2), PN_OK);
+	sys.D[0] = 2.0;
+	sys.D[1] = -3.0;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_int_equal(pn_fr_eval(fr, 10.0, G, &rcond), PN_OK);
+	assert_true(rcond == 1.0);
+	assert_true(G[0] == 2.0 && G[1] == 0.0 && G[2] == -3.0 && G[3] == 0.0);
+	assert_int_equal(pn_fr_dense(&sys, 10.0, G, NULL), PN_OK);
+	assert_true(G[0] == 2.0 && G[2] == -3.0);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+static void test_bad_arguments(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_fr *fr = (pn_fr *)&sys;   /* must be reset to NULL on failure */
+	double G[2], sv[1];
+	assert_int_equal(pn_fr_create(NULL, NULL), PN_EARG);
+	assert_int_equal(pn_ss_create(&sys, 1, 1, 1), PN_OK);
+	sys.A[0] = NAN;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_EARG);
+	assert_null(fr);
+	assert_int_equal(pn_fr_dense(&sys, 1.0, G, NULL), PN_EARG);
+	sys.A[0] = -1.0;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_int_equal(pn_fr_eval(fr, NAN, G, NULL), PN_EARG);
+	assert_int_equal(pn_fr_eval(fr, INFINITY, G, NULL), PN_EARG);
+	assert_int_equal(pn_fr_eval(fr, 1.0, NULL, NULL), PN_EARG);
+	assert_int_equal(pn_fr_eval(NULL, 1.0, G, NULL), PN_EARG);
+	assert_int_equal(pn_fr_dense(NULL, 1.0, G, NULL), PN_EARG);
+	assert_int_equal(pn_sigma(-1, 1, G, sv), PN_EARG);
+	assert_int_equal(pn_sigma(1, 1, NULL, sv), PN_EARG);
+	G[0] = NAN;
+	assert_int_equal(pn_sigma(1, 1, G, sv), PN_EARG);
+	assert_int_equal(pn_sigma(0, 3, NULL, NULL), PN_OK);
+	pn_fr_destroy(fr);
+	pn_fr_destroy(NULL);
+	pn_ss_destroy(&sys);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_hessenberg_matches_dense_near_resonance),
+		cmocka_unit_test(test_balancing_permutation_matches_dense),
+		cmocka_unit_test(test_mass_spring_damper_closed_form),
+		cmocka_unit_test(test_pole_hit_exactly),
+		cmocka_unit_test(test_rigid_mode_at_zero_frequency),
+		cmocka_unit_test(test_sigma_of_diagonal_system),
+		cmocka_unit_test(test_static_system),
+		cmocka_unit_test(test_bad_arguments),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}

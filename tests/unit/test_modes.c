@@ -1,0 +1,140 @@
+/* test_modes.c — pn_modes on block-diagonal systems whose eigenvalues are known in closed
+ * form: lightly damped oscillators (ζ = 0.001), a double eigenvalue at 0 (a rigid-body double
+ * integrator, a Jordan block), a real pole; checks frequencies, damping, sort order, that a
+ * complex pair is counted once and the dominant states.
+ * Tolerances: dgeev is backward stable, so a simple eigenvalue of these well-separated blocks
+ * is exact to ~ eps ||A|| / |λ|: rtol 1e-12 on frequencies, and atol 1e-12 on damping (it
+ * is −Re λ / |λ|, an absolute quantity). The Jordan block is upper triangular, so dgeev's
+ * balancing isolates it and returns exact zeros (asserted with atol 1e-12 all the same). */
+#include "assert_close.h"
+#include "portnet.h"
+
+#include <string.h>
+
+#define AT(M, ld, i, j) ((M)[(i) + (size_t)(ld) * (j)])
+
+static const double two_pi = 6.283185307179586476925286766559;
+
+/* x'' + 2ζω x' + ω² x = 0 as states (x, x') at rows/columns (i, i+1) of A (n x n). */
+static void put_oscillator(double *A, int n, int i, double omega, double zeta)
+{
+	AT(A, n, i, i + 1) = 1.0;
+	AT(A, n, i + 1, i) = -omega * omega;
+	AT(A, n, i + 1, i + 1) = -2.0 * zeta * omega;
+}
+
+/* States: 0-1 oscillator 5 Hz, 2 real pole −3, 3-4 double integrator, 5-6 oscillator 1 Hz. */
+static void test_block_diagonal_modes(void **state)
+{
+	(void)state;
+	const double zeta = 0.001, w5 = two_pi * 5.0, w1 = two_pi * 1.0;
+	pn_ss sys;
+	pn_mode modes[7];
+	int count = -1;
+	assert_int_equal(pn_ss_create(&sys, 7, 0, 0), PN_OK);
+	put_oscillator(sys.A, 7, 0, w5, zeta);
+	AT(sys.A, 7, 2, 2) = -3.0;
+	AT(sys.A, 7, 3, 4) = 1.0;
+	put_oscillator(sys.A, 7, 5, w1, zeta);
+	assert_int_equal(pn_modes(&sys, modes, &count), PN_OK);
+
+	/* 2 pairs counted once + 3 real eigenvalues = 5, ascending frequency:
+	 * 0, 0, 3/2π Hz (≈ 0.477), 1 Hz, 5 Hz. */
+	assert_int_equal(count, 5);
+	for (int i = 0; i < 2; i++) {
+		assert_close(modes[i].freq_hz, 0.0, 0.0, 1e-12);
+		assert_close(modes[i].im, 0.0, 0.0, 0.0);
+		assert_close(modes[i].damping, 0.0, 0.0, 0.0);   /* defined as 0 for λ = 0 */
+		assert_int_equal(modes[i].dominant[0], 3);       /* the eigenvector is e_3 */
+	}
+	assert_close(modes[2].re, -3.0, 1e-12, 0.0);
+	assert_close(modes[2].freq_hz, 3.0 / two_pi, 1e-12, 0.0);
+	assert_close(modes[2].damping, 1.0, 0.0, 1e-12);
+	assert_int_equal(modes[2].dominant[0], 2);
+
+	const double omegas[2] = {w1, w5};
+	const int first_state[2] = {5, 0};
+	for (int m = 0; m < 2; m++) {
+		const pn_mode *md = &modes[3 + m];
+		double w = omegas[m];
+		assert_close(md->freq_hz, w / two_pi, 1e-12, 0.0);
+		assert_close(md->damping, zeta, 0.0, 1e-12);
+		assert_close(md->re, -zeta * w, 1e-9, 0.0);
+		assert_close(md->im, w * sqrt(1.0 - zeta * zeta), 1e-12, 0.0);   /* positive */
+		/* eigenvector (1, λ) with |λ| = ω > 1: velocity first, then position */
+		assert_int_equal(md->dominant[0], first_state[m] + 1);
+		assert_int_equal(md->dominant[1], first_state[m]);
+	}
+	pn_ss_destroy(&sys);
+}
+
+/* Equal frequencies sort by damping: ±2j (ζ = 0) before −2 (ζ = 1), and a mode on fewer
+ * than three states fills dominant[] with −1. */
+static void test_equal_frequency_sorts_by_damping(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_mode modes[3];
+	int count;
+	assert_int_equal(pn_ss_create(&sys, 3, 0, 0), PN_OK);
+	AT(sys.A, 3, 0, 0) = -2.0;
+	AT(sys.A, 3, 1, 2) = 2.0;
+	AT(sys.A, 3, 2, 1) = -2.0;
+	assert_int_equal(pn_modes(&sys, modes, &count), PN_OK);
+	assert_int_equal(count, 2);
+	assert_close(modes[0].damping, 0.0, 0.0, 1e-12);
+	assert_close(modes[0].im, 2.0, 1e-12, 0.0);
+	assert_close(modes[1].damping, 1.0, 0.0, 1e-12);
+	assert_close(modes[0].freq_hz, modes[1].freq_hz, 1e-12, 0.0);
+	pn_ss_destroy(&sys);
+
+	pn_ss one;
+	assert_int_equal(pn_ss_create(&one, 1, 0, 0), PN_OK);
+	one.A[0] = 4.0;   /* unstable real pole: damping −1 */
+	assert_int_equal(pn_modes(&one, modes, &count), PN_OK);
+	assert_int_equal(count, 1);
+	assert_close(modes[0].damping, -1.0, 0.0, 1e-15);
+	assert_int_equal(modes[0].dominant[0], 0);
+	assert_int_equal(modes[0].dominant[1], -1);
+	assert_int_equal(modes[0].dominant[2], -1);
+	pn_ss_destroy(&one);
+}
+
+/* No states: no modes, and modes may be NULL. */
+static void test_no_states(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	int count = -1;
+	assert_int_equal(pn_ss_create(&sys, 0, 2, 2), PN_OK);
+	assert_int_equal(pn_modes(&sys, NULL, &count), PN_OK);
+	assert_int_equal(count, 0);
+	pn_ss_destroy(&sys);
+}
+
+static void test_bad_arguments(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_mode modes[2];
+	int count = -1;
+	assert_int_equal(pn_modes(NULL, modes, &count), PN_EARG);
+	assert_int_equal(pn_ss_create(&sys, 2, 0, 0), PN_OK);
+	assert_int_equal(pn_modes(&sys, modes, NULL), PN_EARG);
+	assert_int_equal(pn_modes(&sys, NULL, &count), PN_EARG);
+	sys.A[0] = NAN;
+	assert_int_equal(pn_modes(&sys, modes, &count), PN_EARG);
+	assert_int_equal(count, 0);
+	pn_ss_destroy(&sys);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_block_diagonal_modes),
+		cmocka_unit_test(test_equal_frequency_sorts_by_damping),
+		cmocka_unit_test(test_no_states),
+		cmocka_unit_test(test_bad_arguments),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
