@@ -119,8 +119,14 @@ Expr *ast_binop(ParseCtx *ctx, Span span, int op, Expr *left, Expr *right)
 	return operands(ctx, e, 2, left, right, NULL);
 }
 
+/* `a : b` is read so that the message can say what is missing. */
 Expr *ast_range(ParseCtx *ctx, Span span, Expr *start, Expr *step, Expr *stop)
 {
+	if (!step) {
+		Loc loc = ast_loc(ctx, span);
+		diag_error(ctx->diag, &loc, "a range has three parts, start : step : stop");
+		return start;
+	}
 	return operands(ctx, expr_new(ctx, EX_RANGE, span), 3, start, step, stop);
 }
 

@@ -75,7 +75,8 @@ Expr *ast_with_unit(ParseCtx *ctx, Span span, Expr *value, Span unit_span, const
 Expr *ast_name(ParseCtx *ctx, Span span, Path *path);
 Expr *ast_neg(ParseCtx *ctx, Span span, Expr *operand);
 Expr *ast_binop(ParseCtx *ctx, Span span, int op, Expr *left, Expr *right);
-Expr *ast_range(ParseCtx *ctx, Span span, Expr *start, Expr *step, Expr *stop);
+/* step NULL: the two-part `a : b`, an error. */
+Expr *ast_range(ParseCtx *ctx, Span span, Expr *start, Expr *step_or_null, Expr *stop);
 /* An expression list being read (arguments, tuple entries, a matrix row): an Expr whose
  * a[0..n-1] are the entries; the call, tuple and matrix builders take it over. */
 Expr *ast_list(ParseCtx *ctx, Expr *first);

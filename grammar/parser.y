@@ -122,6 +122,7 @@ stmt
 	| "input" IDENT ';'                        { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, NULL, NULL); }
 	| "input" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, $4, NULL); }
 	| "output" IDENT '=' path ';'              { $$ = ast_link(ctx, @$, ST_OUTPUT, $2, @2, $4, NULL); }
+	| ';'                                      { $$ = NULL; }
 	| error ';'                                { $$ = NULL; if (in_step(ctx)) yyerrok; }
 	| error                                    { $$ = NULL; }
 	;
@@ -187,6 +188,7 @@ item
 	  items '}'                                { $$ = ast_item_block(ctx, @$); }
 	| IDENT IDENT '{'                          { ast_open(ctx, ast_join(@1, @3), $1, @1, $2, @2); }
 	  items '}'                                { $$ = ast_item_block(ctx, @$); }
+	| ';'                                      { $$ = NULL; }
 	| error ';'                                { $$ = NULL; if (in_step(ctx)) yyerrok; }
 	| error                                    { $$ = NULL; }
 	;
@@ -200,6 +202,7 @@ fieldname
 expr
 	: sum
 	| sum ':' sum ':' sum                      { $$ = ast_range(ctx, @$, $1, $3, $5); }
+	| sum ':' sum                              { $$ = ast_range(ctx, @$, $1, NULL, $3); }
 	;
 
 sum
@@ -350,7 +353,8 @@ static void describe_expected(char *buf, size_t size, const yysymbol_kind_t *exp
 	for (int i = 0; i < n; i++) {
 		yysymbol_kind_t e = exp[i];
 		keep[i] = !(expression && is_expression_start(e)) && !(statement && is_statement_start(e))
-		       && !(name && is_field_keyword(e)) && e != YYSYMBOL_YYEOF;
+		       && !(name && is_field_keyword(e)) && e != YYSYMBOL_YYEOF
+		       && e != YYSYMBOL_START_EXPR;
 		other |= keep[i] && !is_continuation(e);
 	}
 	const char *part[YYNTOKENS + 2];

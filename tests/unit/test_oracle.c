@@ -580,11 +580,12 @@ static void test_compiler_eigenvalues(void **state)
 	assert_int_equal(ours, theirs);
 }
 
-/* d -> F/acc and Tm -> F/acc agree to 1e-9 relative, with a floor of 1e-10 of the largest
+/* d -> F/acc and Tm -> F/acc agree to 1e-9 relative, with a floor of 1e-8 of the largest
  * entry at that frequency, at 12 log-spaced points from 0.1 Hz to 1 kHz and 3 mHz above every
  * lightly damped mode. The floor is the forward error of either linear solve: eps times the
- * condition of (jw I - A), which reaches 1e5..1e6 within 3 mHz of a mode with damping 1e-3
- * (entries that are exactly zero in one model come out near 1e-11 of the largest in the other). */
+ * condition of (jw I - A), about |A| / |jw - lambda| = (2 pi 380 Hz)^2 / 0.07 ~ 1e8 within
+ * 3 mHz of an 8 Hz mode with damping 1e-3 (the bearing modes make |A| large), so entries eight
+ * orders below the largest (Tm -> lateral acceleration) carry percent-level rounding. */
 static void test_compiler_freqresp(void **state)
 {
 	const CompilerCase *cc = *state;
@@ -602,7 +603,7 @@ static void test_compiler_freqresp(void **state)
 	for (int k = 0; k < nw; k++) {
 		state_space_response(&view, in, out, w[k], G_re, G_im);
 		assert_int_equal(oracle_freqresp(cc->config, wheel_speed, w[k], ref_re, ref_im), 0);
-		assert_responses_close(G_re, G_im, ref_re, ref_im, 1e-9, 1e-10, w[k]);
+		assert_responses_close(G_re, G_im, ref_re, ref_im, 1e-9, 1e-8, w[k]);
 	}
 	release(&compiled);
 }
