@@ -241,11 +241,14 @@ void ast_open(ParseCtx *ctx, Span opener, const char *keyword, Span keyword_span
 	push_open(ctx, open);
 }
 
+/* A complete item or statement ends with ';' or '}' read with no lookahead after it, so
+ * no bracket can be open there: the lexer's count is set right, in case error recovery
+ * skipped a bracket. An error (NULL) may have a lookahead already counted: no reset. */
 void ast_item_add(ParseCtx *ctx, Item *item_or_null)
 {
-	ctx->depth = ctx->n_open;
 	if (!item_or_null)
 		return;
+	ctx->depth = ctx->n_open;
 	if (ctx->n_open == 0 || !ctx->open[ctx->n_open - 1].block)
 		die("item outside a block");
 	Block *b = ctx->open[ctx->n_open - 1].block;
@@ -290,9 +293,9 @@ Item *ast_item_block(ParseCtx *ctx, Span span)
 /* ---- statements ------------------------------------------------------------------- */
 void ast_stmt_add(ParseCtx *ctx, Stmt *stmt_or_null)
 {
-	ctx->depth = ctx->n_open;
 	if (!stmt_or_null)
 		return;
+	ctx->depth = ctx->n_open;
 	if (ctx->n_open == 0) {
 		PUSH(ctx, ctx->stmts, ctx->n_stmts, stmt_or_null);
 		return;

@@ -104,7 +104,8 @@ Item *ast_item_block(ParseCtx *ctx, Span span);
 /* ---- statements ----------------------------------------------------------------------
  * ast_stmt_add appends to the innermost open module, else to the file. Both list builders
  * (items and statements) also tell the lexer that no bracket is open at this point, which
- * keeps its nesting count right after error recovery. */
+ * keeps its nesting count right after error recovery. NULL (an empty `;` or an error) is
+ * skipped. */
 void ast_stmt_add(ParseCtx *ctx, Stmt *stmt_or_null);
 Stmt *ast_block_stmt(ParseCtx *ctx, Span span, StmtKind kind);
 Stmt *ast_param(ParseCtx *ctx, Span span, const char *name, Span name_span, Expr *value);

@@ -33,8 +33,9 @@
 
 static void yyerror(const Span *span, ParseCtx *ctx, const char *msg);
 
-/* After `error ';'`: the parser is back in step (and may report the next error at once)
- * only if that ';' was not inside brackets, as in a matrix [1, 2; 3, 4]. */
+/* An empty statement or item (`;`) also ends error recovery: after it the parser is back
+ * in step, and may report the next error at once, unless that ';' was inside brackets
+ * (as in a matrix [1, 2; 3, 4]) that the recovery skipped. */
 static int in_step(const ParseCtx *ctx)
 {
 	return ctx->depth <= ctx->n_open;
@@ -122,8 +123,7 @@ stmt
 	| "input" IDENT ';'                        { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, NULL, NULL); }
 	| "input" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, $4, NULL); }
 	| "output" IDENT '=' path ';'              { $$ = ast_link(ctx, @$, ST_OUTPUT, $2, @2, $4, NULL); }
-	| ';'                                      { $$ = NULL; }
-	| error ';'                                { $$ = NULL; if (in_step(ctx)) yyerrok; }
+	| ';'                                      { $$ = NULL; if (in_step(ctx)) yyerrok; }
 	| error                                    { $$ = NULL; }
 	;
 
@@ -188,8 +188,7 @@ item
 	  items '}'                                { $$ = ast_item_block(ctx, @$); }
 	| IDENT IDENT '{'                          { ast_open(ctx, ast_join(@1, @3), $1, @1, $2, @2); }
 	  items '}'                                { $$ = ast_item_block(ctx, @$); }
-	| ';'                                      { $$ = NULL; }
-	| error ';'                                { $$ = NULL; if (in_step(ctx)) yyerrok; }
+	| ';'                                      { $$ = NULL; if (in_step(ctx)) yyerrok; }
 	| error                                    { $$ = NULL; }
 	;
 
@@ -349,11 +348,12 @@ static void describe_expected(char *buf, size_t size, const yysymbol_kind_t *exp
 		statement |= exp[i] == YYSYMBOL_PARAM;
 		name |= exp[i] == YYSYMBOL_IDENT;
 	}
+	/* Where a name may start an item or a statement, so may an empty `;`: not worth saying. */
 	int keep[YYNTOKENS];
 	for (int i = 0; i < n; i++) {
 		yysymbol_kind_t e = exp[i];
 		keep[i] = !(expression && is_expression_start(e)) && !(statement && is_statement_start(e))
-		       && !(name && is_field_keyword(e)) && e != YYSYMBOL_YYEOF
+		       && !(name && (is_field_keyword(e) || is(e, "';'"))) && e != YYSYMBOL_YYEOF
 		       && e != YYSYMBOL_START_EXPR;
 		other |= keep[i] && !is_continuation(e);
 	}
