@@ -146,10 +146,7 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 			return EXIT_MODEL;
 		vp = &vary;
 	}
-	OutFile out;
-	if (outfile_open(&out, opt->output))
-		return EXIT_MODEL;
-	print_header(out.fp, arena, opt, vp);
+	OutFile out = {0};
 	int n_points = vp ? vp->n : 1;
 	for (int k = 0; k < n_points; k++) {
 		ParamOverride *ov = (ParamOverride *)opt->overrides;
@@ -160,6 +157,13 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 		if (modes_of(arena, diag, ov, n_ov, opt->file, &model, &modes, &count)) {
 			outfile_abort(&out);
 			return EXIT_MODEL;
+		}
+		if (k == 0) {   /* nothing is written before the first model compiles */
+			if (outfile_open(&out, opt->output)) {
+				model_free(&model);
+				return EXIT_MODEL;
+			}
+			print_header(out.fp, arena, opt, vp);
 		}
 		print_modes(out.fp, arena, opt, &model, modes, count, vp, k);
 		model_free(&model);

@@ -35,12 +35,12 @@ static const FieldSpec frame_fields[] = {
 static const Dim dim_metre = {{2, 0, 0, 0}};
 
 typedef struct {          /* the fields and ports of one block, evaluated in order */
-	LocalField fields[32];
+	LocalField *fields;   /* each array holds the block's item count */
 	int n_fields;
-	const Item *ports[64];
-	Value port_values[64];
+	const Item **ports;
+	Value *port_values;
 	int n_ports;
-	const Item *blocks[256];
+	const Item **blocks;
 	int n_blocks;
 	Transform frame;
 	const char *what;     /* "body 'plate'" for messages */
@@ -90,12 +90,16 @@ static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *
 
 static int read_block(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
 {
+	size_t n = (size_t)b->n_items + 1;
+	bv->fields = arena_alloc(r->arena, sizeof *bv->fields * n);
+	bv->ports = arena_alloc(r->arena, sizeof *bv->ports * n);
+	bv->port_values = arena_alloc(r->arena, sizeof *bv->port_values * n);
+	bv->blocks = arena_alloc(r->arena, sizeof *bv->blocks * n);
 	int status = read_frame_field(r, s, b, bv);
 	for (int i = 0; i < b->n_items; i++) {
 		const Item *it = b->items[i];
 		if (it->kind == IT_BLOCK) {
-			if (bv->n_blocks < 256)
-				bv->blocks[bv->n_blocks++] = it;
+			bv->blocks[bv->n_blocks++] = it;
 			continue;
 		}
 		if (it->kind == IT_FIELD && !strcmp(it->name, "frame"))
@@ -126,9 +130,9 @@ static int read_block(Resolver *r, Scope *s, const Block *b, const FieldSpec *sp
 			status = -1;
 			continue;
 		}
-		if (it->kind == IT_FIELD && bv->n_fields < 32)
+		if (it->kind == IT_FIELD)
 			bv->fields[bv->n_fields++] = (LocalField){it->name, v, it->name_loc, 0};
-		else if (it->kind == IT_QUALIFIED && bv->n_ports < 64) {
+		else {
 			bv->ports[bv->n_ports] = it;
 			bv->port_values[bv->n_ports++] = v;
 		}

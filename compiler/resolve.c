@@ -843,12 +843,22 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 	die("unknown statement kind %d", (int)st->kind);
 }
 
+/* Wiring statements name things; they run after every declaration of their statement list,
+ * so a connection may come before the elements it joins. Declarations run in order (a param
+ * or a field may only use what is written before it). */
+static int is_wiring(StmtKind kind)
+{
+	return kind == ST_CONNECT || kind == ST_CLAMP || kind == ST_MOTOR || kind == ST_PORT ||
+	       kind == ST_INPUT || kind == ST_OUTPUT;
+}
+
 static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)
 {
 	int status = 0;
-	for (int i = 0; i < n; i++)
-		if (resolve_stmt(r, s, stmts[i], top))
-			status = -1;
+	for (int pass = 0; pass < 2; pass++)
+		for (int i = 0; i < n; i++)
+			if (is_wiring(stmts[i]->kind) == pass && resolve_stmt(r, s, stmts[i], top))
+				status = -1;
 	return status;
 }
 

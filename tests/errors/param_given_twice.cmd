@@ -1,0 +1,1 @@
+check --param Omega=2rpm --param Omega=3Hz
