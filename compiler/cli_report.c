@@ -35,7 +35,7 @@ static void print_element(FILE *fp, const Element *e)
 			fprintf(fp, "            mode %d: %.6g Hz, damping %.6g\n", m + 1,
 			        e->modes[m].omega / (2 * PN_PI), e->modes[m].zeta);
 	for (int k = 0; k < e->n_ports; k++) {
-		fprintf(fp, "            port %-6s ", e->ports[k].name);
+		fprintf(fp, "            port %-10s ", e->ports[k].name);
 		print_vec(fp, e->ports[k].pos);
 		fprintf(fp, " m\n");
 	}
@@ -76,8 +76,9 @@ static void print_signals(FILE *fp, Arena *arena, const Netlist *net)
 
 static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const char *file)
 {
-	fprintf(fp, "%s: %d elements, %d connections, %d clamps\n", file, net->n_elements,
-	        net->n_connections, net->n_clamps);
+	fprintf(fp, "%s: %d element%s, %d connection%s, %d clamp%s\n", file, net->n_elements,
+	        net->n_elements == 1 ? "" : "s", net->n_connections, net->n_connections == 1 ? "" : "s",
+	        net->n_clamps, net->n_clamps == 1 ? "" : "s");
 	for (int i = 0; i < net->n_params; i++) {
 		const Param *p = &net->params[i];
 		if (value_is_scalar(&p->value))

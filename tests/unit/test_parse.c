@@ -216,20 +216,22 @@ static const Expr *param_value(Fixture *fx, int i)
 	return fx->unit.stmts[i]->value;
 }
 
-static void assert_loc(Loc loc, int line, int col, int len)
-{
-	assert_string_equal(loc.file, "t.pn");
-	assert_int_equal(loc.line, line);
-	assert_int_equal(loc.col, col);
-	assert_int_equal(loc.len, len);
-}
+/* A macro, so that a failure names the line of the check. */
+#define assert_loc(where, want_line, want_col, want_len) \
+	do { \
+		Loc loc_ = (where); \
+		assert_string_equal(loc_.file, "t.pn"); \
+		assert_int_equal(loc_.line, (want_line)); \
+		assert_int_equal(loc_.col, (want_col)); \
+		assert_int_equal(loc_.len, (want_len)); \
+	} while (0)
 
 /* ---- lexical structure ------------------------------------------------------------ */
 static void test_numbers(void **state)
 {
 	Fixture *fx = *state;
 	parse(fx, "param a = 1; param b = 2.5; param c = .5; param d = 7.861e6; param e = 1e-3;"
-	          " param f = 3.; param g = 2E+2; param h = 1.5e-310;");
+	          " param f = 3.; param p7 = 2E+2; param p8 = 1.5e-310;");
 	static const double want[] = { 1, 2.5, .5, 7.861e6, 1e-3, 3., 2e2, 1.5e-310 };
 	static const char *const text[] = { "1", "2.5", ".5", "7.861e6", "1e-3", "3.", "2E+2", "1.5e-310" };
 	for (int i = 0; i < 8; i++) {
@@ -274,12 +276,12 @@ static void test_unit_location(void **state)
 	parse(fx, "param i = diag(31.6, 31.6, 128.9) g*m^2;");
 	const Expr *e = param_value(fx, 0);
 	assert_int_equal(e->kind, EX_WITHUNIT);
-	assert_loc(e->loc, 1, 11, 30);
+	assert_loc(e->loc, 1, 11, 29);
 	assert_int_equal(e->a[1]->kind, EX_UNIT);
 	assert_string_equal(e->a[1]->text, "g*m^2");
-	assert_loc(e->a[1]->loc, 1, 36, 5);
+	assert_loc(e->a[1]->loc, 1, 35, 5);
 	assert_int_equal(e->a[0]->kind, EX_CALL);
-	assert_loc(e->a[0]->loc, 1, 11, 24);
+	assert_loc(e->a[0]->loc, 1, 11, 23);
 }
 
 static void test_comments_and_whitespace(void **state)
@@ -458,10 +460,10 @@ static void test_elements_and_items(void **state)
 	const Item *it = s->block->items[3];
 	assert_int_equal(it->kind, IT_QUALIFIED);
 	assert_string_equal(it->qualifier, "port");
-	assert_loc(it->qualifier_loc, 2, 30, 4);
+	assert_loc(it->qualifier_loc, 2, 31, 4);
 	assert_string_equal(it->name, "P");
-	assert_loc(it->name_loc, 2, 35, 1);
-	assert_loc(it->loc, 2, 30, 15);
+	assert_loc(it->name_loc, 2, 36, 1);
+	assert_loc(it->loc, 2, 31, 13);
 	it = s->block->items[0];
 	assert_int_equal(it->kind, IT_FIELD);
 	assert_null(it->qualifier);
@@ -470,7 +472,7 @@ static void test_elements_and_items(void **state)
 	assert_int_equal(fx->unit.stmts[2]->block->items[0]->kind, IT_BLOCK);
 	assert_string_equal(mode->keyword, "mode");
 	assert_null(mode->name);
-	assert_loc(mode->loc, 4, 18, 23);
+	assert_loc(mode->loc, 4, 19, 23);
 }
 
 static void test_qualified_items(void **state)
@@ -488,7 +490,7 @@ static void test_qualified_items(void **state)
 	assert_string_equal(s->block->keyword, "sweep");
 	assert_loc(s->block->keyword_loc, 1, 10, 5);
 	assert_string_equal(s->name, "fig15");
-	assert_loc(s->loc, 1, 1, 133);
+	assert_loc(s->loc, 1, 1, 129);
 }
 
 static void test_frame(void **state)
@@ -534,7 +536,7 @@ static void test_module_and_instance(void **state)
 	assert_int_equal(in->n_args, 2);
 	assert_null(in->args[0].name);
 	assert_string_equal(in->args[1].name, "k");
-	assert_loc(in->args[1].name_loc, 7, 37, 1);
+	assert_loc(in->args[1].name_loc, 7, 36, 1);
 	assert_int_equal(in->n_placements, 4);
 	assert_int_equal(in->placements[0].kind, PL_AT);
 	assert_loc(in->placements[0].loc, 7, 47, 8);
