@@ -1,0 +1,1 @@
+modes --vary Omega=1Hz:0Hz:2Hz
