@@ -241,6 +241,18 @@ void ast_open(ParseCtx *ctx, Span opener, const char *keyword, Span keyword_span
 	push_open(ctx, open);
 }
 
+void ast_report_unclosed(ParseCtx *ctx, Span at)
+{
+	if (ctx->n_open == 0 || ctx->unclosed_reported)
+		return;
+	ctx->unclosed_reported = 1;
+	const OpenBlock *open = &ctx->open[ctx->n_open - 1];
+	Loc loc = ast_loc(ctx, at);
+	diag_error(ctx->diag, &loc, "expected '}' to close '%s' opened at line %d", open->label,
+	           open->loc.line);
+	diag_note(ctx->diag, &open->loc, "'%s' opened here", open->label);
+}
+
 /* A complete item or statement ends with ';' or '}' read with no lookahead after it, so
  * no bracket can be open there: the lexer's count is set right, in case error recovery
  * skipped a bracket. An error (NULL) may have a lookahead already counted: no reset. */

@@ -57,6 +57,7 @@ typedef struct ParseCtx {
 	LexToken tok[3];       /* tok[0] the parser's lookahead, tok[1] and tok[2] before it */
 	int depth;             /* ( [ { open, as the lexer counts them */
 	int aborted;           /* nesting limit or error limit hit: the lexer sends end of file */
+	int unclosed_reported;
 	/* parser */
 	int n_open;
 	OpenBlock *open;       /* innermost last */
@@ -100,6 +101,11 @@ Item *ast_field(ParseCtx *ctx, Span span, const char *name, Span name_span, Expr
 Item *ast_qualified(ParseCtx *ctx, Span span, const char *qualifier, Span qualifier_span,
                     const char *name, Span name_span, Expr *value);
 Item *ast_item_block(ParseCtx *ctx, Span span);
+
+/* At the end of the input with blocks still open: "expected '}' to close 'body plate'
+ * opened at line 4" for the innermost, with a note at its opener; only once per parse
+ * (parse.c calls it again after an error recovery that hit the end of the input). */
+void ast_report_unclosed(ParseCtx *ctx, Span at);
 
 /* ---- statements ----------------------------------------------------------------------
  * ast_stmt_add appends to the innermost open module, else to the file. Both list builders

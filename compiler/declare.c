@@ -263,12 +263,17 @@ static double asymmetry(const double *a, int n)
 	return scale > 0 ? worst / scale : 0;
 }
 
-static int check_inertia(Resolver *r, const Loc *loc, const char *what, const double J[9], double mass)
+static int check_mass(Resolver *r, const BlockValues *bv, const Loc *fallback, double mass)
 {
-	if (!(mass > 0)) {
-		diag_error(r->diag, loc, "%s: mass must be positive, found %g kg", what, mass);
-		return -1;
-	}
+	if (mass > 0)
+		return 0;
+	const LocalField *f = field(bv, "mass");
+	diag_error(r->diag, f ? &f->loc : fallback, "%s: mass must be positive, found %g kg", bv->what, mass);
+	return -1;
+}
+
+static int check_inertia(Resolver *r, const Loc *loc, const char *what, const double J[9])
+{
 	if (asymmetry(J, 3) > 1e-12) {
 		diag_error(r->diag, loc, "%s: inertia is not symmetric", what);
 		return -1;
@@ -376,7 +381,7 @@ static int declare_body(Resolver *r, const BlockValues *bv, Element *e)
 {
 	const LocalField *J = field(bv, "inertia");
 	rigid_data(bv, e, J->value.v);
-	return check_inertia(r, &J->loc, bv->what, J->value.v, e->mass);
+	return check_mass(r, bv, &J->loc, e->mass) || check_inertia(r, &J->loc, bv->what, J->value.v) ? -1 : 0;
 }
 
 static int declare_spring(Resolver *r, const BlockValues *bv, Element *e, const Loc *loc)
@@ -457,7 +462,7 @@ static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, cons
 		diag_error(r->diag, loc, "%s: Jr and Jz must be positive", bv->what);
 		return -1;
 	}
-	return check_inertia(r, loc, bv->what, J, e->mass);
+	return check_mass(r, bv, loc, e->mass) || check_inertia(r, loc, bv->what, J) ? -1 : 0;
 }
 
 /* D_P0 - sum l^T l must stay positive definite: the modes cannot carry more than the mass. */
@@ -521,7 +526,7 @@ static int declare_appendage(Resolver *r, Scope *s, const BlockValues *bv, Eleme
 	}
 	const LocalField *J = field(bv, "inertia");
 	rigid_data(bv, e, J->value.v);
-	if (check_inertia(r, &J->loc, bv->what, J->value.v, e->mass))
+	if (check_mass(r, bv, &J->loc, e->mass) || check_inertia(r, &J->loc, bv->what, J->value.v))
 		return -1;
 	e->modes = arena_alloc(r->arena, sizeof *e->modes * (size_t)(bv->n_blocks + 1));
 	int status = 0;
@@ -594,11 +599,14 @@ int declare_element(Resolver *r, Scope *s, const Stmt *st)
 	e.kind_name = element_kinds[kind].keyword;
 	e.path = arena_printf(r->arena, "%s%s", s->prefix, b->name);
 	e.loc = b->name_loc;
-	if (declare_kind(r, s, b, kind, bv, &e))
-		return -1;
+	int status = declare_kind(r, s, b, kind, bv, &e);
 	Symbol *sym = scope_add(r, s, b->name, SYM_ELEMENT, &b->name_loc);
 	if (!sym)
 		return -1;
+	if (status) {   /* known but unusable: later references fail silently, without a cascade */
+		sym->index = -1;
+		return -1;
+	}
 	Netlist *net = r->net;
 	Element *slot = resolver_push(r, (void **)&net->elements, &net->n_elements, &r->cap_elements, sizeof *slot);
 	*slot = e;

@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int outfile_open(OutFile *out, const char *path)
@@ -12,6 +13,18 @@ int outfile_open(OutFile *out, const char *path)
 	memset(out, 0, sizeof *out);
 	if (!path || !strcmp(path, "-")) {
 		out->fp = stdout;
+		return 0;
+	}
+	struct stat st;
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		/* a device or a pipe (/dev/null, /dev/full, a FIFO): written in place, never replaced */
+		out->fp = fopen(path, "w");
+		if (!out->fp) {
+			fprintf(stderr, "portnet: error: cannot write '%s': %s\n", path, strerror(errno));
+			return -1;
+		}
+		out->path = path;
+		out->direct = 1;
 		return 0;
 	}
 	out->path = path;
@@ -44,6 +57,11 @@ int outfile_commit(OutFile *out)
 	int saved = errno;
 	failed |= fclose(out->fp) != 0;
 	out->fp = NULL;
+	if (out->direct) {
+		if (failed)
+			fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(saved));
+		return failed ? -1 : 0;
+	}
 	if (failed || rename(out->tmp, out->path)) {
 		fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(failed ? saved : errno));
 		unlink(out->tmp);
@@ -58,5 +76,6 @@ void outfile_abort(OutFile *out)
 		return;
 	fclose(out->fp);
 	out->fp = NULL;
-	unlink(out->tmp);
+	if (!out->direct)
+		unlink(out->tmp);
 }

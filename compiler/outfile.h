@@ -1,7 +1,8 @@
 /* outfile.h — output files written whole or not at all: the text goes to a temporary file
  * in the same folder, renamed into place by outfile_commit; outfile_abort (or a failed
  * commit) removes it, so a failing run leaves the previous output untouched.
- * The path "-" (or NULL) is standard output. */
+ * The path "-" (or NULL) is standard output; a path that is not a regular file (/dev/null,
+ * /dev/full, a pipe) is written in place, since renaming over it would replace the device. */
 #ifndef PORTNET_OUTFILE_H
 #define PORTNET_OUTFILE_H
 
@@ -11,6 +12,7 @@ typedef struct {
 	FILE *fp;
 	const char *path;      /* final path, NULL for stdout */
 	char tmp[4096];
+	int direct;            /* writing straight to a device or pipe */
 } OutFile;
 
 /* Returns 0, or -1 with a message printed to stderr. */

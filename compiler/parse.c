@@ -39,6 +39,10 @@ static int parse_text(Arena *arena, Diag *diag, const char *name, const char *te
 		die("cannot create the scanner: %s", strerror(errno));
 	YY_BUFFER_STATE buffer = yy_scan_bytes(text, (int)len, ctx->scanner);
 	int status = yyparse(ctx);
+	/* An error just before the end hides the end from the error reporter (bison reports
+	 * nothing until three tokens have been read after an error): say what is unclosed. */
+	if (status != 0 && !ctx->aborted && ctx->tok[0].kind == TOK_YYEOF)
+		ast_report_unclosed(ctx, ctx->tok[0].span);
 	yy_delete_buffer(buffer, ctx->scanner);
 	yylex_destroy(ctx->scanner);
 	if (unit) {

@@ -202,6 +202,8 @@ static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 			s = sym->instance;
 			continue;
 		case SYM_ELEMENT:
+			if (sym->index < 0)
+				return -1;   /* its declaration failed and was reported */
 			return resolve_in_element(r, p, i + 1, sym->index, ref);
 		case SYM_PORT:
 			ref->kind = REF_PORT;
@@ -772,9 +774,11 @@ static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
 		return -1;
 	transform_compose(&s->frame, &local, &inner->frame);
 	Symbol *sym = scope_add(r, s, st->name, SYM_INSTANCE, &st->name_loc);
-	if (!sym || bind_arguments(r, s, inner, st, m))
+	if (!sym)
 		return -1;
 	sym->instance = inner;
+	if (bind_arguments(r, s, inner, st, m))
+		return -1;
 	int first = r->net->n_elements;
 	r->depth++;
 	int status = resolve_stmts(r, inner, m->stmts, m->n_stmts, 0);

@@ -402,16 +402,6 @@ static void suggest_keyword(ParseCtx *ctx, const yysymbol_kind_t *exp, int n)
 		diag_note(ctx->diag, &loc, "'%s' is not a keyword: did you mean '%s'?", word, near);
 }
 
-/* "expected '}' to close 'body plate' opened at line 4", and a note at the opener. */
-static void report_unclosed(ParseCtx *ctx, const Span *at)
-{
-	const OpenBlock *open = &ctx->open[ctx->n_open - 1];
-	Loc loc = ast_loc(ctx, *at);
-	diag_error(ctx->diag, &loc, "expected '}' to close '%s' opened at line %d", open->label,
-	           open->loc.line);
-	diag_note(ctx->diag, &open->loc, "'%s' opened here", open->label);
-}
-
 static int yyreport_syntax_error(const yypcontext_t *yyctx, ParseCtx *ctx)
 {
 	if (ctx->aborted)
@@ -419,7 +409,7 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, ParseCtx *ctx)
 	yysymbol_kind_t got = yypcontext_token(yyctx);
 	const Span *at = yypcontext_location(yyctx);
 	if (got == YYSYMBOL_YYEOF && ctx->n_open > 0) {
-		report_unclosed(ctx, at);
+		ast_report_unclosed(ctx, *at);
 		return 0;
 	}
 	yysymbol_kind_t exp[YYNTOKENS];

@@ -50,6 +50,15 @@ static const char *output(Fixture *fx)
 	return fx->text;
 }
 
+/* Starts the output afresh (the Diag keeps its sources and counts). */
+static void restart_output(Fixture *fx)
+{
+	fclose(fx->out);
+	free(fx->text);
+	fx->out = open_memstream(&fx->text, &fx->size);
+	fx->diag.out = fx->out;
+}
+
 static void add_source(Fixture *fx, const char *file, const char *text)
 {
 	diag_add_source(&fx->diag, file, text, strlen(text));
@@ -139,12 +148,11 @@ static void test_long_line_window(void **state)
 	         "      |    %80s^~~\n", line + 69, "");
 	assert_string_equal(output(fx), want);
 
-	fseek(fx->out, 0, SEEK_SET);
+	restart_output(fx);
 	Loc near_end = { "long.pn", 1, 490, 20 };
 	diag_error(&fx->diag, &near_end, "end");
-	fputc('\0', fx->out);
 	snprintf(want, sizeof want, "long.pn:1:490: error: end\n    1 | ...%s\n"
-	         "      |    %189s^~~~~~~~~~\n", line + 300, "");
+	         "      |    %189s^~~~~~~~~~~\n", line + 300, "");
 	assert_string_equal(output(fx), want);
 }
 
@@ -212,7 +220,7 @@ static void test_several_errors_resynchronised(void **state)
 		"t.pn:9:19: error: matrix row 2 has 1 entry but row 1 has 2\n"
 		"    9 | param ok = [1, 2; 3];\n"
 		"      |                   ^\n"
-		"t.pn:10:11: error: syntax error: unexpected identifier 'd', expected '.' or '--'\n"
+		"t.pn:10:11: error: syntax error: unexpected identifier 'd', expected '--'\n"
 		"   10 | connect c d;\n"
 		"      |           ^\n");
 	assert_int_equal(fx->diag.errors, 6);
@@ -288,10 +296,10 @@ static void test_keyword_typo_and_reserved_unit(void **state)
 static void test_range_needs_three_parts(void **state)
 {
 	Fixture *fx = *state;
-	assert_string_equal(parse_errors(fx, "analysis sweep s { vary Omega = 10 Hz : 50 Hz; }"),
-		"t.pn:1:33: error: a range has three parts, start : step : stop\n"
-		"    1 | analysis sweep s { vary Omega = 10 Hz : 50 Hz; }\n"
-		"      |                                 ^~~~~~~~~~~~~\n");
+	assert_string_equal(parse_errors(fx, "analysis sweep sw { vary Omega = 10 Hz : 50 Hz; }"),
+		"t.pn:1:34: error: a range has three parts, start : step : stop\n"
+		"    1 | analysis sweep sw { vary Omega = 10 Hz : 50 Hz; }\n"
+		"      |                                  ^~~~~~~~~~~~~\n");
 }
 
 static void test_number_out_of_range(void **state)
@@ -314,7 +322,7 @@ static void test_strings(void **state)
 		"t.pn:2:9: error: unterminated string: missing '\"' before the end of the line\n"
 		"    2 | include \"b.pn;\n"
 		"      |         ^~~~~~\n"
-		"t.pn:3:1: error: syntax error: expected ';' before 'param'\n"
+		"t.pn:2:15: error: syntax error: expected ';' before 'param'\n"
 		"    2 | include \"b.pn;\n"
 		"      |               ^\n");
 }
@@ -340,12 +348,12 @@ static void test_stray_bytes(void **state)
 		"%s:2:13: error: stray character '\xc2\xb5'\n"
 		"    2 | param b = 2 \xc2\xb5m; @ $\n"
 		"      |             ^\n"
-		"%s:2:18: error: stray character '@'\n"
+		"%s:2:18: error: stray character '@'\n"          /* µ is 2 bytes, one column */
 		"    2 | param b = 2 \xc2\xb5m; @ $\n"
-		"      |                  ^\n"
+		"      |                 ^\n"
 		"%s:2:20: error: stray character '$'\n"
 		"    2 | param b = 2 \xc2\xb5m; @ $\n"
-		"      |                    ^\n", path, path, path, path);
+		"      |                   ^\n", path, path, path, path);
 	assert_string_equal(output(fx), want);
 	assert_int_equal(fx->unit.n_stmts, 2);
 }
@@ -390,7 +398,7 @@ static void test_nesting_limits(void **state)
 		"      | ^\n");
 	free(text);
 
-	fseek(fx->out, 0, SEEK_SET);
+	restart_output(fx);
 	text = lines("body b {\n", "x {\n", 300, "\n");
 	assert_string_equal(parse_errors(fx, text),
 		"t.pn:257:3: error: blocks nested too deeply (limit 256)\n"
@@ -399,7 +407,7 @@ static void test_nesting_limits(void **state)
 	free(text);
 
 	/* 300 signs: the tree is too deep from the 256th sign from the inside */
-	fseek(fx->out, 0, SEEK_SET);
+	restart_output(fx);
 	text = lines("param x =\n", "-\n", 300, "1;\nparam y = 2;\n");
 	assert_string_equal(parse_errors(fx, text),
 		"t.pn:46:1: error: expression nested too deeply (limit 256)\n"
