@@ -33,7 +33,7 @@ typedef struct { int n; Arg *a; } ArgList;
 typedef struct { int n; Placement *a; } PlacementList;
 
 typedef struct {       /* a token the lexer returned, kept for error messages */
-	int kind;          /* bison token kind; 0 (end of file) also when none yet */
+	int kind;          /* token number (TOK_...); 0, end of file, also before the first */
 	Span span;
 } LexToken;
 

@@ -8,7 +8,6 @@
  * input can overflow the parser's stack; it ends the input too once diag has seen more
  * than max_errors errors. */
 %top{
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

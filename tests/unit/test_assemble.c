@@ -184,6 +184,55 @@ static void test_gyroscopic_pair(void **s)
 	release(&g);
 }
 
+/* ---- placement: moving and turning the whole RWA changes nothing it measures --------------- */
+static int flexible_modes(const pn_ss *sys, double *freq)
+{
+	pn_mode m[64];
+	int n, k = 0;
+	assert_int_equal(pn_modes(sys, m, &n), 0);
+	for (int i = 0; i < n; i++)
+		if (m[i].freq_hz > 1)
+			freq[k++] = m[i].freq_hz;
+	return k;
+}
+
+static void check_same_rwa(const char *path)
+{
+	Compiled ref, moved;
+	compile_with(&ref, "netlists/rwa.pn", "30 Hz", 0);
+	compile_with(&moved, path, "30 Hz", 0);
+	double f1[64], f2[64];
+	int n1 = flexible_modes(&ref.model.sys, f1), n2 = flexible_modes(&moved.model.sys, f2);
+	assert_int_equal(n1, 5);
+	assert_int_equal(n1, n2);
+	for (int i = 0; i < n1; i++)   /* rounding only: 1e-9 */
+		assert_close(f2[i], f1[i], 1e-9, 0);
+	/* d is in the wheel's own axes and F turns with the RWA: the singular values of d -> F
+	 * are invariant (F is reduced at the mount point, which moves with it) */
+	static const double freqs[] = {10, 95, 200, 500};
+	for (int k = 0; k < 4; k++) {
+		double G1[72], G2[72], g1[60], g2[60], s1[6], s2[6];
+		response(&ref.model.sys, freqs[k], G1);
+		response(&moved.model.sys, freqs[k], G2);
+		for (int j = 0; j < 5; j++)   /* columns of input d (the first input group) */
+			for (int i = 0; i < 6; i++) {
+				g1[2 * (i + 6 * j)] = G1[2 * (i + 6 * j)];
+				g1[2 * (i + 6 * j) + 1] = G1[2 * (i + 6 * j) + 1];
+				g2[2 * (i + 6 * j)] = G2[2 * (i + 6 * j)];
+				g2[2 * (i + 6 * j) + 1] = G2[2 * (i + 6 * j) + 1];
+			}
+		assert_int_equal(pn_sigma(6, 5, g1, s1), 0);
+		assert_int_equal(pn_sigma(6, 5, g2, s2), 0);
+		for (int i = 0; i < 5; i++)
+			assert_close(s2[i], s1[i], 1e-9, 1e-12 * s1[0]);
+	}
+	release(&ref);
+	release(&moved);
+}
+
+static void test_rotated_instance(void **s) { (void)s; check_same_rwa("tests/unit/data/rwa_rotated.pn"); }
+static void test_instance_in_frame(void **s) { (void)s; check_same_rwa("tests/unit/data/rwa_in_frame.pn"); }
+
 /* ---- the paper's modes -------------------------------------------------------------------- */
 static int count_near(const pn_mode *m, int n, double f, double tol, double *damping)
 {
@@ -260,6 +309,8 @@ int main(void)
 		cmocka_unit_test(test_rigid_chain_is_one_body),
 		cmocka_unit_test(test_static_response_matches_totals),
 		cmocka_unit_test(test_gyroscopic_pair),
+		cmocka_unit_test(test_rotated_instance),
+		cmocka_unit_test(test_instance_in_frame),
 		cmocka_unit_test(test_paper_modes_30hz),
 		cmocka_unit_test(test_paper_modes_at_rest),
 		cmocka_unit_test(test_isolator_damps_bearing_modes),

@@ -251,6 +251,22 @@ static void test_unclosed_block(void **state)
 		"      | ^~~~~~~~~~~~\n");
 }
 
+/* An error just before the end still lets the unclosed block be named. */
+static void test_unclosed_block_after_error(void **state)
+{
+	Fixture *fx = *state;
+	assert_string_equal(parse_errors(fx, "body plate {\n  mass = 2 kg;\n)\n"),
+		"t.pn:3:1: error: syntax error: unexpected ')', expected a name or '}'\n"
+		"    3 | )\n"
+		"      | ^\n"
+		"t.pn:3:2: error: expected '}' to close 'body plate' opened at line 1\n"
+		"    3 | )\n"
+		"      |  ^\n"
+		"t.pn:1:1: note: 'body plate' opened here\n"
+		"    1 | body plate {\n"
+		"      | ^~~~~~~~~~~~\n");
+}
+
 static void test_unclosed_module(void **state)
 {
 	Fixture *fx = *state;
@@ -455,6 +471,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_nearest, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_several_errors_resynchronised, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_unclosed_block, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_unclosed_block_after_error, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_unclosed_module, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_end_of_file_and_stray_brace, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_keyword_typo_and_reserved_unit, setup, teardown),
