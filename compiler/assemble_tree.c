@@ -412,6 +412,24 @@ static const char *describe(Tree *t, int e)
 	                    el->path, el->kind_name, n, at);
 }
 
+/* Each module instance's exported ports, with the causality its super-element got there. */
+static void describe_exports(Tree *t)
+{
+	AsmCommon *a = t->a;
+	const Netlist *net = a->net;
+	Model *m = a->model;
+	m->exported = arena_alloc(a->arena, sizeof(char *) * (size_t)(net->n_exports + 1));
+	for (int i = 0; i < net->n_exports; i++) {
+		const ExportedPort *x = &net->exports[i];
+		const Element *el = &net->elements[x->ref.element];
+		int p = a->c->port_offset[x->ref.element] + x->ref.port;
+		m->exported[m->n_exported++] = arena_printf(a->arena, "%s = %s.%s: %s", x->path, el->path,
+		                                            el->ports[x->ref.port].name,
+		                                            t->roles[p] == ROLE_ACC ? "acceleration in, wrench out"
+		                                                                    : "wrench in, acceleration out");
+	}
+}
+
 static int run(Tree *t)
 {
 	AsmCommon *a = t->a;
@@ -451,6 +469,7 @@ static int run(Tree *t)
 	a->descriptions = arena_alloc(a->arena, sizeof(char *) * (size_t)(ne + 1));
 	for (int e = 0; e < ne; e++)
 		a->descriptions[e] = describe(t, e);
+	describe_exports(t);
 	asm_name_model(a);
 	return 0;
 }

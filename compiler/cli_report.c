@@ -185,7 +185,8 @@ static void print_info_json(FILE *fp, const Model *m)
 	json_list(fp, "inputs", m->input_names, m->sys.nu, 0);
 	json_list(fp, "outputs", m->output_names, m->sys.ny, 0);
 	json_list(fp, "removed_states", m->removed, m->n_removed_states, 0);
-	fprintf(fp, "  \"wellposed_rcond\": %.6e,\n", m->wellposed_rcond);
+	fprintf(fp, "  \"smallest_inversion_rcond\": %.6e,\n", m->wellposed_rcond);
+	json_list(fp, "exported_ports", m->exported, m->n_exported, 0);
 	json_list(fp, "forms", m->forms, m->n_forms, 1);
 	fprintf(fp, "}\n");
 }
@@ -196,7 +197,12 @@ static void print_info_text(FILE *fp, const Model *m, const char *file)
 	fprintf(fp, "element forms:\n");
 	for (int i = 0; i < m->n_forms; i++)
 		fprintf(fp, "  %s\n", m->forms[i]);
-	fprintf(fp, "interconnection: well posed, rcond(I - D M) = %.2e\n", m->wellposed_rcond);
+	fprintf(fp, "algebraic loops closed by channel inversion: smallest rcond %.2e\n", m->wellposed_rcond);
+	if (m->n_exported) {
+		fprintf(fp, "module instances, as super-elements (exported ports):\n");
+		for (int i = 0; i < m->n_exported; i++)
+			fprintf(fp, "  %s\n", m->exported[i]);
+	}
 	if (m->n_removed_states) {
 		fprintf(fp, "removed %d unobservable states (free spring DOFs: a Jordan block at 0 that no output sees):\n",
 		        m->n_removed_states);

@@ -32,7 +32,10 @@ typedef struct {
 	int n_forms;               /* one line per element: its chosen form and inversions */
 	const char **forms;        /* e.g. "plate: free-free, channel P inverted (rcond 2.1e-02)" */
 	const char **removed;      /* n_removed_states names of the states left out */
-	double wellposed_rcond;    /* rcond of I - D M in the interconnection */
+	double wellposed_rcond;    /* smallest rcond of the channel inversions that closed the
+	                              algebraic loops (tree route), or of I - D M (dense route) */
+	int n_exported;            /* module instances' exported ports, as super-element ports: */
+	const char **exported;     /* e.g. "rw.base = rw.plate.P: acceleration in, wrench out" */
 } Model;
 
 struct Netlist;   /* resolved netlist, see resolve.h */

@@ -1,5 +1,13 @@
-/* modes.c — pn_modes: the eigenvalues of A as modes (frequency, damping, dominant states),
- * by dgeev with right eigenvectors. MODEL.md §0 fixes f_n = |λ|/2π and ζ = −Re λ/|λ|. */
+/* modes.c — pn_modes and pn_modes_vectors: the eigenvalues of A as modes (frequency,
+ * damping, dominant states), by dgeev with left and right eigenvectors.
+ * MODEL.md §0 fixes f_n = |λ|/2π and ζ = −Re λ/|λ|.
+ *
+ * Dominant states are ranked by modal participation factors (Pérez-Arriaga, Verghese and
+ * Schweppe 1982): with r the right and l the left eigenvector of λ (lᴴA = λlᴴ),
+ * p_i = conj(l_i) r_i / (lᴴr). Under a change of state units x = S z, r becomes S⁻¹r and l
+ * becomes S l, so |p_i| does not change: a gyroscopic state measured in large units (the
+ * wheel's x1 = Jz Ω θ̇y, MODEL.md §4) no longer looks dominant merely because its numbers
+ * are big, as it did when states were ranked by the modulus of r alone. */
 #include "portnet.h"
 
 #include <lapacke.h>
@@ -16,31 +24,75 @@ static int from_lapack(lapack_int info)
 	return info > 0 ? PN_ELAPACK : PN_OK;
 }
 
-/* The states where |v_i| is largest, descending; ties go to the lower index so that the
- * answer does not depend on the sort. vi may be NULL (real eigenvector). */
-static void dominant_states(int n, const double *vr, const double *vi, int dominant[3])
+/* M_PI is XSI, not C11. */
+static const double two_pi = 6.283185307179586476925286766559;
+
+/* One eigenvalue as dgeev returned it: column j of VL and VR, and, for a complex pair,
+ * column j + 1 holding the imaginary parts. */
+typedef struct {
+	pn_mode mode;
+	int col;
+	int complex_pair;
+} Entry;
+
+/* Entry i of the eigenvector in column col (imaginary part 0 for a real eigenvalue). */
+static void entry_of(const double *v, int n, const Entry *e, int i, double *re, double *im)
+{
+	*re = v[(size_t)n * (size_t)e->col + (size_t)i];
+	*im = e->complex_pair ? v[(size_t)n * (size_t)(e->col + 1) + (size_t)i] : 0.0;
+}
+
+/* |conj(l_i) r_i| for every state, normalised to sum 1. A defective eigenvalue (a Jordan
+ * block, such as a free double integrator) can have left and right eigenvectors with
+ * disjoint supports: every product is then 0 and the fractions are left at 0. */
+static void participation_of(int n, const double *vl, const double *vr, const Entry *e,
+                             double *part)
+{
+	double total = 0.0;
+	for (int i = 0; i < n; i++) {
+		double lr, li, rr, ri;
+		entry_of(vl, n, e, i, &lr, &li);
+		entry_of(vr, n, e, i, &rr, &ri);
+		part[i] = hypot(lr, li) * hypot(rr, ri);
+		total += part[i];
+	}
+	for (int i = 0; total > 0.0 && i < n; i++)
+		part[i] /= total;
+}
+
+/* Relative difference below which two participation factors count as equal. */
+#define PARTICIPATION_TIE 1e-9
+
+/* Does state a rank before state b? By participation; equal participations (the position
+ * and velocity of an oscillator share its mode equally, and every product of a defective
+ * mode is 0) by the modulus of the right eigenvector; then the lower index, so that the
+ * answer does not depend on rounding in the last bits. */
+static int ranks_before(const double *part, const double *rmod, int a, int b)
+{
+	double pa = part[a], pb = part[b];
+	if (fabs(pa - pb) > PARTICIPATION_TIE * fmax(pa, pb))
+		return pa > pb;
+	if (fabs(rmod[a] - rmod[b]) > PARTICIPATION_TIE * fmax(rmod[a], rmod[b]))
+		return rmod[a] > rmod[b];
+	return a < b;
+}
+
+static void dominant_states(int n, const double *part, const double *rmod, int dominant[3])
 {
 	for (int r = 0; r < 3; r++) {
 		int best = -1;
-		double best_mod = -1.0;
 		for (int i = 0; i < n; i++) {
 			int taken = 0;
 			for (int q = 0; q < r; q++)
 				taken |= dominant[q] == i;
-			double mod = vi ? hypot(vr[i], vi[i]) : fabs(vr[i]);
-			if (!taken && mod > best_mod) {
+			if (!taken && (best < 0 || ranks_before(part, rmod, i, best)))
 				best = i;
-				best_mod = mod;
-			}
 		}
 		dominant[r] = best;
 	}
 }
 
-/* M_PI is XSI, not C11. */
-static const double two_pi = 6.283185307179586476925286766559;
-
-static pn_mode make_mode(int n, double re, double im, const double *vr, const double *vi)
+static pn_mode make_mode(double re, double im)
 {
 	pn_mode m;
 	double mod = hypot(re, im);
@@ -48,20 +100,20 @@ static pn_mode make_mode(int n, double re, double im, const double *vr, const do
 	m.im = im;
 	m.freq_hz = mod / two_pi;
 	m.damping = re != 0.0 ? -re / mod : 0.0;   /* +0, not −0, for a pure imaginary λ */
-	dominant_states(n, vr, vi, m.dominant);
+	m.dominant[0] = m.dominant[1] = m.dominant[2] = -1;
 	return m;
 }
 
 static int by_frequency(const void *pa, const void *pb)
 {
-	const pn_mode *a = pa, *b = pb;
+	const pn_mode *a = &((const Entry *)pa)->mode, *b = &((const Entry *)pb)->mode;
 	return (a->freq_hz > b->freq_hz) - (a->freq_hz < b->freq_hz);
 }
 
 /* Damping, then the eigenvalue itself, so that equal modes sort reproducibly. */
 static int by_damping(const void *pa, const void *pb)
 {
-	const pn_mode *a = pa, *b = pb;
+	const pn_mode *a = &((const Entry *)pa)->mode, *b = &((const Entry *)pb)->mode;
 	if (a->damping != b->damping)
 		return a->damping < b->damping ? -1 : 1;
 	if (a->re != b->re)
@@ -72,35 +124,76 @@ static int by_damping(const void *pa, const void *pb)
 /* Sorts by frequency, then by damping among frequencies equal to PN_MODE_FREQ_TIE: |λ| of
  * ±2j may come out as 2(1 + eps) while that of −2 is exact, and a tie must not depend on
  * that rounding. Groups are formed after an exact sort, so the order is well defined. */
-static void sort_modes(pn_mode *modes, int count)
+static void sort_entries(Entry *e, int count)
 {
-	qsort(modes, (size_t)count, sizeof *modes, by_frequency);
+	qsort(e, (size_t)count, sizeof *e, by_frequency);
 	for (int start = 0; start < count;) {
 		int end = start + 1;
-		double limit = modes[start].freq_hz * (1.0 + PN_MODE_FREQ_TIE);
-		while (end < count && modes[end].freq_hz <= limit)
+		double limit = e[start].mode.freq_hz * (1.0 + PN_MODE_FREQ_TIE);
+		while (end < count && e[end].mode.freq_hz <= limit)
 			end++;
-		qsort(modes + start, (size_t)(end - start), sizeof *modes, by_damping);
+		qsort(e + start, (size_t)(end - start), sizeof *e, by_damping);
 		start = end;
 	}
 }
 
 /* dgeev stores a complex pair as consecutive eigenvalues, positive imaginary part first,
  * with eigenvector VR(:,j) ± i VR(:,j+1): the pair becomes one mode. */
-static int collect_modes(int n, const double *wr, const double *wi, const double *vr,
-                         pn_mode *modes)
+static int collect_entries(int n, const double *wr, const double *wi, Entry *e)
 {
 	int count = 0;
 	for (int j = 0; j < n; j++) {
-		const double *v = vr + (size_t)n * j;
-		if (wi[j] > 0.0 && j + 1 < n) {
-			modes[count++] = make_mode(n, wr[j], wi[j], v, v + n);
-			j++;
-		} else {
-			modes[count++] = make_mode(n, wr[j], wi[j], v, NULL);
-		}
+		int pair = wi[j] > 0.0 && j + 1 < n;
+		e[count++] = (Entry){make_mode(wr[j], wi[j]), j, pair};
+		j += pair;
 	}
 	return count;
+}
+
+/* The right eigenvector of e as interleaved complex numbers, scaled to unit 2-norm and
+ * rotated so that its largest entry (the first of equal ones) is real and positive: the
+ * same mode then gives the same vector whatever phase dgeev happened to return. */
+static void normalised_vector(int n, const double *vr, const Entry *e, double *out)
+{
+	double norm = 0.0, big = -1.0, cr = 1.0, ci = 0.0;
+	for (int i = 0; i < n; i++) {
+		double re, im;
+		entry_of(vr, n, e, i, &re, &im);
+		double mod = hypot(re, im);
+		norm = hypot(norm, mod);
+		if (mod > big * (1.0 + PARTICIPATION_TIE)) {
+			big = mod;
+			cr = re;
+			ci = im;
+		}
+	}
+	double scale = big > 0.0 ? 1.0 / (norm * big) : 0.0;   /* times conj(v_big)/|v_big| */
+	for (int i = 0; i < n; i++) {
+		double re, im;
+		entry_of(vr, n, e, i, &re, &im);
+		out[2 * i] = (re * cr + im * ci) * scale;
+		out[2 * i + 1] = (im * cr - re * ci) * scale;
+	}
+}
+
+static void fill_outputs(int n, const double *vl, const double *vr, const Entry *e, int count,
+                         pn_mode *modes, double *vectors, double *participation, double *part,
+                         double *rmod)
+{
+	for (int k = 0; k < count; k++) {
+		participation_of(n, vl, vr, &e[k], part);
+		for (int i = 0; i < n; i++) {
+			double re, im;
+			entry_of(vr, n, &e[k], i, &re, &im);
+			rmod[i] = hypot(re, im);
+		}
+		modes[k] = e[k].mode;
+		dominant_states(n, part, rmod, modes[k].dominant);
+		if (vectors)
+			normalised_vector(n, vr, &e[k], vectors + 2 * (size_t)n * (size_t)k);
+		if (participation)
+			memcpy(participation + (size_t)n * (size_t)k, part, sizeof(double) * (size_t)n);
+	}
 }
 
 /* dgeev on NaN or Inf entries loops or returns garbage; refuse them as bad arguments. */
@@ -112,7 +205,8 @@ static int all_finite(const double *a, size_t n)
 	return 1;
 }
 
-int pn_modes(const pn_ss *sys, pn_mode *modes, int *count)
+int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *vectors, double *participation,
+                     int *count)
 {
 	if (count)
 		*count = 0;
@@ -125,20 +219,30 @@ int pn_modes(const pn_ss *sys, pn_mode *modes, int *count)
 	size_t nn = (size_t)n * (size_t)n;
 	if (!all_finite(sys->A, nn))
 		return PN_EARG;
-	double *a = malloc(sizeof(double) * nn), *vr = malloc(sizeof(double) * nn);
-	double *w = malloc(sizeof(double) * 2 * (size_t)n);
-	int status = a && vr && w ? PN_OK : PN_ENOMEM;
+	double *a = malloc(sizeof(double) * nn), *vl = malloc(sizeof(double) * nn);
+	double *vr = malloc(sizeof(double) * nn), *w = malloc(sizeof(double) * 4 * (size_t)n);
+	Entry *e = malloc(sizeof *e * (size_t)n);
+	int status = a && vl && vr && w && e ? PN_OK : PN_ENOMEM;
 	if (status == PN_OK) {
 		memcpy(a, sys->A, sizeof(double) * nn);   /* dgeev destroys its input */
-		status = from_lapack(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, a, n, w, w + n,
-		                                   NULL, 1, vr, n));
+		status = from_lapack(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'V', 'V', n, a, n, w, w + n,
+		                                   vl, n, vr, n));
 	}
 	if (status == PN_OK) {
-		*count = collect_modes(n, w, w + n, vr, modes);
-		sort_modes(modes, *count);
+		int m = collect_entries(n, w, w + n, e);
+		sort_entries(e, m);
+		fill_outputs(n, vl, vr, e, m, modes, vectors, participation, w + 2 * n, w + 3 * n);
+		*count = m;
 	}
 	free(a);
+	free(vl);
 	free(vr);
 	free(w);
+	free(e);
 	return status;
+}
+
+int pn_modes(const pn_ss *sys, pn_mode *modes, int *count)
+{
+	return pn_modes_vectors(sys, modes, NULL, NULL, count);
 }
