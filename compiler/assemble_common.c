@@ -87,6 +87,18 @@ int asm_check_sources(AsmCommon *a)
 	return status;
 }
 
+const char *asm_source_channel(Arena *arena, const char *group, const Source *src, int ch)
+{
+	if (src->channels == 1)
+		return group;
+	return arena_printf(arena, "%s.%s", group, src->kind == SRC_DISTURBANCE ? disturbance_names[ch] : wrench_names[ch]);
+}
+
+const char *asm_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch)
+{
+	return arena_printf(arena, "%s.%s", group, pr->quantity == OUT_ACC ? dof_names[ch] : wrench_names[ch]);
+}
+
 static void name_signals(AsmCommon *a)
 {
 	const Netlist *net = a->net;
@@ -98,10 +110,7 @@ static void name_signals(AsmCommon *a)
 		const Source *src = &net->sources[net->inputs[i].source];
 		m->inputs[i] = (SignalGroup){net->inputs[i].name, a->input_offset[i], src->channels};
 		for (int ch = 0; ch < src->channels; ch++)
-			m->input_names[a->input_offset[i] + ch] =
-				src->channels == 1 ? net->inputs[i].name
-				: arena_printf(a->arena, "%s.%s", net->inputs[i].name,
-				               src->kind == SRC_DISTURBANCE ? disturbance_names[ch] : wrench_names[ch]);
+			m->input_names[a->input_offset[i] + ch] = asm_source_channel(a->arena, net->inputs[i].name, src, ch);
 	}
 	m->output_names = arena_alloc(a->arena, sizeof(char *) * (size_t)(a->nz + 1));
 	m->outputs = arena_alloc(a->arena, sizeof(SignalGroup) * (size_t)(net->n_outputs + 1));
@@ -110,8 +119,7 @@ static void name_signals(AsmCommon *a)
 		const Probe *pr = &net->probes[net->outputs[o].probe];
 		m->outputs[o] = (SignalGroup){net->outputs[o].name, 6 * o, 6};
 		for (int i = 0; i < 6; i++)
-			m->output_names[6 * o + i] = arena_printf(a->arena, "%s.%s", net->outputs[o].name,
-			                                          pr->quantity == OUT_ACC ? dof_names[i] : wrench_names[i]);
+			m->output_names[6 * o + i] = asm_probe_channel(a->arena, net->outputs[o].name, pr, i);
 	}
 }
 

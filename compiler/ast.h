@@ -92,8 +92,15 @@ typedef enum {
 	ST_MOTOR,     /* motor NAME : a on b;   (a the wheel, b the body taking the reaction) */
 	ST_PORT,      /* port NAME = a;    (a module exports one of its ports) */
 	ST_INPUT,     /* input NAME [= a]; */
-	ST_OUTPUT     /* output NAME = a; */
+	ST_OUTPUT,    /* output NAME = a; */
+	ST_WIRE       /* wire from -> to;  (signal side: from an output, to an input) */
 } StmtKind;
+
+typedef struct {          /* a signal and the channels taken from it: acc, acc[4], acc[4:6] */
+	Path *path;
+	int first, last;       /* 1-based, inclusive; 0 and 0 for every channel */
+	Loc loc;
+} Selection;
 
 typedef struct Stmt Stmt;
 typedef struct Module Module;
@@ -137,6 +144,7 @@ struct Stmt {
 	Arg *args;
 	int n_placements;      /* ST_INSTANCE */
 	Placement *placements;
+	Selection *from, *to;  /* ST_WIRE */
 };
 
 typedef struct {          /* one parsed file */

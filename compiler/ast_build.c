@@ -390,6 +390,40 @@ Stmt *ast_instance(ParseCtx *ctx, Span span, const char *name, Span name_span,
 	return s;
 }
 
+/* A channel number must be a whole number >= 1; a bad one is reported and taken as 1. */
+static int channel_number(ParseCtx *ctx, Span span, const Number *n)
+{
+	if (n->value >= 1 && n->value <= 1e6 && n->value == (double)(int)n->value)
+		return (int)n->value;
+	Loc loc = ast_loc(ctx, span);
+	diag_error(ctx->diag, &loc, "channel '%s' must be a whole number from 1", n->text);
+	return 1;
+}
+
+Selection *ast_selection(ParseCtx *ctx, Span span, Path *path, const Number *first, const Number *last)
+{
+	Selection *sel = arena_alloc(ctx->arena, sizeof *sel);
+	sel->path = path;
+	sel->loc = ast_loc(ctx, span);
+	if (first) {
+		sel->first = channel_number(ctx, span, first);
+		sel->last = last ? channel_number(ctx, span, last) : sel->first;
+		if (sel->last < sel->first) {
+			diag_error(ctx->diag, &sel->loc, "channel range [%d:%d] runs backwards", sel->first, sel->last);
+			sel->last = sel->first;
+		}
+	}
+	return sel;
+}
+
+Stmt *ast_wire(ParseCtx *ctx, Span span, Selection *from, Selection *to)
+{
+	Stmt *s = stmt_new(ctx, ST_WIRE, span);
+	s->from = from;
+	s->to = to;
+	return s;
+}
+
 Stmt *ast_link(ParseCtx *ctx, Span span, StmtKind kind, const char *name, Span name_span,
                Path *a, Path *b)
 {

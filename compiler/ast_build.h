@@ -122,6 +122,9 @@ Stmt *ast_module(ParseCtx *ctx, Span span, Span close);
 Stmt *ast_instance(ParseCtx *ctx, Span span, const char *name, Span name_span,
                    const char *module, Span module_span, ArgList *args, PlacementList *placements);
 /* connect, clamp, motor, port, input, output: a name (or NULL) and one or two paths. */
+/* first/last NULL: every channel; last NULL: the one channel first. */
+Selection *ast_selection(ParseCtx *ctx, Span span, Path *path, const Number *first, const Number *last);
+Stmt *ast_wire(ParseCtx *ctx, Span span, Selection *from, Selection *to);
 Stmt *ast_link(ParseCtx *ctx, Span span, StmtKind kind, const char *name, Span name_span,
                Path *a, Path *b);
 

@@ -59,19 +59,34 @@ static void print_totals(FILE *fp, const Netlist *net)
 		fprintf(fp, "    [%16.10g %16.10g %16.10g]\n", t.inertia[i * 3], t.inertia[i * 3 + 1], t.inertia[i * 3 + 2]);
 }
 
-static void print_signals(FILE *fp, Arena *arena, const Netlist *net)
+static const char *endpoint_text(Arena *arena, const Netlist *net, const Endpoint *e)
 {
 	static const char *const kinds[] = {"wheel disturbance [Fx Fy Fz Tx Ty]", "motor torque", "load wrench"};
-	for (int i = 0; i < net->n_inputs; i++) {
-		const Source *s = &net->sources[net->inputs[i].source];
-		fprintf(fp, "input  %-8s %d channel%s: %s on %s\n", net->inputs[i].name, s->channels,
-		        s->channels == 1 ? "" : "s", kinds[s->kind], net->elements[s->element].path);
-	}
-	for (int i = 0; i < net->n_outputs; i++) {
-		const Probe *p = &net->probes[net->outputs[i].probe];
-		fprintf(fp, "output %-8s 6 channels: %s at %s\n", net->outputs[i].name,
-		        p->quantity == OUT_ACC ? "acceleration" : "wrench applied through", port_text(arena, net, p->at));
-	}
+	const char *what;
+	if (e->kind == END_SOURCE)
+		what = arena_printf(arena, "%s on %s", kinds[net->sources[e->index].kind],
+		                    net->elements[net->sources[e->index].element].path);
+	else if (e->kind == END_PROBE)
+		what = arena_printf(arena, "%s at %s", net->probes[e->index].quantity == OUT_ACC ? "acceleration" : "wrench applied through",
+		                    port_text(arena, net, net->probes[e->index].at));
+	else
+		what = arena_printf(arena, "%s of %s '%s'", e->kind == END_BLOCK_IN ? "input" : "output",
+		                    net->blocks[e->index].kind_name, net->blocks[e->index].path);
+	return arena_printf(arena, "%d channel%s: %s", e->count, e->count == 1 ? "" : "s", what);
+}
+
+static void print_signals(FILE *fp, Arena *arena, const Netlist *net)
+{
+	for (int i = 0; i < net->n_inputs; i++)
+		fprintf(fp, "input  %-8s %s\n", net->inputs[i].name, endpoint_text(arena, net, &net->inputs[i].at));
+	for (int i = 0; i < net->n_outputs; i++)
+		fprintf(fp, "output %-8s %s\n", net->outputs[i].name, endpoint_text(arena, net, &net->outputs[i].at));
+	for (int i = 0; i < net->n_blocks; i++)
+		fprintf(fp, "block  %-8s %s: %d states, %d inputs, %d outputs\n", net->blocks[i].path,
+		        net->blocks[i].kind_name, net->blocks[i].nx, net->blocks[i].nu, net->blocks[i].ny);
+	for (int i = 0; i < net->n_wires; i++)
+		fprintf(fp, "wire   %s -> %s\n", endpoint_text(arena, net, &net->wires[i].from),
+		        endpoint_text(arena, net, &net->wires[i].to));
 }
 
 static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const char *file)

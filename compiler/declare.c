@@ -7,12 +7,6 @@
 
 #include "scope.h"
 
-typedef struct {
-	const char *name;
-	const char *unit;     /* expected unit text; NULL: 6x6 stiffness/damping, or a bare SI vector */
-	int rows, cols;
-	int required;
-} FieldSpec;
 
 typedef enum { SHAPE_ANY, SHAPE_STIFFNESS, SHAPE_DAMPING, SHAPE_PARTICIPATION } SpecialShape;
 
@@ -34,17 +28,6 @@ static const FieldSpec frame_fields[] = {
 
 static const Dim dim_metre = {{2, 0, 0, 0}};
 
-typedef struct {          /* the fields and ports of one block, evaluated in order */
-	LocalField *fields;   /* each array holds the block's item count */
-	int n_fields;
-	const Item **ports;
-	Value *port_values;
-	int n_ports;
-	const Item **blocks;
-	int n_blocks;
-	Transform frame;
-	const char *what;     /* "body 'plate'" for messages */
-} BlockValues;
 
 /* ---- reading a block ----------------------------------------------------------------- */
 static const FieldSpec *find_spec(const FieldSpec *specs, const char *name)
@@ -88,7 +71,7 @@ static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *
 	return 0;
 }
 
-static int read_block(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
+int block_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
 {
 	size_t n = (size_t)b->n_items + 1;
 	bv->fields = arena_alloc(r->arena, sizeof *bv->fields * n);
@@ -140,7 +123,7 @@ static int read_block(Resolver *r, Scope *s, const Block *b, const FieldSpec *sp
 	return status;
 }
 
-static const LocalField *field(const BlockValues *bv, const char *name)
+const LocalField *block_field(const BlockValues *bv, const char *name)
 {
 	for (int i = 0; i < bv->n_fields; i++)
 		if (!strcmp(bv->fields[i].name, name))
@@ -194,11 +177,11 @@ static int check_participation(Resolver *r, const LocalField *f, const char *wha
 	return 0;
 }
 
-static int check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv)
+int block_check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv)
 {
 	int status = 0;
 	for (const FieldSpec *s = specs; s->name; s++) {
-		const LocalField *f = field(bv, s->name);
+		const LocalField *f = block_field(bv, s->name);
 		if (!f) {
 			if (s->required) {
 				diag_error(r->diag, loc, "%s needs a field '%s' (%s)", bv->what, s->name, s->unit ? s->unit : "see docs/LANGUAGE.md");
@@ -206,7 +189,7 @@ static int check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, con
 			}
 			continue;
 		}
-		if (f->value.rows != s->rows || f->value.cols != s->cols) {
+		if (s->rows && (f->value.rows != s->rows || f->value.cols != s->cols)) {
 			diag_error(r->diag, &f->loc, "%s: '%s' must be %s, found a %dx%d value", bv->what, s->name,
 			           s->rows == 1 && s->cols == 1 ? "a scalar" : s->cols == 1 ? (s->rows == 3 ? "a 3-vector" : "a 6-vector")
 			           : s->rows == 3 ? "a 3x3 matrix (or diag(a, b, c))" : "a 6x6 matrix (or diag(...) of 6)",
@@ -221,6 +204,8 @@ static int check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, con
 				status |= check_six_by_six(r, f, bv->what, !strcmp(s->name, "damping"));
 			continue;
 		}
+		if (!strcmp(s->unit, "*"))
+			continue;   /* signal-block coefficients: SI numbers of any dimension */
 		char what[128];
 		snprintf(what, sizeof what, "%s: %s", bv->what, s->name);
 		status |= value_check_dim(r->diag, &f->loc, what, &f->value, strcmp(s->unit, "1") ? units_dim(s->unit) : dim_none, s->unit);
@@ -230,13 +215,13 @@ static int check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, con
 
 static double scalar(const BlockValues *bv, const char *name, double fallback)
 {
-	const LocalField *f = field(bv, name);
+	const LocalField *f = block_field(bv, name);
 	return f ? f->value.v[0] : fallback;
 }
 
 static void vector3(const BlockValues *bv, const char *name, double out[3])
 {
-	const LocalField *f = field(bv, name);
+	const LocalField *f = block_field(bv, name);
 	for (int i = 0; i < 3; i++)
 		out[i] = f ? f->value.v[i] : 0;
 }
@@ -267,7 +252,7 @@ static int check_mass(Resolver *r, const BlockValues *bv, const Loc *fallback, d
 {
 	if (mass > 0)
 		return 0;
-	const LocalField *f = field(bv, "mass");
+	const LocalField *f = block_field(bv, "mass");
 	diag_error(r->diag, f ? &f->loc : fallback, "%s: mass must be positive, found %g kg", bv->what, mass);
 	return -1;
 }
@@ -334,12 +319,12 @@ int declare_frame(Resolver *r, Scope *s, const Block *b, Transform *out)
 {
 	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
 	bv->what = arena_printf(r->arena, "frame '%s'", b->name);
-	if (read_block(r, s, b, frame_fields, bv) || check_fields(r, &b->name_loc, frame_fields, bv))
+	if (block_read(r, s, b, frame_fields, bv) || block_check_fields(r, &b->name_loc, frame_fields, bv))
 		return -1;
 	Transform local;
 	transform_identity(&local);
 	vector3(bv, "origin", local.origin);
-	const LocalField *rot = field(bv, "rotation");
+	const LocalField *rot = block_field(bv, "rotation");
 	if (rot && declare_rotation(r, &rot->loc, &rot->value, local.R))
 		return -1;
 	transform_compose(&bv->frame, &local, out);
@@ -379,7 +364,7 @@ static void rigid_data(const BlockValues *bv, Element *e, const double J_local[9
 
 static int declare_body(Resolver *r, const BlockValues *bv, Element *e)
 {
-	const LocalField *J = field(bv, "inertia");
+	const LocalField *J = block_field(bv, "inertia");
 	rigid_data(bv, e, J->value.v);
 	return check_mass(r, bv, &J->loc, e->mass) || check_inertia(r, &J->loc, bv->what, J->value.v) ? -1 : 0;
 }
@@ -391,7 +376,7 @@ static int declare_spring(Resolver *r, const BlockValues *bv, Element *e, const 
 		           bv->what, e->n_ports);
 		return -1;
 	}
-	const LocalField *K = field(bv, "stiffness"), *C = field(bv, "damping"), *axes = field(bv, "axes");
+	const LocalField *K = block_field(bv, "stiffness"), *C = block_field(bv, "damping"), *axes = block_field(bv, "axes");
 	double local_at[3], R_local[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 	vector3(bv, "at", local_at);
 	transform_point(&bv->frame, local_at, e->at);
@@ -434,7 +419,7 @@ static void spin_frame(const double R[9], const double axis_local[3], Element *e
 static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, const Loc *loc)
 {
 	double axis[3] = {0, 0, 1};
-	const LocalField *a = field(bv, "axis");
+	const LocalField *a = block_field(bv, "axis");
 	if (a) {
 		memcpy(axis, a->value.v, sizeof axis);
 		if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) {
@@ -501,7 +486,7 @@ static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const I
 		           owner->what, it->block->keyword);
 		return -1;
 	}
-	if (read_block(r, s, it->block, mode_fields, bv) || check_fields(r, &it->block->keyword_loc, mode_fields, bv))
+	if (block_read(r, s, it->block, mode_fields, bv) || block_check_fields(r, &it->block->keyword_loc, mode_fields, bv))
 		return -1;
 	m->omega = scalar(bv, "freq", 0);
 	m->zeta = scalar(bv, "damping", 0);
@@ -511,7 +496,7 @@ static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const I
 		           bv->what);
 		return -1;
 	}
-	const double *l = field(bv, "participation")->value.v, *R = owner->frame.R;
+	const double *l = block_field(bv, "participation")->value.v, *R = owner->frame.R;
 	for (int b = 0; b < 2; b++)   /* l_global = blkdiag(R, R) l_local */
 		for (int i = 0; i < 3; i++)
 			m->participation[3 * b + i] = R[i * 3] * l[3 * b] + R[i * 3 + 1] * l[3 * b + 1] + R[i * 3 + 2] * l[3 * b + 2];
@@ -524,7 +509,7 @@ static int declare_appendage(Resolver *r, Scope *s, const BlockValues *bv, Eleme
 		diag_error(r->diag, loc, "%s needs exactly one port (its root), found %d", bv->what, e->n_ports);
 		return -1;
 	}
-	const LocalField *J = field(bv, "inertia");
+	const LocalField *J = block_field(bv, "inertia");
 	rigid_data(bv, e, J->value.v);
 	if (check_mass(r, bv, &J->loc, e->mass) || check_inertia(r, &J->loc, bv->what, J->value.v))
 		return -1;
@@ -558,7 +543,7 @@ static int find_kind(Resolver *r, const Block *b)
 	if (near)
 		diag_error(r->diag, &b->keyword_loc, "unknown element kind '%s' (did you mean '%s'?)", b->keyword, near);
 	else
-		diag_error(r->diag, &b->keyword_loc, "unknown element kind '%s' (known: body, spring, isolator, flywheel, appendage)",
+		diag_error(r->diag, &b->keyword_loc, "unknown element kind '%s' (known: body, spring, isolator, flywheel, appendage; signal blocks: gain, integrator, pd, ss, tf, rpe_filter, sum)",
 		           b->keyword);
 	return -1;
 }
@@ -566,7 +551,7 @@ static int find_kind(Resolver *r, const Block *b)
 static int declare_kind(Resolver *r, Scope *s, const Block *b, int kind, BlockValues *bv, Element *e)
 {
 	const FieldSpec *specs = element_kinds[kind].fields;
-	if (read_block(r, s, b, specs, bv) | check_fields(r, &b->name_loc, specs, bv) | add_ports(r, bv, e))
+	if (block_read(r, s, b, specs, bv) | block_check_fields(r, &b->name_loc, specs, bv) | add_ports(r, bv, e))
 		return -1;
 	if (e->kind != EL_APPENDAGE && bv->n_blocks) {
 		diag_error(r->diag, &bv->blocks[0]->block->keyword_loc, "%s: unexpected block '%s'", bv->what,
@@ -589,6 +574,9 @@ static int declare_kind(Resolver *r, Scope *s, const Block *b, int kind, BlockVa
 int declare_element(Resolver *r, Scope *s, const Stmt *st)
 {
 	const Block *b = st->block;
+	int signal = declare_signal_block(r, s, st);
+	if (signal <= 0)
+		return signal;
 	int kind = find_kind(r, b);
 	if (kind < 0)
 		return -1;

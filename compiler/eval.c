@@ -345,18 +345,42 @@ static int call_rot(EvalEnv *env, const Expr *e, Value *out)
 	return 0;
 }
 
+/* diagonal(M): the diagonal of a square matrix, as a vector. */
+static int call_diagonal(EvalEnv *env, const Expr *e, Value *out)
+{
+	Value m;
+	if (e->n != 1)
+		return fail(env, &e->loc, "%s() takes one square matrix", "diagonal");
+	if (eval_expr(env, e->a[0], &m))
+		return -1;
+	if (m.rows != m.cols)
+		return fail(env, &e->a[0]->loc, "%s() takes a square matrix", "diagonal");
+	*out = value_matrix(env->arena, m.rows, 1);
+	for (int i = 0; i < m.rows; i++) {
+		out->v[i] = m.v[i * m.cols + i];
+		out->dim[i] = m.dim[i * m.cols + i];
+	}
+	return 0;
+}
+
 static int eval_call(EvalEnv *env, const Expr *e, Value *out)
 {
-	static const char *const known[] = {"sqrt", "sin", "cos", "tan", "atan2", "diag", "rot"};
+	static const char *const known[] = {"sqrt", "sin", "cos", "tan", "atan2", "diag", "rot",
+	                                    "diagonal", "total_inertia"};
 	const char *f = e->text;
 	if (!strcmp(f, "diag"))
 		return call_diag(env, e, out);
 	if (!strcmp(f, "rot"))
 		return call_rot(env, e, out);
+	if (!strcmp(f, "diagonal"))
+		return call_diagonal(env, e, out);
 	for (int i = 0; i < 5; i++)
 		if (!strcmp(f, known[i]))
 			return call_math(env, e, out);
-	const char *near = diag_nearest(f, known, 7);
+	int handled = env->call ? env->call(env->ctx, e, out) : 0;
+	if (handled)
+		return handled < 0 ? -1 : 0;
+	const char *near = diag_nearest(f, known, 9);
 	if (near)
 		diag_error(env->diag, &e->loc, "unknown function '%s' (did you mean '%s'?)", f, near);
 	else

@@ -20,12 +20,16 @@ typedef struct {
 /* Returns 1 (found: *out set), 0 (not a known name), or -1 (error already reported). */
 typedef int (*NameLookup)(void *ctx, const Path *path, Value *out);
 
+/* Functions that need the netlist (total_inertia): 1 handled, 0 unknown, -1 error reported. */
+typedef int (*CallHook)(void *ctx, const Expr *call, Value *out);
+
 typedef struct {
 	Arena *arena;
 	Diag *diag;
 	NameLookup lookup;
 	void *ctx;
 	int depth;          /* recursion guard */
+	CallHook call;      /* may be NULL */
 } EvalEnv;
 
 enum { EVAL_MAX_DEPTH = 256 };

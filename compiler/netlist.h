@@ -78,15 +78,50 @@ typedef struct {
 	Loc loc;
 } Probe;
 
+/* ---- the signal side: control blocks and wires (issue 6) ---- */
+typedef enum { BLK_GAIN, BLK_INTEGRATOR, BLK_PD, BLK_SS, BLK_TF, BLK_RPE_FILTER, BLK_SUM } BlockKind;
+
+typedef struct {           /* a named group of a block's inputs or outputs */
+	const char *name;
+	int offset, count;
+} BlockPort;
+
+/* A linear block on SI signals: x' = A x + B u, y = C x + D u (column-major, arena). */
+typedef struct {
+	BlockKind kind;
+	const char *kind_name;
+	const char *path;
+	Loc loc;
+	int nx, nu, ny;
+	double *A, *B, *C, *D;
+	int n_in, n_out;
+	BlockPort *in, *out;
+} SignalBlock;
+
+typedef enum { END_SOURCE, END_PROBE, END_BLOCK_IN, END_BLOCK_OUT } EndKind;
+typedef struct {           /* channels first .. first+count-1 of a source, probe or block port */
+	EndKind kind;
+	int index;               /* source, probe or block */
+	int first, count;        /* channels within that signal (block: within the whole block) */
+	Loc loc;
+} Endpoint;
+
+typedef struct {
+	Endpoint from, to;       /* from a probe or block output, to a source or block input */
+	Loc loc;
+} Wire;
+
 typedef struct {
 	const char *name;
-	int source;              /* index into sources */
+	int source;              /* index into sources, or -1 when the input feeds a block */
+	Endpoint at;             /* always set: END_SOURCE or END_BLOCK_IN */
 	Loc loc;
 } InputDecl;
 
 typedef struct {
 	const char *name;
-	int probe;               /* index into probes */
+	int probe;               /* index into probes, or -1 when a block gives it */
+	Endpoint at;             /* always set: END_PROBE or END_BLOCK_OUT */
 	Loc loc;
 } OutputDecl;
 
@@ -117,6 +152,9 @@ typedef struct Netlist {
 	ExportedPort *exports;
 	int n_analyses;
 	const Block **analyses;  /* parsed, checked later */
+	int n_blocks, n_wires;
+	SignalBlock *blocks;
+	Wire *wires;
 } Netlist;
 
 static inline int element_is_rigid(const Element *e) { return e->kind != EL_SPRING; }

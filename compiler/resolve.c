@@ -81,13 +81,65 @@ static void error_unknown(Resolver *r, Scope *s, const Loc *loc, const char *wha
 }
 
 /* ---- paths ---------------------------------------------------------------------------- */
-typedef enum { REF_NONE, REF_PORT, REF_SOURCE, REF_PROBE, REF_ELEMENT, REF_CLAMP } RefKind;
+typedef enum { REF_NONE, REF_PORT, REF_SOURCE, REF_PROBE, REF_ELEMENT, REF_CLAMP, REF_BLOCK_IN, REF_BLOCK_OUT } RefKind;
 typedef struct {
 	RefKind kind;
 	PortRef port;
-	int index;        /* source, probe, element or clamp */
+	int index;        /* source, probe, element, clamp or block */
+	Endpoint end;     /* REF_BLOCK_IN, REF_BLOCK_OUT: the block port's channels */
 	int consumed;     /* path parts used */
 } Ref;
+
+/* The signal a reference names, as the endpoint of an input, output or wire. */
+static Endpoint ref_endpoint(const Resolver *r, const Ref *ref, const Loc *loc)
+{
+	Endpoint e = ref->end;
+	if (ref->kind == REF_SOURCE)
+		e = (Endpoint){END_SOURCE, ref->index, 0, r->net->sources[ref->index].channels, *loc};
+	else if (ref->kind == REF_PROBE)
+		e = (Endpoint){END_PROBE, ref->index, 0, 6, *loc};
+	e.loc = *loc;
+	return e;
+}
+
+static void ref_from_endpoint(const Endpoint *e, Ref *ref)
+{
+	ref->kind = e->kind == END_SOURCE ? REF_SOURCE : e->kind == END_PROBE ? REF_PROBE
+	          : e->kind == END_BLOCK_IN ? REF_BLOCK_IN : REF_BLOCK_OUT;
+	ref->index = e->index;
+	ref->end = *e;
+}
+
+/* BLOCK.PORT: one of a signal block's named inputs or outputs. */
+static int resolve_block_port(Resolver *r, const Path *p, int i, int block, Ref *ref)
+{
+	const SignalBlock *b = &r->net->blocks[block];
+	if (i >= p->n) {
+		diag_error(r->diag, &p->loc, "name one of the ports of %s '%s' (e.g. '%s.%s')", b->kind_name, b->path,
+		           p->names[p->n - 1], b->out[0].name);
+		return -1;
+	}
+	for (int dir = 0; dir < 2; dir++) {
+		const BlockPort *ports = dir ? b->out : b->in;
+		int n = dir ? b->n_out : b->n_in;
+		for (int k = 0; k < n; k++)
+			if (!strcmp(ports[k].name, p->names[i])) {
+				ref->kind = dir ? REF_BLOCK_OUT : REF_BLOCK_IN;
+				ref->index = block;
+				ref->end = (Endpoint){dir ? END_BLOCK_OUT : END_BLOCK_IN, block, ports[k].offset, ports[k].count, p->loc};
+				ref->consumed = i + 1;
+				return 0;
+			}
+	}
+	char list[256] = "";
+	size_t len = 0;
+	for (int k = 0; k < b->n_in && len < 200; k++)
+		len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", len ? ", " : "", b->in[k].name);
+	for (int k = 0; k < b->n_out && len < 200; k++)
+		len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", len ? ", " : "", b->out[k].name);
+	diag_error(r->diag, &p->locs[i], "unknown port '%s' of %s '%s' (it has %s)", p->names[i], b->kind_name, b->path, list);
+	return -1;
+}
 
 static const char *path_text(Resolver *r, const Path *p, int n)
 {
@@ -210,17 +262,20 @@ static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 			ref->port = sym->port;
 			ref->consumed = i + 1;
 			return i + 1 < p->n ? resolve_port_suffix(r, p, i + 1, ref) : 0;
-		case SYM_INPUT:
 		case SYM_MOTOR:
 			ref->kind = REF_SOURCE;
 			ref->index = sym->index;
 			ref->consumed = i + 1;
 			return 0;
+		case SYM_INPUT:
 		case SYM_OUTPUT:
-			ref->kind = REF_PROBE;
-			ref->index = sym->index;
+			ref_from_endpoint(&sym->end, ref);
 			ref->consumed = i + 1;
 			return 0;
+		case SYM_BLOCK:
+			if (sym->index < 0)
+				return -1;   /* its declaration failed and was reported */
+			return resolve_block_port(r, p, i + 1, sym->index, ref);
 		case SYM_CLAMP:
 			ref->kind = REF_CLAMP;
 			ref->index = sym->index;
@@ -233,7 +288,7 @@ static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 			}
 			return 0;
 		default:
-			diag_error(r->diag, &p->locs[i], "'%s' is a %s, not part of the mechanism", p->names[i],
+			diag_error(r->diag, &p->locs[i], "'%s' is a %s, not a part or a signal", p->names[i],
 			           sym->kind == SYM_PARAM ? "param" : sym->kind == SYM_MODULE ? "module" : "frame");
 			return -1;
 		}
@@ -339,11 +394,103 @@ static int lookup_name(void *ctx, const Path *p, Value *out)
 	return 1;
 }
 
+/* The elements a name covers: one element, or every element of an instance. */
+static int elements_of(LookupCtx *c, const Expr *arg, int *first, int *last)
+{
+	if (arg->kind != EX_NAME) {
+		diag_error(c->r->diag, &arg->loc, "total_inertia(): name an instance or an element here");
+		return -1;
+	}
+	Scope *s = c->s;
+	const Path *p = arg->path;
+	for (int i = 0; i < p->n; i++) {
+		Symbol *sym = scope_find_local(s, p->names[i]);
+		if (sym && sym->kind == SYM_INSTANCE && i + 1 < p->n) {
+			s = sym->instance;
+			continue;
+		}
+		if (sym && sym->kind == SYM_ELEMENT && i + 1 == p->n && sym->index >= 0) {
+			*first = sym->index;
+			*last = sym->index + 1;
+			return 0;
+		}
+		if (sym && sym->kind == SYM_INSTANCE && i + 1 == p->n) {
+			*first = *last = -1;   /* the instance's elements: by path prefix */
+			return 1;
+		}
+		break;
+	}
+	diag_error(c->r->diag, &arg->loc, "total_inertia(): '%s' is not an instance or an element", p->names[p->n - 1]);
+	return -1;
+}
+
+static int covers(const Netlist *net, int e, const char *prefix)
+{
+	return !strncmp(net->elements[e].path, prefix, strlen(prefix));
+}
+
+/* total_inertia(POINT, PART...): the 3x3 rigid inertia of the parts about POINT (kg*m^2),
+ * parts being instances or elements; appendages count as rigid. */
+static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
+{
+	if (e->n < 2) {
+		diag_error(c->r->diag, &e->loc, "total_inertia() takes a point and at least one instance or element");
+		return -1;
+	}
+	Value point;
+	EvalEnv env = {c->r->arena, c->r->diag, lookup_name, c, 0, NULL};
+	if (eval_expr(&env, e->a[0], &point))
+		return -1;
+	if (point.rows != 3 || point.cols != 1) {
+		diag_error(c->r->diag, &e->a[0]->loc, "total_inertia(): the first argument is the point (x, y, z) or a port");
+		return -1;
+	}
+	double o[3];
+	transform_point(c->frame, point.v, o);
+	const Netlist *net = c->r->net;
+	double J[9] = {0};
+	for (int k = 1; k < e->n; k++) {
+		int first, last, whole = elements_of(c, e->a[k], &first, &last);
+		if (whole < 0)
+			return -1;
+		const char *prefix = whole ? arena_printf(c->r->arena, "%s%s.", c->s->prefix,
+		                                          path_text(c->r, e->a[k]->path, e->a[k]->path->n)) : "";
+		for (int i = 0; i < net->n_elements; i++) {
+			const Element *el = &net->elements[i];
+			if (!element_is_rigid(el) || (whole ? !covers(net, i, prefix) : (i < first || i >= last)))
+				continue;
+			double d[3] = {el->com[0] - o[0], el->com[1] - o[1], el->com[2] - o[2]};
+			double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+			for (int a = 0; a < 3; a++)
+				for (int b = 0; b < 3; b++)
+					J[a * 3 + b] += el->inertia[a * 3 + b] + el->mass * ((a == b ? d2 : 0) - d[a] * d[b]);
+		}
+	}
+	/* in the coordinates of the caller: R^T J R */
+	double Rt[9];
+	mat3_transpose(c->frame->R, Rt);
+	mat3_rotate(Rt, J, J);
+	*out = value_matrix(c->r->arena, 3, 3);
+	Dim inertia = {{4, 2, 0, 0}};
+	for (int i = 0; i < 9; i++) {
+		out->v[i] = J[i];
+		out->dim[i] = inertia;
+	}
+	return 0;
+}
+
+static int call_hook(void *ctx, const Expr *e, Value *out)
+{
+	if (strcmp(e->text, "total_inertia"))
+		return 0;
+	return call_total_inertia(ctx, e, out) ? -1 : 1;
+}
+
 int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields, int n_fields,
                const Expr *e, Value *out)
 {
 	LookupCtx ctx = {r, s, frame, fields, n_fields};
-	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0};
+	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0, call_hook};
 	return eval_expr(&env, e, out);
 }
 
@@ -571,32 +718,38 @@ static int resolve_export_port(Resolver *r, Scope *s, const Stmt *st)
 	return 0;
 }
 
+static int input_needs_source(Resolver *r, const Stmt *st)
+{
+	diag_error(r->diag, &st->a->loc, "input '%s' needs a source: a flywheel's disturbance, a motor, a port's load, or a block's input",
+	           st->name);
+	return -1;
+}
+
 static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
 {
-	int source;
-	if (!st->a) {   /* input NAME;  exports the motor (or input) NAME of this scope */
+	Endpoint end;
+	if (!st->a) {   /* input NAME;  exports the motor NAME of this scope */
 		Symbol *sym = scope_find_local(s, st->name);
 		if (!sym || sym->kind != SYM_MOTOR) {
 			diag_error(r->diag, &st->name_loc, "input '%s' names no motor here; write 'input %s = SOURCE;'",
 			           st->name, st->name);
 			return -1;
 		}
-		source = sym->index;
+		Ref ref = {REF_SOURCE, {0, 0}, sym->index, {0}, 1};
+		end = ref_endpoint(r, &ref, &st->loc);
 		sym->kind = SYM_INPUT;   /* the motor is now seen under its input name */
+		sym->end = end;
 	} else {
 		Ref ref;
 		if (resolve_path(r, s, st->a, &ref) || expect_all_consumed(r, st->a, &ref))
 			return -1;
-		if (ref.kind != REF_SOURCE) {
-			diag_error(r->diag, &st->a->loc, "input '%s' needs a source: a flywheel's disturbance, a motor, or a port's load",
-			           st->name);
-			return -1;
-		}
-		source = ref.index;
+		if (ref.kind != REF_SOURCE && ref.kind != REF_BLOCK_IN)
+			return input_needs_source(r, st);
+		end = ref_endpoint(r, &ref, &st->a->loc);
 		Symbol *sym = scope_add(r, s, st->name, SYM_INPUT, &st->name_loc);
 		if (!sym)
 			return -1;
-		sym->index = source;
+		sym->end = end;
 	}
 	if (top) {
 		Netlist *net = r->net;
@@ -606,7 +759,7 @@ static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
 				return -1;
 			}
 		InputDecl *in = resolver_push(r, (void **)&net->inputs, &net->n_inputs, &r->cap_inputs, sizeof *in);
-		*in = (InputDecl){st->name, source, st->name_loc};
+		*in = (InputDecl){st->name, end.kind == END_SOURCE ? end.index : -1, end, st->name_loc};
 	}
 	return 0;
 }
@@ -616,20 +769,76 @@ static int resolve_output(Resolver *r, Scope *s, const Stmt *st, int top)
 	Ref ref;
 	if (resolve_path(r, s, st->a, &ref) || expect_all_consumed(r, st->a, &ref))
 		return -1;
-	if (ref.kind != REF_PROBE) {
-		diag_error(r->diag, &st->a->loc, "output '%s' needs a signal: PORT.acc, PORT.wrench or CLAMP.wrench",
+	if (ref.kind != REF_PROBE && ref.kind != REF_BLOCK_OUT) {
+		diag_error(r->diag, &st->a->loc, "output '%s' needs a signal: PORT.acc, PORT.wrench, CLAMP.wrench or a block's output",
 		           st->name);
 		return -1;
 	}
+	Endpoint end = ref_endpoint(r, &ref, &st->a->loc);
 	Symbol *sym = scope_add(r, s, st->name, SYM_OUTPUT, &st->name_loc);
 	if (!sym)
 		return -1;
-	sym->index = ref.index;
+	sym->end = end;
 	if (top) {
 		Netlist *net = r->net;
 		OutputDecl *o = resolver_push(r, (void **)&net->outputs, &net->n_outputs, &r->cap_outputs, sizeof *o);
-		*o = (OutputDecl){st->name, ref.index, st->name_loc};
+		*o = (OutputDecl){st->name, end.kind == END_PROBE ? end.index : -1, end, st->name_loc};
 	}
+	return 0;
+}
+
+/* ---- wires ----------------------------------------------------------------------------- */
+static const char *endpoint_what(EndKind k)
+{
+	static const char *const what[] = {"a mechanical input", "a mechanical output", "a block input", "a block output"};
+	return what[k];
+}
+
+/* Narrows an endpoint to the selected channels [first:last] (1-based). */
+static int select_channels(Resolver *r, const Selection *sel, Endpoint *e)
+{
+	if (!sel->first)
+		return 0;
+	if (sel->last > e->count) {
+		diag_error(r->diag, &sel->loc, "channels [%d:%d] asked of a signal with %d channel%s", sel->first, sel->last,
+		           e->count, e->count == 1 ? "" : "s");
+		return -1;
+	}
+	e->first += sel->first - 1;
+	e->count = sel->last - sel->first + 1;
+	return 0;
+}
+
+static int wire_end(Resolver *r, Scope *s, const Selection *sel, int is_from, Endpoint *e)
+{
+	Ref ref;
+	if (resolve_path(r, s, sel->path, &ref) || expect_all_consumed(r, sel->path, &ref))
+		return -1;
+	int ok = is_from ? ref.kind == REF_PROBE || ref.kind == REF_BLOCK_OUT
+	                 : ref.kind == REF_SOURCE || ref.kind == REF_BLOCK_IN;
+	if (!ok) {
+		int is_signal = ref.kind == REF_PROBE || ref.kind == REF_BLOCK_OUT || ref.kind == REF_SOURCE || ref.kind == REF_BLOCK_IN;
+		diag_error(r->diag, &sel->loc, "a wire runs from an output (PORT.acc, PORT.wrench, BLOCK.out) to an input (a motor, PORT.load, a disturbance, BLOCK.in); this %s is %s",
+		           is_from ? "start" : "end", is_signal ? endpoint_what(ref_endpoint(r, &ref, &sel->loc).kind) : "not a signal");
+		return -1;
+	}
+	*e = ref_endpoint(r, &ref, &sel->loc);
+	return select_channels(r, sel, e);
+}
+
+int resolve_wire(Resolver *r, Scope *s, const Stmt *st)
+{
+	Wire w = {{0}, {0}, st->loc};
+	if (wire_end(r, s, st->from, 1, &w.from) | wire_end(r, s, st->to, 0, &w.to))
+		return -1;
+	if (w.from.count != w.to.count) {
+		diag_error(r->diag, &st->loc, "wire joins %d channel%s to %d: select channels with [first:last]", w.from.count,
+		           w.from.count == 1 ? "" : "s", w.to.count);
+		return -1;
+	}
+	Netlist *net = r->net;
+	Wire *slot = resolver_push(r, (void **)&net->wires, &net->n_wires, &r->cap_wires, sizeof *slot);
+	*slot = w;
 	return 0;
 }
 
@@ -832,6 +1041,8 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 		return resolve_input(r, s, st, top);
 	case ST_OUTPUT:
 		return resolve_output(r, s, st, top);
+	case ST_WIRE:
+		return resolve_wire(r, s, st);
 	case ST_ANALYSIS: {
 		if (!top) {
 			diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
@@ -853,7 +1064,7 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 static int is_wiring(StmtKind kind)
 {
 	return kind == ST_CONNECT || kind == ST_CLAMP || kind == ST_MOTOR || kind == ST_PORT ||
-	       kind == ST_INPUT || kind == ST_OUTPUT;
+	       kind == ST_INPUT || kind == ST_OUTPUT || kind == ST_WIRE;
 }
 
 static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)

@@ -9,7 +9,7 @@
 
 typedef enum {
 	SYM_PARAM, SYM_MODULE, SYM_FRAME, SYM_ELEMENT, SYM_INSTANCE,
-	SYM_PORT, SYM_INPUT, SYM_OUTPUT, SYM_CLAMP, SYM_MOTOR
+	SYM_PORT, SYM_INPUT, SYM_OUTPUT, SYM_CLAMP, SYM_MOTOR, SYM_BLOCK
 } SymbolKind;
 
 typedef struct Scope Scope;
@@ -18,7 +18,8 @@ typedef struct {
 	const char *name;
 	SymbolKind kind;
 	Loc loc;
-	int index;            /* element, source (input, motor), probe (output), clamp */
+	int index;            /* element, source (input, motor), probe (output), clamp, block */
+	Endpoint end;         /* SYM_INPUT / SYM_OUTPUT of a module: where the signal goes or comes from */
 	PortRef port;         /* SYM_PORT */
 	Param param;          /* SYM_PARAM */
 	const Stmt *module;   /* SYM_MODULE */
@@ -45,7 +46,7 @@ typedef struct {
 	int n_files;
 	const char **files;        /* include stack, for cycle detection */
 	int cap_elements, cap_connections, cap_clamps, cap_sources, cap_probes;
-	int cap_inputs, cap_outputs, cap_params, cap_exports, cap_analyses;
+	int cap_inputs, cap_outputs, cap_params, cap_exports, cap_analyses, cap_blocks, cap_wires;
 } Resolver;
 
 enum { RESOLVE_MAX_DEPTH = 32, RESOLVE_MAX_INCLUDES = 64 };
@@ -70,6 +71,38 @@ int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields
 
 /* Grows an arena array by one element and returns a pointer to it. */
 void *resolver_push(Resolver *r, void **array, int *n, int *cap, size_t size);
+
+typedef struct {
+	const char *name;
+	const char *unit;     /* expected unit text; NULL: 6x6 stiffness/damping, or a bare SI vector;
+	                         "*": any dimension (signal blocks work on SI numbers) */
+	int rows, cols;       /* 0 rows: any shape */
+	int required;
+} FieldSpec;
+
+typedef struct {          /* the fields and ports of one block, evaluated in order */
+	LocalField *fields;   /* each array holds the block's item count */
+	int n_fields;
+	const Item **ports;
+	Value *port_values;
+	int n_ports;
+	const Item **blocks;
+	int n_blocks;
+	Transform frame;
+	const char *what;     /* "body 'plate'" for messages */
+} BlockValues;
+
+/* declare.c: evaluates a block's fields and ports in order (each may use those before it),
+ * checking names against specs; then block_check_fields checks presence, shapes and units. */
+int block_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv);
+int block_check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv);
+const LocalField *block_field(const BlockValues *bv, const char *name);
+
+/* signals.c: a control block declaration (gain, integrator, pd, ss, tf, rpe_filter, sum).
+ * Returns 1 if b's keyword is not a signal block kind (nothing done), 0 ok, -1 error. */
+int declare_signal_block(Resolver *r, Scope *s, const Stmt *st);
+/* signals.c: wire FROM -> TO; */
+int resolve_wire(Resolver *r, Scope *s, const Stmt *st);
 
 /* declare.c: an element declaration in scope s, appended to r->net. Returns 0 if valid. */
 int declare_element(Resolver *r, Scope *s, const Stmt *st);

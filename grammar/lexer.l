@@ -82,6 +82,7 @@ STRAY     [^ \t\r\n\f\v#"A-Za-z0-9_.;,()\[\]{}=:+\-*/^]
 {WORD}              return word(yyextra, yylval, yylloc, yytext, (int)yyleng);
 
 "--"                return token(yyextra, yylloc, TOK_DASHDASH);
+"->"                return token(yyextra, yylloc, TOK_ARROW);
 [(\[{]              return open_bracket(yyextra, yylloc, yytext[0]);
 [)\]}]              return close_bracket(yyextra, yylloc, yytext[0]);
 [;,=:.+\-*/^]       return token(yyextra, yylloc, yytext[0]);
@@ -149,7 +150,7 @@ static const struct Keyword { const char *name; int kind; } keywords[] = {
 	{ "input", TOK_INPUT }, { "instance", TOK_INSTANCE }, { "mate", TOK_MATE },
 	{ "module", TOK_MODULE }, { "motor", TOK_MOTOR }, { "on", TOK_ON },
 	{ "output", TOK_OUTPUT }, { "param", TOK_PARAM }, { "port", TOK_PORT },
-	{ "rotate", TOK_ROTATE },
+	{ "rotate", TOK_ROTATE }, { "wire", TOK_WIRE },
 };
 
 static int keyword_cmp(const void *key, const void *entry)

@@ -65,6 +65,7 @@ static int in_step(const ParseCtx *ctx)
 	ArgList *args;
 	Placement *placement;
 	PlacementList *placements;
+	Selection *sel;
 }
 
 %token START_EXPR "start of expression"
@@ -75,8 +76,9 @@ static int in_step(const ParseCtx *ctx)
 %token <str> PARAM "param" INCLUDE "include" MODULE "module" INSTANCE "instance"
 %token <str> CONNECT "connect" CLAMP "clamp" MOTOR "motor" PORT "port"
 %token <str> INPUT "input" OUTPUT "output" ANALYSIS "analysis" FRAME "frame"
-%token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on"
+%token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on" WIRE "wire"
 %token DASHDASH "--"
+%token ARROW "->"
 
 %type <stmt> stmt
 %type <item> item
@@ -86,6 +88,7 @@ static int in_step(const ParseCtx *ctx)
 %type <placements> placements
 %type <placement> placement
 %type <path> path
+%type <sel> selection
 %type <expr> expr sum term unary power postfix primary list rows
 
 %%
@@ -116,6 +119,7 @@ stmt
 	| "instance" IDENT '=' IDENT '(' actuals ')' placements ';'
 	                                           { $$ = ast_instance(ctx, @$, $2, @2, $4, @4, $6, $8); }
 	| "connect" path "--" path ';'             { $$ = ast_link(ctx, @$, ST_CONNECT, NULL, @$, $2, $4); }
+	| "wire" selection "->" selection ';'      { $$ = ast_wire(ctx, @$, $2, $4); }
 	| "clamp" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_CLAMP, $2, @2, $4, NULL); }
 	| "clamp" path ';'                         { $$ = ast_link(ctx, @$, ST_CLAMP, NULL, @$, $2, NULL); }
 	| "motor" IDENT ':' path "on" path ';'     { $$ = ast_link(ctx, @$, ST_MOTOR, $2, @2, $4, $6); }
@@ -172,6 +176,13 @@ placement
 	| "rotate" expr                            { $$ = ast_placement(ctx, @$, PL_ROTATE, $2, NULL, @$, NULL); }
 	| "frame" IDENT                            { $$ = ast_placement(ctx, @$, PL_IN_FRAME, NULL, $2, @2, NULL); }
 	| "mate" IDENT "on" path                   { $$ = ast_placement(ctx, @$, PL_MATE, NULL, $2, @2, $4); }
+	;
+
+/* a signal, optionally a channel or a range of channels of it: d, acc[4], acc[4:6] */
+selection
+	: path                                     { $$ = ast_selection(ctx, @$, $1, NULL, NULL); }
+	| path '[' NUMBER ']'                      { $$ = ast_selection(ctx, @$, $1, &$3, NULL); }
+	| path '[' NUMBER ':' NUMBER ']'           { $$ = ast_selection(ctx, @$, $1, &$3, &$5); }
 	;
 
 /* ---- items inside { } --------------------------------------------------------------- */
@@ -284,7 +295,7 @@ static int is_statement_start(yysymbol_kind_t k)
 	case YYSYMBOL_PARAM: case YYSYMBOL_INCLUDE: case YYSYMBOL_MODULE: case YYSYMBOL_INSTANCE:
 	case YYSYMBOL_CONNECT: case YYSYMBOL_CLAMP: case YYSYMBOL_MOTOR: case YYSYMBOL_PORT:
 	case YYSYMBOL_INPUT: case YYSYMBOL_OUTPUT: case YYSYMBOL_ANALYSIS: case YYSYMBOL_FRAME:
-	case YYSYMBOL_IDENT:
+	case YYSYMBOL_WIRE: case YYSYMBOL_IDENT:
 		return 1;
 	default:
 		return 0;
@@ -387,7 +398,7 @@ static void describe_expected(char *buf, size_t size, const yysymbol_kind_t *exp
  * say so. */
 static void suggest_keyword(ParseCtx *ctx, const yysymbol_kind_t *exp, int n)
 {
-	static const char *const keywords[] = { "param", "include", "module", "instance", "connect",
+	static const char *const keywords[] = { "param", "include", "module", "instance", "connect", "wire",
 		"clamp", "motor", "port", "input", "output", "analysis", "frame" };
 	const LexToken *first = &ctx->tok[2], *second = &ctx->tok[1];
 	int in_block = ctx->n_open > 0 && ctx->open[ctx->n_open - 1].block;
