@@ -57,6 +57,7 @@ typedef struct ParseCtx {
 	LexToken tok[3];       /* tok[0] the parser's lookahead, tok[1] and tok[2] before it */
 	int depth;             /* ( [ { open, as the lexer counts them */
 	int aborted;           /* nesting limit or error limit hit: the lexer sends end of file */
+	int pending_semicolon; /* after an unterminated string: one ';' to send */
 	int unclosed_reported;
 	/* parser */
 	int n_open;

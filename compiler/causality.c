@@ -76,8 +76,15 @@ static int link_ports(Ctx *x)
 	for (int i = 0; i < net->n_clamps; i++) {
 		int p = sp(c, net->clamps[i].at);
 		if (c->link[p] != LINK_NONE) {
-			diag_error(x->diag, &net->clamps[i].loc, "port '%s' is clamped and also %s", port_name(x, p),
-			           c->link[p] == LINK_CLAMP ? "clamped before" : "connected");
+			if (c->link[p] == LINK_CLAMP) {
+				diag_error(x->diag, &net->clamps[i].loc, "port '%s' is clamped twice", port_name(x, p));
+				for (int k = 0; k < i; k++)
+					if (sp(c, net->clamps[k].at) == p)
+						diag_note(x->diag, &net->clamps[k].loc, "first clamped here");
+			} else {
+				diag_error(x->diag, &net->clamps[i].loc, "port '%s' is clamped and also connected", port_name(x, p));
+				diag_note(x->diag, &net->connections[c->link_connection[p]].loc, "connected here");
+			}
 			status = -1;
 			continue;
 		}
@@ -179,6 +186,14 @@ static void orient_from(Ctx *x, int root, int root_clamp_port)
 	}
 }
 
+static const Loc *clamp_loc(Ctx *x, int signal_port)
+{
+	for (int i = 0; i < x->net->n_clamps; i++)
+		if (sp(x->c, x->net->clamps[i].at) == signal_port)
+			return &x->net->clamps[i].loc;
+	return NULL;
+}
+
 static int assign_clusters(Ctx *x, int *uf)
 {
 	const Netlist *net = x->net;
@@ -202,9 +217,10 @@ static int assign_clusters(Ctx *x, int *uf)
 			if (c->link[p] != LINK_CLAMP)
 				continue;
 			if (clamp_port[r] >= 0) {
-				diag_error(x->diag, &net->elements[e].loc,
+				diag_error(x->diag, clamp_loc(x, p),
 				           "rigid body driven by accelerations at two ports: '%s' and '%s' are both clamped and rigidly connected",
 				           port_name(x, clamp_port[r]), port_name(x, p));
+				diag_note(x->diag, clamp_loc(x, clamp_port[r]), "the other clamp");
 				status = -1;
 				continue;
 			}

@@ -45,7 +45,7 @@ int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spe
 	}
 	double v[3];
 	for (int i = 0; i < 3; i++)
-		if (resolve_param_text(arena, diag, p, parts[i], &v[i]))
+		if (resolve_option_text(arena, diag, "--vary", p, parts[i], &v[i]))
 			return -1;
 	if (v[1] == 0 || (v[2] - v[0]) / v[1] < -1e-9) {
 		diag_error(diag, NULL, "--vary %s: the step must be non-zero and lead from START to STOP", vary->name);

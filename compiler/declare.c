@@ -120,6 +120,7 @@ int block_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, Bl
 			bv->port_values[bv->n_ports++] = v;
 		}
 	}
+	bv->read_failed = status != 0;
 	return status;
 }
 
@@ -183,7 +184,7 @@ int block_check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, cons
 	for (const FieldSpec *s = specs; s->name; s++) {
 		const LocalField *f = block_field(bv, s->name);
 		if (!f) {
-			if (s->required) {
+			if (s->required && !bv->read_failed) {   /* a misspelt field is not also missing */
 				diag_error(r->diag, loc, "%s needs a field '%s' (%s)", bv->what, s->name, s->unit ? s->unit : "see docs/LANGUAGE.md");
 				status = -1;
 			}
@@ -533,13 +534,15 @@ enum { N_KINDS = sizeof element_kinds / sizeof element_kinds[0] };
 
 static int find_kind(Resolver *r, const Block *b)
 {
-	const char *names[N_KINDS];
+	const char *names[N_KINDS + 7] = {0};
 	for (int i = 0; i < N_KINDS; i++) {
 		names[i] = element_kinds[i].keyword;
 		if (!strcmp(b->keyword, names[i]))
 			return i;
 	}
-	const char *near = diag_nearest(b->keyword, names, N_KINDS);
+	static const char *const signal_kinds[7] = {"gain", "integrator", "pd", "ss", "tf", "rpe_filter", "sum"};
+	memcpy(names + N_KINDS, signal_kinds, sizeof signal_kinds);
+	const char *near = diag_nearest(b->keyword, names, N_KINDS + 7);
 	if (near)
 		diag_error(r->diag, &b->keyword_loc, "unknown element kind '%s' (did you mean '%s'?)", b->keyword, near);
 	else
@@ -578,8 +581,12 @@ int declare_element(Resolver *r, Scope *s, const Stmt *st)
 	if (signal <= 0)
 		return signal;
 	int kind = find_kind(r, b);
-	if (kind < 0)
+	if (kind < 0) {
+		Symbol *sym = scope_add(r, s, b->name, SYM_ELEMENT, &b->name_loc);
+		if (sym)
+			sym->index = -1;   /* known but unusable: no cascade of unknown names */
 		return -1;
+	}
 	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
 	bv->what = arena_printf(r->arena, "%s '%s%s'", b->keyword, s->prefix, b->name);
 	Element e = {0};

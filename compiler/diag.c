@@ -233,14 +233,17 @@ void diag_note(Diag *diag, const Loc *loc, const char *fmt, ...)
 
 /* Edit distance with two rows; gives up (returns limit + 1) once every entry of a row
  * exceeds limit. */
+/* Edit distance with adjacent transpositions (optimal string alignment): "Omgea" is one
+ * edit from "Omega", as a typist would count it. Stops early past limit. */
 static size_t levenshtein(const char *a, const char *b, size_t limit)
 {
 	size_t na = strlen(a), nb = strlen(b);
 	if ((na > nb ? na - nb : nb - na) > limit)
 		return limit + 1;
-	size_t *row = xmalloc((nb + 1) * sizeof *row), *next = xmalloc((nb + 1) * sizeof *next);
+	size_t *prev = xmalloc((nb + 1) * sizeof *prev), *row = xmalloc((nb + 1) * sizeof *row),
+	       *next = xmalloc((nb + 1) * sizeof *next);
 	for (size_t j = 0; j <= nb; j++)
-		row[j] = j;
+		row[j] = prev[j] = j;
 	for (size_t i = 1; i <= na; i++) {
 		next[0] = i;
 		size_t best = next[0];
@@ -250,16 +253,20 @@ static size_t levenshtein(const char *a, const char *b, size_t limit)
 			next[j] = sub < del ? sub : del;
 			if (ins < next[j])
 				next[j] = ins;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && prev[j - 2] + 1 < next[j])
+				next[j] = prev[j - 2] + 1;
 			if (next[j] < best)
 				best = next[j];
 		}
-		size_t *t = row;
+		size_t *t = prev;
+		prev = row;
 		row = next;
 		next = t;
 		if (best > limit)
 			break;
 	}
 	size_t d = row[nb];
+	free(prev);
 	free(row);
 	free(next);
 	return d;

@@ -78,6 +78,11 @@ static int eval_name(EvalEnv *env, const Expr *e, Value *out)
 	for (int i = 0; i < e->path->n && len < (int)sizeof full - 1; i++)
 		len += snprintf(full + len, sizeof full - (size_t)len, "%s%s", i ? "." : "",
 		                e->path->names[i]);
+	const char *near = env->nearest ? env->nearest(env->ctx, full) : NULL;
+	if (near) {
+		diag_error(env->diag, &e->loc, "unknown name '%s' (did you mean '%s'?)", full, near);
+		return -1;
+	}
 	return fail(env, &e->loc, "unknown name '%s'", full);
 }
 
@@ -86,7 +91,10 @@ static int eval_unit(EvalEnv *env, const Expr *e, Value *out)
 	double scale;
 	Dim dim;
 	char bad[32];
-	if (units_parse(e->text, &scale, &dim, bad, sizeof bad))
+	int status = units_parse(e->text, &scale, &dim, bad, sizeof bad);
+	if (status == -2)
+		return fail(env, &e->loc, "unit exponent out of range in '%s' (limit 20)", bad);
+	if (status)
 		return fail(env, &e->loc, "unknown unit '%s'", bad);
 	*out = value_scalar(env->arena, scale, dim);
 	return 0;

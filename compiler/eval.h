@@ -30,6 +30,7 @@ typedef struct {
 	void *ctx;
 	int depth;          /* recursion guard */
 	CallHook call;      /* may be NULL */
+	const char *(*nearest)(void *ctx, const char *name);   /* "did you mean"; may be NULL */
 } EvalEnv;
 
 enum { EVAL_MAX_DEPTH = 256 };

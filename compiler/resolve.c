@@ -245,8 +245,14 @@ static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 	memset(ref, 0, sizeof *ref);
 	for (int i = 0; i < p->n; i++) {
 		Symbol *sym = scope_find_local(s, p->names[i]);
+		if (!sym && i) {
+			const char *near = nearest_in_scope(r, s, p->names[i]);
+			diag_error(r->diag, &p->locs[i], "unknown name '%s' in instance '%s'%s%s%s", p->names[i],
+			           path_text(r, p, i), near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+			return -1;
+		}
 		if (!sym) {
-			error_unknown(r, s, &p->locs[i], i ? "name inside the instance" : "name", p->names[i]);
+			error_unknown(r, s, &p->locs[i], "name", p->names[i]);
 			return -1;
 		}
 		switch (sym->kind) {
@@ -285,6 +291,10 @@ static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 				ref->kind = REF_PROBE;
 				ref->index = add_probe(r, OUT_WRENCH, ref->port, path_text(r, p, i + 2), &p->loc);
 				ref->consumed = i + 2;
+			} else if (i + 1 < p->n) {
+				diag_error(r->diag, &p->locs[i + 1], "unknown signal '%s' of clamp '%s' (it has wrench)",
+				           p->names[i + 1], p->names[i]);
+				return -1;
 			}
 			return 0;
 		default:
@@ -376,6 +386,8 @@ static int lookup_name(void *ctx, const Path *p, Value *out)
 				return 1;
 			}
 		Symbol *sym = scope_find(c->s, p->names[0]);
+		if (sym && sym->poisoned)
+			return -1;   /* reported where it was declared */
 		if (sym && sym->kind == SYM_PARAM) {
 			*out = sym->param.value;
 			return 1;
@@ -393,6 +405,8 @@ static int lookup_name(void *ctx, const Path *p, Value *out)
 	*out = port_position_value(c, ref);
 	return 1;
 }
+
+static const char *nearest_name(void *ctx, const char *name);
 
 /* The elements a name covers: one element, or every element of an instance. */
 static int elements_of(LookupCtx *c, const Expr *arg, int *first, int *last)
@@ -438,7 +452,7 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 		return -1;
 	}
 	Value point;
-	EvalEnv env = {c->r->arena, c->r->diag, lookup_name, c, 0, NULL};
+	EvalEnv env = {c->r->arena, c->r->diag, lookup_name, c, 0, NULL, nearest_name};
 	if (eval_expr(&env, e->a[0], &point))
 		return -1;
 	if (point.rows != 3 || point.cols != 1) {
@@ -479,6 +493,23 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 	return 0;
 }
 
+/* Params, fields of the element being read, and the scope's names, for "did you mean". */
+static const char *nearest_name(void *ctx, const char *name)
+{
+	LookupCtx *c = ctx;
+	int n = c->n_fields;
+	for (Scope *t = c->s; t; t = t->lexical)
+		n += t->n_symbols;
+	const char **names = arena_alloc(c->r->arena, sizeof *names * (size_t)(n + 1));
+	n = 0;
+	for (int i = 0; i < c->n_fields; i++)
+		names[n++] = c->fields[i].name;
+	for (Scope *t = c->s; t; t = t->lexical)
+		for (int i = 0; i < t->n_symbols; i++)
+			names[n++] = t->symbols[i].name;
+	return diag_nearest(name, names, n);
+}
+
 static int call_hook(void *ctx, const Expr *e, Value *out)
 {
 	if (strcmp(e->text, "total_inertia"))
@@ -490,7 +521,7 @@ int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields
                const Expr *e, Value *out)
 {
 	LookupCtx ctx = {r, s, frame, fields, n_fields};
-	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0, call_hook};
+	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0, call_hook, nearest_name};
 	return eval_expr(&env, e, out);
 }
 
@@ -524,18 +555,19 @@ static const ParamOverride *find_override(Resolver *r, const char *name)
 
 /* VALUE text as typed on the command line, parsed as an expression in scope s; a bare
  * number is read in the unit p was declared with. */
-static int value_from_text(Resolver *r, Scope *s, const Param *p, const char *text, Value *out)
+static int value_from_text(Resolver *r, Scope *s, const Param *p, const char *option, const char *text,
+                           Value *out)
 {
-	char *source = arena_printf(r->arena, "param %s = %s;\n", p->name, text);
-	char *label = arena_printf(r->arena, "--param %s", p->name);
-	Unit unit;
-	if (parse_string(r->arena, r->diag, label, source, &unit) || unit.n_stmts != 1 ||
-	    unit.stmts[0]->kind != ST_PARAM) {
-		diag_error(r->diag, NULL, "--param %s=%s: not a value", p->name, text);
+	char *label = arena_printf(r->arena, "%s %s", option, p->name);
+	int errors = r->diag->errors;
+	Expr *e = parse_expr_string(r->arena, r->diag, label, text);
+	if (!e) {
+		if (r->diag->errors == errors)   /* not already explained by the parser */
+			diag_error(r->diag, NULL, "%s %s=%s: not a value", option, p->name, text);
 		return -1;
 	}
 	Value v;
-	if (scope_eval(r, s, &s->frame, NULL, 0, unit.stmts[0]->value, &v))
+	if (scope_eval(r, s, &s->frame, NULL, 0, e, &v))
 		return -1;
 	if (value_is_scalar(&v) && dim_is_none(v.dim[0]) && value_is_scalar(&p->value) &&
 	    !dim_is_none(p->value.dim[0])) {
@@ -545,15 +577,18 @@ static int value_from_text(Resolver *r, Scope *s, const Param *p, const char *te
 	if (v.rows != p->value.rows || v.cols != p->value.cols ||
 	    (value_is_scalar(&v) && !dim_equal(v.dim[0], p->value.dim[0]))) {
 		char want[64], got[64];
-		diag_error(r->diag, NULL, "--param %s=%s: expected %s, found %s", p->name, text,
-		           dim_format(p->value.dim[0], want, sizeof want), dim_format(v.dim[0], got, sizeof got));
+		diag_error(r->diag, NULL, "%s %s=%s: expected %s%s%s%s, found %s", option, p->name, text,
+		           p->unit ? p->unit : dim_format(p->value.dim[0], want, sizeof want),
+		           p->unit ? " (" : "", p->unit ? dim_format(p->value.dim[0], want, sizeof want) : "",
+		           p->unit ? ")" : "", dim_format(v.dim[0], got, sizeof got));
 		return -1;
 	}
 	*out = v;
 	return 0;
 }
 
-int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si)
+int resolve_option_text(Arena *arena, Diag *diag, const char *option, const Param *p, const char *text,
+                        double *si)
 {
 	Resolver r = {0};
 	r.arena = arena;
@@ -563,28 +598,36 @@ int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *tex
 	transform_identity(&top.frame);
 	Value v;
 	if (!value_is_scalar(&p->value)) {
-		diag_error(diag, NULL, "param '%s' is not a scalar", p->name);
+		diag_error(diag, NULL, "%s %s: param '%s' is not a scalar", option, p->name, p->name);
 		return -1;
 	}
-	if (value_from_text(&r, &top, p, text, &v))
+	if (value_from_text(&r, &top, p, option, text, &v))
 		return -1;
 	*si = v.v[0];
 	return 0;
 }
 
+int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si)
+{
+	return resolve_option_text(arena, diag, "--param", p, text, si);
+}
+
 static int apply_override(Resolver *r, Scope *s, const ParamOverride *ov, Param *p)
 {
-	return value_from_text(r, s, p, ov->value, &p->value);
+	return value_from_text(r, s, p, "--param", ov->value, &p->value);
 }
 
 static int resolve_param(Resolver *r, Scope *s, const Stmt *st, int top)
 {
 	Value v;
-	if (scope_eval(r, s, &s->frame, NULL, 0, st->value, &v))
-		return -1;
+	int failed = scope_eval(r, s, &s->frame, NULL, 0, st->value, &v);
 	Symbol *sym = scope_add(r, s, st->name, SYM_PARAM, &st->name_loc);
 	if (!sym)
 		return -1;
+	if (failed) {
+		sym->poisoned = 1;
+		return -1;
+	}
 	sym->param.name = st->name;
 	sym->param.value = v;
 	sym->param.loc = st->name_loc;
@@ -677,15 +720,16 @@ static int resolve_clamp(Resolver *r, Scope *s, const Stmt *st)
 	return 0;
 }
 
-static int resolve_motor(Resolver *r, Scope *s, const Stmt *st)
+static int check_motor(Resolver *r, const Stmt *st, int wheel, int body)
 {
-	int wheel, body;
-	if (resolve_element(r, s, st->a, &wheel) | resolve_element(r, s, st->b, &body))
-		return -1;
 	const Element *w = &r->net->elements[wheel], *b = &r->net->elements[body];
 	if (w->kind != EL_FLYWHEEL) {
 		diag_error(r->diag, &st->a->loc, "motor '%s' must drive a flywheel, and '%s' is a %s",
 		           st->name, w->path, w->kind_name);
+		return -1;
+	}
+	if (wheel == body) {
+		diag_error(r->diag, &st->b->loc, "motor '%s' must react on another body than its wheel '%s'", st->name, w->path);
 		return -1;
 	}
 	if (!element_is_rigid(b) || b->kind == EL_APPENDAGE) {
@@ -693,13 +737,23 @@ static int resolve_motor(Resolver *r, Scope *s, const Stmt *st)
 		           st->name, b->path, b->kind_name);
 		return -1;
 	}
-	int src = add_source(r, SRC_MOTOR, arena_printf(r->arena, "%s%s", s->prefix, st->name), wheel,
-	                     -1, 1, &st->loc);
-	r->net->sources[src].reaction = body;
+	return 0;
+}
+
+static int resolve_motor(Resolver *r, Scope *s, const Stmt *st)
+{
 	Symbol *sym = scope_add(r, s, st->name, SYM_MOTOR, &st->name_loc);
 	if (!sym)
 		return -1;
-	sym->index = src;
+	int wheel, body;
+	if ((resolve_element(r, s, st->a, &wheel) | resolve_element(r, s, st->b, &body)) ||
+	    check_motor(r, st, wheel, body)) {
+		sym->poisoned = 1;
+		return -1;
+	}
+	sym->index = add_source(r, SRC_MOTOR, arena_printf(r->arena, "%s%s", s->prefix, st->name), wheel,
+	                        -1, 1, &st->loc);
+	r->net->sources[sym->index].reaction = body;
 	return 0;
 }
 
@@ -730,6 +784,8 @@ static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
 	Endpoint end;
 	if (!st->a) {   /* input NAME;  exports the motor NAME of this scope */
 		Symbol *sym = scope_find_local(s, st->name);
+		if (sym && sym->poisoned)
+			return -1;   /* the motor's own error says why */
 		if (!sym || sym->kind != SYM_MOTOR) {
 			diag_error(r->diag, &st->name_loc, "input '%s' names no motor here; write 'input %s = SOURCE;'",
 			           st->name, st->name);
@@ -871,14 +927,23 @@ static int bind_arguments(Resolver *r, Scope *caller, Scope *inner, const Stmt *
 		sym->param = (Param){formal->name, v, NULL, 1, formal->name_loc};
 	}
 	for (int j = 0; j < st->n_args; j++) {
-		int known = !st->args[j].name && j < m->n_formals;
-		for (int i = 0; st->args[j].name && i < m->n_formals; i++)
-			known |= !strcmp(st->args[j].name, m->formals[i].name);
+		const Arg *arg = &st->args[j];
+		if (!arg->name && j >= m->n_formals) {
+			diag_error(r->diag, &arg->value->loc, "module '%s' takes %d parameter%s, %d given", st->module_name,
+			           m->n_formals, m->n_formals == 1 ? "" : "s", st->n_args);
+			status = -1;
+			break;
+		}
+		int known = !arg->name;
+		const char **names = arena_alloc(r->arena, sizeof(char *) * (size_t)(m->n_formals + 1));
+		for (int i = 0; i < m->n_formals; i++) {
+			names[i] = m->formals[i].name;
+			known |= arg->name && !strcmp(arg->name, names[i]);
+		}
 		if (!known) {
-			diag_error(r->diag, st->args[j].name ? &st->args[j].name_loc : &st->args[j].value->loc,
-			           "module '%s' has no parameter %s%s%s", st->module_name,
-			           st->args[j].name ? "'" : "number ", st->args[j].name ? st->args[j].name : "",
-			           st->args[j].name ? "'" : "beyond its list");
+			const char *near = diag_nearest(arg->name, names, m->n_formals);
+			diag_error(r->diag, &arg->name_loc, "module '%s' has no parameter '%s'%s%s%s", st->module_name,
+			           arg->name, near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
 			status = -1;
 		}
 	}
@@ -975,6 +1040,7 @@ static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
 		return -1;
 	}
 	const Module *m = msym->module->module;
+	msym->index = 1;                   /* instantiated at least once */
 	Scope *inner = arena_alloc(r->arena, sizeof *inner);
 	inner->lexical = s;
 	inner->prefix = arena_printf(r->arena, "%s%s.", s->prefix, st->name);
@@ -988,12 +1054,15 @@ static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
 	sym->instance = inner;
 	if (bind_arguments(r, s, inner, st, m))
 		return -1;
-	int first = r->net->n_elements;
+	int first = r->net->n_elements, errors = r->diag->errors;
 	r->depth++;
 	int status = resolve_stmts(r, inner, m->stmts, m->n_stmts, 0);
 	r->depth--;
-	if (status)
+	if (status) {
+		if (r->diag->errors > errors && r->depth == 0)   /* the outermost: the line the user wrote */
+			diag_note(r->diag, &st->loc, "in instance '%s' of module '%s'", st->name, st->module_name);
 		return -1;
+	}
 	/* after the body: names inside stay reachable through the instance, params do not leak */
 	return mate_instance(r, s, inner, st, first);
 }
@@ -1078,6 +1147,45 @@ static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)
 }
 
 /* ---- entry point ------------------------------------------------------------------------ */
+/* A module nobody instantiates is still checked, once, with its defaults, in a scratch
+ * netlist: an error in a library module should not wait for its first user. Modules with a
+ * formal that has no default cannot be instantiated alone and are left out. */
+static void check_unused_modules(Resolver *r, Scope *top)
+{
+	for (int i = 0; i < top->n_symbols; i++) {
+		Symbol *sym = &top->symbols[i];
+		if (sym->kind != SYM_MODULE || sym->index)
+			continue;
+		const Module *m = sym->module->module;
+		int defaults = 1;
+		for (int k = 0; k < m->n_formals; k++)
+			defaults &= m->formals[k].value != NULL;
+		if (!defaults)
+			continue;
+		Netlist scratch = {0};
+		Resolver sr = *r;
+		sr.net = &scratch;
+		sr.cap_elements = sr.cap_connections = sr.cap_clamps = sr.cap_sources = sr.cap_probes = 0;
+		sr.cap_inputs = sr.cap_outputs = sr.cap_params = sr.cap_exports = sr.cap_analyses = 0;
+		sr.cap_blocks = sr.cap_wires = 0;
+		Scope *inner = arena_alloc(r->arena, sizeof *inner);
+		inner->lexical = top;
+		inner->prefix = arena_printf(r->arena, "%s.", sym->name);
+		transform_identity(&inner->frame);
+		Stmt call = *sym->module;
+		call.kind = ST_INSTANCE;
+		call.name = sym->name;
+		call.module_name = sym->name;
+		call.n_args = 0;
+		call.n_placements = 0;
+		int errors = r->diag->errors;
+		if (bind_arguments(&sr, top, inner, &call, m) == 0)
+			resolve_stmts(&sr, inner, m->stmts, m->n_stmts, 0);
+		if (r->diag->errors > errors)
+			diag_note(r->diag, &sym->loc, "in module '%s', checked with its defaults (it is never instantiated)", sym->name);
+	}
+}
+
 int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
                  int n_overrides, Netlist *net)
 {
@@ -1090,6 +1198,13 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	r.n_overrides = n_overrides;
 	r.override_used = arena_alloc(arena, sizeof(int) * (size_t)(n_overrides + 1));
 	r.files = arena_alloc(arena, sizeof(char *) * (RESOLVE_MAX_INCLUDES + 1));
+	for (int i = 0; i < n_overrides; i++)
+		for (int j = 0; j < i; j++)
+			if (!strcmp(overrides[i].name, overrides[j].name)) {
+				diag_error(diag, NULL, "--param %s is given twice (%s and %s)", overrides[i].name,
+				           overrides[j].value, overrides[i].value);
+				return -1;
+			}
 	Unit unit;
 	if (parse_file(arena, diag, path, NULL, &unit))
 		return -1;
@@ -1100,6 +1215,8 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	top->prefix = "";
 	transform_identity(&top->frame);
 	int status = resolve_stmts(&r, top, unit.stmts, unit.n_stmts, 1);
+	if (!status && !diag->errors)
+		check_unused_modules(&r, top);
 	for (int i = 0; i < n_overrides; i++)
 		if (!r.override_used[i]) {
 			const char **names = arena_alloc(arena, sizeof *names * (size_t)(net->n_params + 1));

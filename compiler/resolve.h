@@ -17,6 +17,9 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 /* A scalar param's value from command-line text ("40", "2400rpm", "30 Hz"): a bare number is
  * in the unit the param was declared with. Result in SI. Returns 0, or -1 with a diagnostic. */
 int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si);
+/* The same for another option naming a param (--vary): messages name that option. */
+int resolve_option_text(Arena *arena, Diag *diag, const char *option, const Param *p, const char *text,
+                        double *si);
 
 /* Rigid totals of the resolved netlist (bodies, flywheels, appendages as rigid). */
 typedef struct {

@@ -25,6 +25,7 @@ typedef struct {
 	const Stmt *module;   /* SYM_MODULE */
 	Scope *instance;      /* SYM_INSTANCE */
 	Transform frame;      /* SYM_FRAME: local -> global */
+	int poisoned;         /* its declaration failed (reported): uses fail silently, no cascade */
 } Symbol;
 
 struct Scope {
@@ -90,6 +91,7 @@ typedef struct {          /* the fields and ports of one block, evaluated in ord
 	int n_blocks;
 	Transform frame;
 	const char *what;     /* "body 'plate'" for messages */
+	int read_failed;      /* a field was unknown or did not evaluate: missing ones not reported */
 } BlockValues;
 
 /* declare.c: evaluates a block's fields and ports in order (each may use those before it),

@@ -109,7 +109,7 @@ static int parse_atom(const char **p, double *scale, Dim *dim, char *bad, int ba
 		power = strtol(*p + 1, &end, 10);
 		if (end == *p + 1 || labs(power) > 20) {
 			snprintf(bad, (size_t)bad_size, "%.*s", (int)(end - start), start);
-			return -1;
+			return end == *p + 1 ? -1 : -2;
 		}
 		*p = end;
 	}
@@ -129,8 +129,9 @@ int units_parse(const char *text, double *scale, Dim *dim, char *bad, int bad_si
 	for (;;) {
 		double s;
 		Dim d;
-		if (parse_atom(&p, &s, &d, bad, bad_size))
-			return -1;
+		int status = parse_atom(&p, &s, &d, bad, bad_size);
+		if (status)
+			return status;
 		if (op == '*') {
 			*scale *= s;
 			*dim = dim_mul(*dim, d);

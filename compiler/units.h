@@ -28,7 +28,8 @@ int dim_pow(Dim a, int num, int den, Dim *out);
 const char *dim_format(Dim a, char *buf, int size);
 
 /* Parses a unit expression as lexed ("N*m/rad", "g*m^2", "rpm", "s^-1") into its SI scale
- * and dimension. Returns 0, or -1 with the offending atom copied to bad (size >= 32). */
+ * and dimension. Returns 0, or with the offending atom copied to bad (size >= 32) -1 for an
+ * unknown unit and -2 for an exponent beyond +-20. */
 int units_parse(const char *text, double *scale, Dim *dim, char *bad, int bad_size);
 
 /* A dimension given by a unit text, for field tables ("N/m"); dies on a bad table entry. */

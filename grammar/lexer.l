@@ -58,6 +58,13 @@ STRAY     [^ \t\r\n\f\v#"A-Za-z0-9_.;,()\[\]{}=:+\-*/^]
 		*yylloc = (Span){ yyextra->file, 1, 1, 1, 1, 0, 0 };
 		return start;
 	}
+	if (yyextra->pending_semicolon) {
+		/* an unterminated string swallowed the rest of its line, and with it the ';' */
+		yyextra->pending_semicolon = 0;
+		yylloc->first_column = yylloc->last_column;
+		yylloc->first_offset = yylloc->last_offset;
+		return token(yyextra, yylloc, ';');
+	}
 %}
 
 [ \t\r\n\f\v]+      ;
@@ -183,8 +190,10 @@ static int number(ParseCtx *ctx, YYSTYPE *val, const Span *span, const char *tex
 static int string(ParseCtx *ctx, YYSTYPE *val, const Span *span, const char *text, int len,
                   int terminated)
 {
-	if (!terminated)
+	if (!terminated) {
 		LEX_ERROR(ctx, span, "unterminated string: missing '\"' before the end of the line");
+		ctx->pending_semicolon = 1;
+	}
 	int end = terminated ? len - 1 : len;
 	char *s = arena_alloc(ctx->arena, (size_t)len), *out = s;
 	for (int i = 1; i < end; i++) {

@@ -431,6 +431,14 @@ static int yyreport_syntax_error(const yypcontext_t *yyctx, ParseCtx *ctx)
 	describe_token(what, sizeof what, ctx, got, at);
 	const Span *prev = &ctx->tok[1].span;
 	Loc loc = ast_loc(ctx, *at);
+	if (got == YYSYMBOL_IDENT && ctx->tok[1].kind == TOK_NUMBER && prev->last_line == at->first_line) {
+		/* a name right after a number can only have been meant as its unit */
+		int len = at->last_offset - at->first_offset;
+		diag_error(ctx->diag, &loc, "unknown unit '%.*s' (units: m mm cm km um, kg g, s ms us min h, "
+		           "N mN, rad mrad urad deg, Hz kHz rpm, and products such as N*m/rad)",
+		           len > 40 ? 40 : len, ctx->src + at->first_offset);
+		return 0;
+	}
 	if (wants_semicolon && got != YYSYMBOL_YYEOF && prev->file && at->first_line > prev->last_line) {
 		/* A ';' missing at the end of a line: point there, not at the next line. */
 		Loc end = { prev->file, prev->last_line, prev->last_column, 1 };
