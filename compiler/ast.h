@@ -21,7 +21,8 @@ typedef enum {
 	EX_CALL,     /* text(args...): sqrt sin cos tan atan2 diag rot log lin ... */
 	EX_TUPLE,    /* (a0, a1, ...): a vector, n >= 2 */
 	EX_MATRIX,   /* [r0c0, r0c1; r1c0, r1c1]: rows x cols entries in row order */
-	EX_RANGE     /* a[0] : a[1] : a[2]  (start : step : stop) */
+	EX_RANGE,    /* a[0] : a[1] : a[2]  (start : step : stop) */
+	EX_STRING    /* text: "a file name", read by analysis blocks (output = "fig15.csv") */
 } ExprKind;
 
 typedef struct Path Path;

@@ -87,6 +87,13 @@ Expr *ast_num(ParseCtx *ctx, Span span, Number num)
 	return e;
 }
 
+Expr *ast_string(ParseCtx *ctx, Span span, const char *text)
+{
+	Expr *e = expr_new(ctx, EX_STRING, span);
+	e->text = text;
+	return e;
+}
+
 Expr *ast_unit(ParseCtx *ctx, Span span, const char *text)
 {
 	Expr *e = expr_new(ctx, EX_UNIT, span);

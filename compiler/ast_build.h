@@ -73,6 +73,7 @@ Span ast_join(Span first, Span last);
 /* ---- expressions ---------------------------------------------------------------- */
 Expr *ast_num(ParseCtx *ctx, Span span, Number num);
 Expr *ast_unit(ParseCtx *ctx, Span span, const char *text);
+Expr *ast_string(ParseCtx *ctx, Span span, const char *text);
 Expr *ast_with_unit(ParseCtx *ctx, Span span, Expr *value, Span unit_span, const char *unit);
 Expr *ast_name(ParseCtx *ctx, Span span, Path *path);
 Expr *ast_neg(ParseCtx *ctx, Span span, Expr *operand);

@@ -429,6 +429,8 @@ static int eval_inner(EvalEnv *env, const Expr *e, Value *out)
 		return eval_matrix(env, e, out);
 	case EX_RANGE:
 		return fail(env, &e->loc, "%s", "a range (start : step : stop) is only allowed in 'vary'");
+	case EX_STRING:
+		return fail(env, &e->loc, "%s", "a string is not a number (strings name files in analysis blocks)");
 	}
 	die("unknown expression kind %d", (int)e->kind);
 }

@@ -155,6 +155,7 @@ typedef struct Netlist {
 	int n_blocks, n_wires;
 	SignalBlock *blocks;
 	Wire *wires;
+	struct Scope *top;       /* the top-level names, for resolve_eval on analysis blocks */
 } Netlist;
 
 static inline int element_is_rigid(const Element *e) { return e->kind != EL_SPRING; }

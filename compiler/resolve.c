@@ -1214,6 +1214,7 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	Scope *top = arena_alloc(arena, sizeof *top);
 	top->prefix = "";
 	transform_identity(&top->frame);
+	net->top = top;
 	int status = resolve_stmts(&r, top, unit.stmts, unit.n_stmts, 1);
 	if (!status && !diag->errors)
 		check_unused_modules(&r, top);
@@ -1229,6 +1230,15 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 			status = -1;
 		}
 	return status || diag->errors ? -1 : 0;
+}
+
+int resolve_eval(Arena *arena, Diag *diag, const Netlist *net, const Expr *e, Value *out)
+{
+	Resolver r = {0};
+	r.arena = arena;
+	r.diag = diag;
+	r.net = (Netlist *)net;   /* read only here: evaluation adds no elements */
+	return scope_eval(&r, net->top, &net->top->frame, NULL, 0, e, out);
 }
 
 void resolve_rigid_totals(const Netlist *net, RigidTotals *t)

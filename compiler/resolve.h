@@ -21,6 +21,10 @@ int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *tex
 int resolve_option_text(Arena *arena, Diag *diag, const char *option, const Param *p, const char *text,
                         double *si);
 
+/* Evaluates an expression (an analysis block's field) in the netlist's top-level scope, with
+ * the params as resolved (overrides applied). Returns 0, or -1 after a diagnostic. */
+int resolve_eval(Arena *arena, Diag *diag, const Netlist *net, const Expr *e, Value *out);
+
 /* Rigid totals of the resolved netlist (bodies, flywheels, appendages as rigid). */
 typedef struct {
 	double mass, com[3], inertia[9];   /* inertia at the composite CoM, global axes */

@@ -246,6 +246,7 @@ postfix
 
 primary
 	: NUMBER                                   { $$ = ast_num(ctx, @$, $1); }
+	| STRING                                   { $$ = ast_string(ctx, @$, $1); }
 	| UNIT                                     { $$ = ast_unit(ctx, @$, $1); }
 	| path                                     { $$ = ast_name(ctx, @$, $1); }
 	| IDENT '(' ')'                            { $$ = ast_call(ctx, @$, $1, NULL); }
