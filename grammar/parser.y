@@ -287,7 +287,7 @@ static int is(yysymbol_kind_t kind, const char *name)
 static int is_expression_start(yysymbol_kind_t k)
 {
 	return k == YYSYMBOL_NUMBER || k == YYSYMBOL_UNIT || k == YYSYMBOL_IDENT || is(k, "'('")
-	    || is(k, "'['") || is(k, "'-'") || is(k, "'+'");
+	    || is(k, "'['") || is(k, "'-'") || is(k, "'+'") || k == YYSYMBOL_STRING;
 }
 
 static int is_statement_start(yysymbol_kind_t k)

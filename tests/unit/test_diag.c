@@ -337,10 +337,7 @@ static void test_strings(void **state)
 		"      |           ^~\n"
 		"t.pn:2:9: error: unterminated string: missing '\"' before the end of the line\n"
 		"    2 | include \"b.pn;\n"
-		"      |         ^~~~~~\n"
-		"t.pn:2:15: error: syntax error: expected ';' before 'param'\n"
-		"    2 | include \"b.pn;\n"
-		"      |               ^\n");
+		"      |         ^~~~~~\n");   /* the ';' it swallowed is not reported missing */
 }
 
 /* A file with NUL and other bytes that start no token: one error per run. */
