@@ -1117,6 +1117,16 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 			diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
 			return -1;
 		}
+		static const char *const kinds[] = {"sweep", "campbell", "pointing", "harmonic"};
+		int known = 0;
+		for (int k = 0; k < 4; k++)
+			known |= !strcmp(st->block->keyword, kinds[k]);
+		if (!known) {
+			const char *near = diag_nearest(st->block->keyword, kinds, 4);
+			diag_error(r->diag, &st->block->keyword_loc, "unknown analysis kind '%s'%s%s%s (known: sweep, campbell, pointing, harmonic)",
+			           st->block->keyword, near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+			return -1;
+		}
 		Netlist *net = r->net;
 		const Block **slot = resolver_push(r, (void **)&net->analyses, &net->n_analyses,
 		                                   &r->cap_analyses, sizeof *slot);
