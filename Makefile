@@ -16,7 +16,7 @@ RUNTIME_OBJ  := $(RUNTIME_SRC:%.c=$(BUILD)/obj/%.o)
 COMPILER_OBJ := $(COMPILER_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/parser.o $(BUILD)/obj/gen/lexer.o
 UNIT_BIN     := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all deps demo test asan bench golden-update clean
+.PHONY: all deps demo test asan fuzz bench golden-update clean
 all: $(BUILD)/portnet
 
 deps:
@@ -67,6 +67,33 @@ test: $(BUILD)/portnet $(UNIT_BIN)
 asan:
 	@$(MAKE) --no-print-directory BUILD=build/asan CC=clang \
 		CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" test
+
+# libFuzzer over text -> assembled model (fuzz/, docs/TESTING.md) in its own tree, for
+# FUZZ_SECONDS, seeded by fuzz/seeds.sh; crashes land in build/fuzz/artifacts/.
+FUZZ_SECONDS ?= 60
+FUZZ_ARGS    ?=
+fuzz:
+	@$(MAKE) --no-print-directory BUILD=build/fuzz CC=clang \
+		CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+		build/fuzz/fuzz_compile
+	@./fuzz/seeds.sh build/fuzz/seeds
+	@mkdir -p build/fuzz/corpus build/fuzz/artifacts
+	build/fuzz/fuzz_compile -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/portnet.dict -max_len=8192 \
+		-timeout=10 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/artifacts/ -print_final_stats=1 \
+		$(FUZZ_ARGS) build/fuzz/corpus build/fuzz/seeds
+
+$(BUILD)/fuzz_compile: fuzz/fuzz_compile.c $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -fsanitize=fuzzer -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a $(LDLIBS)
+
+# tests/codegen/run.sh (which `make test` runs through tests/golden/codegen.sh) builds its
+# driver with the compiler, flags and libraries of the tree it links against.
+export CODEGEN_CC = $(CC)
+export CODEGEN_CFLAGS = $(CFLAGS)
+export CODEGEN_LDLIBS = $(LDLIBS)
+
+.PHONY: codegen
+codegen: $(BUILD)/portnet
+	@LC_ALL=C sh tests/codegen/run.sh $(BUILD)
 
 bench: $(BUILD)/portnet
 	@./bench/run.sh $(BUILD)

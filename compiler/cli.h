@@ -15,10 +15,22 @@ typedef struct {
 	const char *format;          /* --format */
 	const char *dump;            /* --dump= */
 	const char *vary;            /* --vary NAME=START:STEP:STOP */
+	const char *file2;           /* compare: the second CSV file */
+	const char *from, *to;       /* --from IN, --to OUT: input and output groups */
+	const char *freq;            /* --freq START:STOP:N[:log|:lin] */
+	const char *channel;         /* --channel I,J */
+	const char *band;            /* --band FMIN:FMAX */
+	const char *plot;            /* --plot FILE.svg */
+	const char *analysis;        /* --analysis NAME: run only that analysis block */
+	const char *rtol, *atol;     /* compare tolerances, as typed */
+	int sigma, peak;             /* --sigma, --peak */
+	int threads;                 /* --threads N; 0: one per online processor */
 	int json;
 	int n_overrides;
 	ParamOverride overrides[64];
 	char override_names[64][128];
+	int n_runtime_params;        /* emit-c --runtime-param NAME (repeatable) */
+	const char *runtime_params[16];
 } Options;
 
 /* A --vary sweep: values of one top-level param, in SI and in its declared unit. */
@@ -37,5 +49,14 @@ int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k
 int cli_check(const Options *opt, Arena *arena, Diag *diag);
 int cli_info(const Options *opt, Arena *arena, Diag *diag);
 int cli_modes(const Options *opt, Arena *arena, Diag *diag);
+int cli_sweep(const Options *opt, Arena *arena, Diag *diag);
+int cli_campbell(const Options *opt, Arena *arena, Diag *diag);
+int cli_export(const Options *opt, Arena *arena, Diag *diag);
+int cli_compare(const Options *opt, Arena *arena, Diag *diag);
+int cli_run(const Options *opt, Arena *arena, Diag *diag);
+int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
+int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
+/* |W_RPE(j w)| of MODEL eq. 21 (cli_pointing.c). */
+double pointing_rpe_gain(double t_delta, double w);
 
 #endif

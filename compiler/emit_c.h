@@ -26,6 +26,7 @@ typedef struct {
 	const Param *param;       /* the netlist's top-level param; its name is the struct field */
 	double nominal;           /* p0, SI: the value the model was compiled at */
 	double samples[3];        /* SI values the model was compiled at to check affinity */
+	const char *texts[3];     /* samples[0], [2] as given to the compiler (declared unit) */
 	double residual;          /* departure from affinity, relative (see EMIT_C_AFFINE_TOL) */
 	pn_ss slope;              /* dA/dp, dB/dp, dC/dp, dD/dp; owned by the caller */
 } EmitParam;
@@ -38,7 +39,6 @@ typedef struct {
 	const Model *model;       /* compiled at the nominal values */
 	int n_params;
 	const EmitParam *params;  /* the runtime parameters, in struct order */
-	double cross_residual;    /* all runtime params moved at once (-1: fewer than two) */
 } EmitC;
 
 /* 0 when name is usable as a C symbol prefix or struct field: [A-Za-z][A-Za-z0-9_]*, not a

@@ -21,6 +21,7 @@ struct pn_fr {
 	double *B, *C, *D;      /* Qᵀ T⁻¹ B (nx*nu), C T Q (ny*nx), D (ny*nu) */
 	double complex *Z;      /* nx*nx: jωI − H, then its LU factors */
 	double complex *mult;   /* nx: elimination multiplier of step k */
+	double complex *rpiv;   /* nx: 1 / U(k, k), so that the solves multiply instead of divide */
 	unsigned char *swapped; /* nx: rows k and k+1 were interchanged at step k */
 	double complex *X;      /* nx*nu: (jωI − H)^-1 B */
 	double complex *v, *w;  /* nx each: zlacn2 work vectors */
@@ -205,7 +206,7 @@ static double shifted_hessenberg(struct pn_fr *fr, double omega)
 		const double *h = fr->H + count(n, j);
 		double complex *z = fr->Z + count(n, j);
 		int last = j + 1 < n ? j + 1 : n - 1;
-		double colsum = hypot(h[j], omega);
+		double colsum = sqrt(h[j] * h[j] + omega * omega);   /* |jω − h_jj|, finite inputs */
 		for (int i = 0; i <= last; i++) {
 			z[i] = -h[i];
 			colsum += i != j ? fabs(h[i]) : 0.0;
@@ -218,8 +219,10 @@ static double shifted_hessenberg(struct pn_fr *fr, double omega)
 
 /* Gaussian elimination with partial pivoting of the upper Hessenberg Z (n x n), in place:
  * at step k only rows k and k+1 can hold the pivot, so the whole LU costs O(n²) and keeps
- * one multiplier per step. Returns 1 when a pivot of U is exactly zero (Z singular). */
-static int hess_factor(int n, double complex *Z, double complex *mult, unsigned char *swapped)
+ * one multiplier per step, and the reciprocals of U's diagonal. Returns 1 when a pivot of U is
+ * exactly zero (Z singular). */
+static int hess_factor(int n, double complex *Z, double complex *mult, unsigned char *swapped,
+                       double complex *rpiv)
 {
 	for (int k = 0; k + 1 < n; k++) {
 		double complex *row = Z + k + count(n, k), *below = row + 1;
@@ -235,41 +238,72 @@ static int hess_factor(int n, double complex *Z, double complex *mult, unsigned 
 		for (int j = 1; j < n - k; j++)
 			below[count(n, j)] -= mult[k] * row[count(n, j)];
 	}
-	for (int k = 0; k < n; k++)
-		if (Z[k + count(n, k)] == 0.0)
+	for (int k = 0; k < n; k++) {
+		double complex u = Z[k + count(n, k)];
+		if (u == 0.0)
 			return 1;
+		double m2 = creal(u) * creal(u) + cimag(u) * cimag(u);
+		rpiv[k] = make_complex(creal(u) / m2, -cimag(u) / m2);
+		if (!isfinite(creal(rpiv[k])) || !isfinite(cimag(rpiv[k])))
+			return 1;   /* |u|² under- or overflowed: as good as singular here */
+	}
 	return 0;
 }
 
-/* x ← Z^-1 x with the factors of hess_factor: apply the row operations, then back-substitute. */
+/* X ← Z^-1 X for nrhs columns of X (leading dimension n) with the factors of hess_factor:
+ * the row operations, then back substitution column by column of U (each column of U is
+ * read once for all right-hand sides). Written with real arithmetic on the parts: every
+ * value is finite here, so C99's Annex G checks of complex * and / are not needed. */
 static void hess_solve(int n, const double complex *U, const double complex *mult,
-                       const unsigned char *swapped, double complex *x)
+                       const unsigned char *swapped, const double complex *rpiv,
+                       double complex *X, int nrhs)
 {
-	for (int k = 0; k + 1 < n; k++) {
-		if (swapped[k]) {
-			double complex t = x[k];
-			x[k] = x[k + 1];
-			x[k + 1] = t;
+	double *x = (double *)X;
+	const double *u = (const double *)U, *mu = (const double *)mult, *rp = (const double *)rpiv;
+	size_t ld = 2 * (size_t)n;
+	for (int c = 0; c < nrhs; c++) {
+		double *xc = x + ld * (size_t)c;
+		for (int k = 0; k + 1 < n; k++) {
+			if (swapped[k]) {
+				double tr = xc[2 * k], ti = xc[2 * k + 1];
+				xc[2 * k] = xc[2 * k + 2];
+				xc[2 * k + 1] = xc[2 * k + 3];
+				xc[2 * k + 2] = tr;
+				xc[2 * k + 3] = ti;
+			}
+			double mr = mu[2 * k], mi = mu[2 * k + 1], ar = xc[2 * k], ai = xc[2 * k + 1];
+			xc[2 * k + 2] -= mr * ar - mi * ai;
+			xc[2 * k + 3] -= mr * ai + mi * ar;
 		}
-		x[k + 1] -= mult[k] * x[k];
 	}
 	for (int j = n - 1; j >= 0; j--) {
-		x[j] /= U[j + count(n, j)];
-		for (int i = 0; i < j; i++)
-			x[i] -= U[i + count(n, j)] * x[j];
+		const double *uj = u + ld * (size_t)j;
+		double pr = rp[2 * j], pi = rp[2 * j + 1];
+		for (int c = 0; c < nrhs; c++) {
+			double *xc = x + ld * (size_t)c;
+			double ar = xc[2 * j], ai = xc[2 * j + 1];
+			double br = ar * pr - ai * pi, bi = ar * pi + ai * pr;
+			xc[2 * j] = br;
+			xc[2 * j + 1] = bi;
+			for (int i = 0; i < j; i++) {
+				xc[2 * i] -= uj[2 * i] * br - uj[2 * i + 1] * bi;
+				xc[2 * i + 1] -= uj[2 * i] * bi + uj[2 * i + 1] * br;
+			}
+		}
 	}
 }
 
 /* x ← Z^-H x. With E = M_{n-2} P_{n-2} ... M_0 P_0 the row operations, Z = E^-1 U, so
  * Z^-H = E^H U^-H: forward-substitute with U^H, then apply M_k^H and P_k for k descending. */
 static void hess_solve_h(int n, const double complex *U, const double complex *mult,
-                         const unsigned char *swapped, double complex *x)
+                         const unsigned char *swapped, const double complex *rpiv,
+                         double complex *x)
 {
 	for (int j = 0; j < n; j++) {
 		double complex s = x[j];
 		for (int i = 0; i < j; i++)
 			s -= conj(U[i + count(n, j)]) * x[i];
-		x[j] = s / conj(U[j + count(n, j)]);
+		x[j] = s * conj(rpiv[j]);
 	}
 	for (int k = n - 2; k >= 0; k--) {
 		x[k] -= conj(mult[k]) * x[k + 1];
@@ -291,9 +325,9 @@ static double hess_rcond(struct pn_fr *fr, double anorm)
 	do {
 		LAPACKE_zlacn2(n, fr->v, fr->w, &est, &kase, isave);
 		if (kase == 1)
-			hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->w);
+			hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, fr->w, 1);
 		else if (kase == 2)
-			hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->w);
+			hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, fr->w);
 	} while (kase != 0);
 	return est > 0.0 && anorm > 0.0 ? 1.0 / (anorm * est) : 0.0;
 }
@@ -310,6 +344,7 @@ void pn_fr_destroy(pn_fr *fr)
 	free(fr->D);
 	free(fr->Z);
 	free(fr->mult);
+	free(fr->rpiv);
 	free(fr->swapped);
 	free(fr->X);
 	free(fr->v);
@@ -327,6 +362,7 @@ static int allocate(struct pn_fr *fr)
 	fr->D = take(count(fr->ny, fr->nu), sizeof(double), &failed);
 	fr->Z = take(count(n, n), sizeof(double complex), &failed);
 	fr->mult = take((size_t)n, sizeof(double complex), &failed);
+	fr->rpiv = take((size_t)n, sizeof(double complex), &failed);
 	fr->swapped = take((size_t)n, 1, &failed);
 	fr->X = take(count(n, fr->nu), sizeof(double complex), &failed);
 	fr->v = take((size_t)n, sizeof(double complex), &failed);
@@ -375,19 +411,17 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 	double rc = 1.0;   /* no states: G = D, nothing to invert */
 	if (n > 0) {
 		double anorm = shifted_hessenberg(fr, omega);
-		int singular = hess_factor(n, fr->Z, fr->mult, fr->swapped);
+		int singular = hess_factor(n, fr->Z, fr->mult, fr->swapped, fr->rpiv);
 		rc = singular ? 0.0 : hess_rcond(fr, anorm);
 	}
 	if (rcond)
 		*rcond = rc;
 	if (!(rc >= PN_FR_RCOND_TOL))   /* also catches a NaN estimate */
 		return PN_EPOLE;
-	for (int j = 0; j < fr->nu && n > 0; j++) {
-		double complex *x = fr->X + count(n, j);
-		for (int i = 0; i < n; i++)
-			x[i] = fr->B[i + count(n, j)];
-		hess_solve(n, fr->Z, fr->mult, fr->swapped, x);
-	}
+	for (size_t i = 0; n > 0 && i < count(n, fr->nu); i++)
+		fr->X[i] = fr->B[i];
+	if (n > 0 && fr->nu > 0)
+		hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, fr->X, fr->nu);
 	output_map(n, fr->nu, fr->ny, fr->C, fr->X, fr->D, fr->G);
 	return response_to_user(fr->ny, fr->nu, fr->G, G);
 }

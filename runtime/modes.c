@@ -176,23 +176,60 @@ static void normalised_vector(int n, const double *vr, const Entry *e, double *o
 	}
 }
 
+/* The left eigenvector of e, scaled so that lᴴr = 1 with r as normalised_vector wrote it
+ * (r_unit, interleaved): l ← l / conj(lᴴr). A defective eigenvalue has lᴴr = 0 (to
+ * rounding): l is then left at unit norm, and lᴴr says so. */
+static void biorthonormal_left(int n, const double *vl, const Entry *e, const double *r_unit,
+                               double *out)
+{
+	double norm = 0.0, dr = 0.0, di = 0.0;
+	for (int i = 0; i < n; i++) {
+		double lr, li;
+		entry_of(vl, n, e, i, &lr, &li);
+		out[2 * i] = lr;
+		out[2 * i + 1] = li;
+		norm = hypot(norm, hypot(lr, li));
+		dr += lr * r_unit[2 * i] + li * r_unit[2 * i + 1];   /* lᴴr = Σ conj(l_i) r_i */
+		di += lr * r_unit[2 * i + 1] - li * r_unit[2 * i];
+	}
+	double d2 = dr * dr + di * di;
+	if (d2 > 1e-24 * norm * norm) {   /* l / conj(d) = l d / |d|² */
+		for (int i = 0; i < n; i++) {
+			double lr = out[2 * i], li = out[2 * i + 1];
+			out[2 * i] = (lr * dr - li * di) / d2;
+			out[2 * i + 1] = (lr * di + li * dr) / d2;
+		}
+	} else if (norm > 0.0) {
+		for (int i = 0; i < 2 * n; i++)
+			out[i] /= norm;
+	}
+}
+
+typedef struct {
+	double *right, *left, *participation;   /* caller's, may be NULL */
+	double *part, *rmod, *r_unit;           /* work: n, n, 2n */
+} Outputs;
+
 static void fill_outputs(int n, const double *vl, const double *vr, const Entry *e, int count,
-                         pn_mode *modes, double *vectors, double *participation, double *part,
-                         double *rmod)
+                         pn_mode *modes, const Outputs *o)
 {
 	for (int k = 0; k < count; k++) {
-		participation_of(n, vl, vr, &e[k], part);
+		participation_of(n, vl, vr, &e[k], o->part);
 		for (int i = 0; i < n; i++) {
 			double re, im;
 			entry_of(vr, n, &e[k], i, &re, &im);
-			rmod[i] = hypot(re, im);
+			o->rmod[i] = hypot(re, im);
 		}
 		modes[k] = e[k].mode;
-		dominant_states(n, part, rmod, modes[k].dominant);
-		if (vectors)
-			normalised_vector(n, vr, &e[k], vectors + 2 * (size_t)n * (size_t)k);
-		if (participation)
-			memcpy(participation + (size_t)n * (size_t)k, part, sizeof(double) * (size_t)n);
+		dominant_states(n, o->part, o->rmod, modes[k].dominant);
+		size_t at = 2 * (size_t)n * (size_t)k;
+		normalised_vector(n, vr, &e[k], o->r_unit);
+		if (o->right)
+			memcpy(o->right + at, o->r_unit, sizeof(double) * 2 * (size_t)n);
+		if (o->left)
+			biorthonormal_left(n, vl, &e[k], o->r_unit, o->left + at);
+		if (o->participation)
+			memcpy(o->participation + (size_t)n * (size_t)k, o->part, sizeof(double) * (size_t)n);
 	}
 }
 
@@ -205,8 +242,8 @@ static int all_finite(const double *a, size_t n)
 	return 1;
 }
 
-int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *vectors, double *participation,
-                     int *count)
+int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *left,
+                     double *participation, int *count)
 {
 	if (count)
 		*count = 0;
@@ -220,7 +257,7 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *vectors, double *
 	if (!all_finite(sys->A, nn))
 		return PN_EARG;
 	double *a = malloc(sizeof(double) * nn), *vl = malloc(sizeof(double) * nn);
-	double *vr = malloc(sizeof(double) * nn), *w = malloc(sizeof(double) * 4 * (size_t)n);
+	double *vr = malloc(sizeof(double) * nn), *w = malloc(sizeof(double) * 6 * (size_t)n);
 	Entry *e = malloc(sizeof *e * (size_t)n);
 	int status = a && vl && vr && w && e ? PN_OK : PN_ENOMEM;
 	if (status == PN_OK) {
@@ -231,7 +268,8 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *vectors, double *
 	if (status == PN_OK) {
 		int m = collect_entries(n, w, w + n, e);
 		sort_entries(e, m);
-		fill_outputs(n, vl, vr, e, m, modes, vectors, participation, w + 2 * n, w + 3 * n);
+		Outputs o = {right, left, participation, w + 2 * n, w + 3 * n, w + 4 * n};
+		fill_outputs(n, vl, vr, e, m, modes, &o);
 		*count = m;
 	}
 	free(a);
@@ -244,5 +282,5 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *vectors, double *
 
 int pn_modes(const pn_ss *sys, pn_mode *modes, int *count)
 {
-	return pn_modes_vectors(sys, modes, NULL, NULL, count);
+	return pn_modes_vectors(sys, modes, NULL, NULL, NULL, count);
 }

@@ -9,6 +9,11 @@
 #ifndef PORTNET_H
 #define PORTNET_H
 
+#include <stddef.h>
+
+/* The version of libportnet (and of the portnet tool built with it). */
+#define PN_VERSION "0.1.0"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -72,8 +77,11 @@ typedef struct {
 	double re, im;        /* the eigenvalue */
 	double freq_hz;       /* |lambda| / 2 pi */
 	double damping;       /* -Re(lambda) / |lambda|; 0 for lambda = 0 */
-	int dominant[3];      /* indices of the states with the largest eigenvector entries
-	                         (by modulus, descending); -1 where fewer states exist */
+	int dominant[3];      /* the states that participate most in the mode, descending:
+	                         by modal participation |conj(l_i) r_i| (l, r the left and
+	                         right eigenvectors), which does not depend on the units of the
+	                         states; equal participations by |r_i|, then by index.
+	                         -1 where fewer states exist */
 } pn_mode;
 
 /* Relative tolerance within which two mode frequencies count as equal for sorting. */
@@ -84,6 +92,81 @@ typedef struct {
  * NULL when nx = 0); *count receives the number written (pairs counted once). A with a NaN
  * or Inf entry is PN_EARG; PN_ELAPACK when dgeev does not converge. */
 int pn_modes(const pn_ss *sys, pn_mode *modes, int *count);
+
+/* pn_modes with, for mode k (in the same order), its right eigenvector r in
+ * right[2 nx k .. 2 nx (k+1) - 1] (nx complex entries, interleaved re, im; unit 2-norm, the
+ * largest entry real and positive), its left eigenvector l (lᴴA = λlᴴ) in the same place of
+ * left, scaled so that lᴴr = 1 (a defective eigenvalue, lᴴr = 0, leaves l at unit norm), and
+ * its participation fractions |conj(l_i) r_i| / sum_j |conj(l_j) r_j| in
+ * participation[nx k .. nx (k+1) - 1] (all 0 when the left and right eigenvectors of a
+ * defective eigenvalue have disjoint supports). right, left (2 nx² doubles each) and
+ * participation (nx² doubles) may each be NULL. */
+int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *left,
+                     double *participation, int *count);
+
+/* ---- Campbell diagrams (campbell.c) -----------------------------------------------------
+ * Modes at successive parameter values, each on a track (a line of the diagram) followed by
+ * eigenvector correlation, and labelled forward or backward whirl where that can be told. */
+
+/* Modal assurance criterion |aᴴb|² / (|a|² |b|²) of two complex n-vectors (interleaved):
+ * 1 for the same shape, 0 for orthogonal shapes (and when either vector is zero). */
+double pn_mac(int n, const double *a, const double *b);
+
+/* Whirl coordinates of one rotor: x and y are the state indices of two components of its
+ * motion along axes e1, e2 of the plane normal to the spin axis n = e1 x e2 (two
+ * translations, or two rotations, of one point; or any pair obtained from those by a fixed
+ * rotation in that plane, such as a flywheel's x1, x2 of MODEL.md §4); sense is the sign of
+ * the spin about n (+1, -1; 0 for a rotor at rest, which is then left out). */
+typedef struct {
+	int x, y;
+	int sense;
+} pn_whirl_axes;
+
+/* The whirl ratio of a mode with right eigenvector v (nx complex, interleaved): the motion
+ * of a component pair is x(t) = Re(X e^{λt}), y(t) = Re(Y e^{λt}) with Im λ > 0, an ellipse
+ * swept at the rate ω = Im λ, whose mean angular momentum x ẏ − y ẋ is −ω Im(conj(X) Y).
+ *   w = Σ_k sense_k (−2 Im(conj(X_k) Y_k)) / Σ_k (|X_k|² + |Y_k|²)        in [−1, 1]
+ * w = +1: a circular orbit in the sense of the spin (forward whirl); −1: circular against it
+ * (backward whirl); 0: a straight-line orbit, which has no sense. For an ellipse of semi-axes
+ * a >= b, |w| = 2ab / (a² + b²). Returns 0 when every pair is zero or has sense 0. */
+double pn_whirl_ratio(int nx, const double *v, int n_axes, const pn_whirl_axes *axes);
+
+enum { PN_WHIRL_BACKWARD = -1, PN_WHIRL_UNKNOWN = 0, PN_WHIRL_FORWARD = 1 };
+
+/* A mode is labelled forward or backward only when it is oscillatory, the whirl coordinates
+ * take part in it (at least PN_WHIRL_MIN_SHARE of its participation: far above rounding,
+ * small because the gyroscopic states' share grows from 0 with the spin), and
+ * |w| >= PN_WHIRL_MIN_RATIO (an orbit at least 0.27 as wide as it is long): elsewhere the
+ * sense cannot be told. */
+#define PN_WHIRL_MIN_SHARE 1e-6
+#define PN_WHIRL_MIN_RATIO 0.5
+
+/* Eigenvalues within this relative distance of each other count as repeated (their
+ * eigenvectors are then any basis of a shared eigenspace). */
+#define PN_CAMPBELL_DEGENERATE 1e-6
+/* A mode whose best assignment has a correlation below this starts a new track. */
+#define PN_CAMPBELL_MIN_MAC 0.1
+
+typedef struct {
+	pn_mode mode;
+	int track;       /* the line: the same id at every step for one physical mode (0, 1, ...) */
+	double mac;      /* correlation with the track's reference shape (the left-right MAC of
+	                    campbell.c, in [0, 1]); 1 for a new track */
+	double whirl;    /* pn_whirl_ratio of the eigenvector */
+	double share;    /* participation fraction of the whirl coordinates */
+	int sense;       /* PN_WHIRL_FORWARD, PN_WHIRL_BACKWARD or PN_WHIRL_UNKNOWN */
+} pn_campbell_point;
+
+/* Workspace for one diagram of models with nx states; pn_campbell_destroy frees it. */
+typedef struct pn_campbell pn_campbell;
+int pn_campbell_create(pn_campbell **cb, int nx);
+void pn_campbell_destroy(pn_campbell *cb);
+
+/* The modes of sys (the next parameter value; sys->nx must be the workspace's nx), sorted as
+ * pn_modes sorts them, each on its track, into points (nx entries; *count written). The
+ * first step starts one track per mode. See campbell.c for the tracking rules. */
+int pn_campbell_step(pn_campbell *cb, const pn_ss *sys, int n_axes, const pn_whirl_axes *axes,
+                     pn_campbell_point *points, int *count);
 
 /* ---- frequency response ----------------------------------------------------------------
  * Complex matrices are interleaved doubles, column-major: element (i, j) of an r x c matrix
@@ -122,6 +205,57 @@ int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond);
 /* Singular values of the ny*nu complex matrix G (interleaved, as above), descending, into
  * sv[0 .. min(ny, nu) - 1] (zgesvd, values only). */
 int pn_sigma(int ny, int nu, const double *G, double *sv);
+
+/* The same singular values by one-sided Jacobi in plain C (sigma.c): no BLAS or LAPACK, so
+ * safe to call from any number of threads; accurate to a few ulps of σ̄ on every singular
+ * value (better than zgesvd on the small ones). work holds pn_sigma_work_size(ny, nu)
+ * doubles, or is NULL (then it is allocated and freed). */
+int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work);
+/* σ̄ alone, the largest singular value, exactly (to a few ulps) and more cheaply: the largest
+ * eigenvalue of the min(ny, nu)-square Gram matrix, by tridiagonal reduction and Sturm
+ * bisection. Plain C, thread-safe; work as for pn_sigma_small. */
+int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work);
+size_t pn_sigma_work_size(int ny, int nu);
+
+/* |z| and arg z in degrees, in (−180, 180], of z = re + j im; either output may be NULL. */
+void pn_mag_phase(double re, double im, double *mag, double *phase_deg);
+
+/* ---- sweeps (sweep.c) ---------------------------------------------------------------------
+ * Many models (one per parameter value; all with the same nu and ny) at many frequencies,
+ * on threads. Results are bitwise identical for every thread count. */
+
+enum {
+	PN_SWEEP_RESPONSE = 0,   /* G: 2 ny nu doubles per point, interleaved as above */
+	PN_SWEEP_SIGMA = 1,      /* the min(ny, nu) singular values, descending */
+	PN_SWEEP_SIGMA_MAX = 2   /* σ̄ alone: 1 double */
+};
+
+typedef struct {
+	int what;      /* PN_SWEEP_* */
+	int dense;     /* 0: balanced Hessenberg (pn_fr_eval); 1: the dense-LU oracle
+	                  (pn_fr_dense), which always runs on the calling thread only */
+	int threads;   /* >= 1: the calling thread plus threads - 1 workers */
+} pn_sweep_opts;
+
+/* Doubles per point for what, or -1 for an unknown what. */
+int pn_sweep_width(int what, int ny, int nu);
+
+/* The point (model m, frequency k) goes to values + width (k + n_freq m) and, when rcond is
+ * not NULL, its condition estimate to rcond[k + n_freq m]. omega[] in rad/s. On failure
+ * (PN_EPOLE: a frequency on a pole) *bad_model and *bad_freq (may be NULL) name the first
+ * failing point in (model, frequency) order, and the values are unspecified; else both are
+ * set to -1. */
+int pn_sweep(int n_models, const pn_ss *models, int n_freq, const double *omega,
+             const pn_sweep_opts *opts, double *values, double *rcond, int *bad_model,
+             int *bad_freq);
+
+/* Peak gain of each model over the band of the ascending grid omega[0 .. n_freq-1] (rad/s):
+ * of σ̄(G) when out = in = -1, else of |G(out, in)| (0-based). w_peak[m] and g_peak[m]
+ * receive the refined peak of model m (see sweep.c for the method). On PN_EPOLE, *bad_model
+ * and *bad_omega name the first model and the frequency that fell on a pole. */
+int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *omega, int out,
+                  int in, int threads, double *w_peak, double *g_peak, int *bad_model,
+                  double *bad_omega);
 
 #ifdef __cplusplus
 }

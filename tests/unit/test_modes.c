@@ -1,7 +1,8 @@
 /* test_modes.c — pn_modes on block-diagonal systems whose eigenvalues are known in closed
  * form: lightly damped oscillators (ζ = 0.001), a double eigenvalue at 0 (a rigid-body double
  * integrator, a Jordan block), a real pole; checks frequencies, damping, sort order, that a
- * complex pair is counted once and the dominant states.
+ * complex pair is counted once and the dominant states (by participation factors, which do
+ * not change when a state's unit does); pn_modes_vectors' eigenvectors and participation.
  * Tolerances: dgeev is backward stable, so a simple eigenvalue of these well-separated blocks
  * is exact to ~ eps ||A|| / |λ|: rtol 1e-12 on frequencies, and atol 1e-12 on damping (it
  * is −Re λ / |λ|, an absolute quantity). The Jordan block is upper triangular, so dgeev's
@@ -45,7 +46,9 @@ static void test_block_diagonal_modes(void **state)
 		assert_close(modes[i].freq_hz, 0.0, 0.0, 1e-12);
 		assert_close(modes[i].im, 0.0, 0.0, 0.0);
 		assert_close(modes[i].damping, 0.0, 0.0, 0.0);   /* defined as 0 for λ = 0 */
-		assert_int_equal(modes[i].dominant[0], 3);       /* the eigenvector is e_3 */
+		/* A Jordan block: participation is not defined (lᴴr = 0) and dgeev's left and right
+		 * vectors are any pair of the block; the dominant state is one of its two states. */
+		assert_true(modes[i].dominant[0] == 3 || modes[i].dominant[0] == 4);
 	}
 	assert_close(modes[2].re, -3.0, 1e-12, 0.0);
 	assert_close(modes[2].freq_hz, 3.0 / two_pi, 1e-12, 0.0);
@@ -61,7 +64,8 @@ static void test_block_diagonal_modes(void **state)
 		assert_close(md->damping, zeta, 0.0, 1e-12);
 		assert_close(md->re, -zeta * w, 1e-9, 0.0);
 		assert_close(md->im, w * sqrt(1.0 - zeta * zeta), 1e-12, 0.0);   /* positive */
-		/* eigenvector (1, λ) with |λ| = ω > 1: velocity first, then position */
+		/* position and velocity participate equally (1/2 each); the tie goes to the larger
+		 * eigenvector entry, the velocity (|λ| = ω > 1) */
 		assert_int_equal(md->dominant[0], first_state[m] + 1);
 		assert_int_equal(md->dominant[1], first_state[m]);
 	}
@@ -100,6 +104,97 @@ static void test_equal_frequency_sorts_by_damping(void **state)
 	pn_ss_destroy(&one);
 }
 
+/* States (x, v, y): a 5 Hz oscillator drives a slow first-order state, y' = −y + ε x, which
+ * does not act back. The oscillator's left eigenvector has no y part, so y does not
+ * participate in the oscillator mode, however large its numbers: measured in units 1e9 times
+ * smaller (y = 1e-9 y'), y' dominates the right eigenvector by modulus (the old ranking) but
+ * still not the participation. The dominant states of every mode are the same in both units. */
+static void test_dominant_states_ignore_units(void **state)
+{
+	(void)state;
+	const double w = two_pi * 5.0, eps = 0.1;
+	int dom[2][3][3];
+	for (int scaled = 0; scaled < 2; scaled++) {
+		double s = scaled ? 1e-9 : 1.0;   /* y = s y' */
+		pn_ss sys;
+		pn_mode modes[3];
+		int count;
+		assert_int_equal(pn_ss_create(&sys, 3, 0, 0), PN_OK);
+		put_oscillator(sys.A, 3, 0, w, 0.001);
+		AT(sys.A, 3, 2, 2) = -1.0;
+		AT(sys.A, 3, 2, 0) = eps / s;     /* y'' = −y' + (ε / s) x */
+		assert_int_equal(pn_modes(&sys, modes, &count), PN_OK);
+		assert_int_equal(count, 2);
+		memcpy(dom[scaled][0], modes[0].dominant, sizeof modes[0].dominant);
+		memcpy(dom[scaled][1], modes[1].dominant, sizeof modes[1].dominant);
+		pn_ss_destroy(&sys);
+	}
+	for (int m = 0; m < 2; m++)
+		for (int r = 0; r < 3; r++)
+			assert_int_equal(dom[0][m][r], dom[1][m][r]);
+	assert_int_equal(dom[1][0][0], 2);   /* the slow mode (1/2π Hz) is y' itself */
+	assert_int_equal(dom[1][1][0], 1);   /* the oscillator: v, x; y' last */
+	assert_int_equal(dom[1][1][1], 0);
+	assert_int_equal(dom[1][1][2], 2);
+}
+
+/* pn_modes_vectors: A r = λ r for the vector of each mode, unit norm with its largest entry
+ * real and positive, participation fractions that sum to 1 (0.5 on position and velocity of
+ * an oscillator), and the same modes as pn_modes. */
+static void test_modes_vectors(void **state)
+{
+	(void)state;
+	const double w = two_pi * 3.0;
+	pn_ss sys;
+	pn_mode modes[4], plain[4];
+	double v[2 * 4 * 4], part[4 * 4];
+	int count, n_plain;
+	assert_int_equal(pn_ss_create(&sys, 4, 0, 0), PN_OK);
+	put_oscillator(sys.A, 4, 0, w, 0.02);
+	AT(sys.A, 4, 2, 2) = -2.0;
+	AT(sys.A, 4, 3, 3) = -7.0;
+	AT(sys.A, 4, 2, 3) = 1.5;
+	assert_int_equal(pn_modes_vectors(&sys, modes, v, NULL, part, &count), PN_OK);
+	assert_int_equal(pn_modes(&sys, plain, &n_plain), PN_OK);
+	assert_int_equal(count, 3);
+	assert_int_equal(n_plain, 3);
+	for (int k = 0; k < count; k++) {
+		const double *r = v + 8 * k, *p = part + 4 * k;
+		double norm = 0.0, sum = 0.0, big = 0.0;
+		int at = 0;
+		for (int i = 0; i < 4; i++) {
+			double m = hypot(r[2 * i], r[2 * i + 1]);
+			norm += m * m;
+			sum += p[i];
+			if (m > big) {
+				big = m;
+				at = i;
+			}
+		}
+		assert_close(norm, 1.0, 1e-14, 0.0);
+		assert_close(sum, 1.0, 1e-14, 0.0);
+		assert_true(r[2 * at] > 0.0);
+		assert_close(r[2 * at + 1], 0.0, 0.0, 1e-15);
+		for (int i = 0; i < 4; i++) {   /* (A r − λ r)_i */
+			double re = -(modes[k].re * r[2 * i] - modes[k].im * r[2 * i + 1]);
+			double im = -(modes[k].re * r[2 * i + 1] + modes[k].im * r[2 * i]);
+			for (int j = 0; j < 4; j++) {
+				re += AT(sys.A, 4, i, j) * r[2 * j];
+				im += AT(sys.A, 4, i, j) * r[2 * j + 1];
+			}
+			assert_close(hypot(re, im), 0.0, 0.0, 1e-12 * w);
+		}
+		assert_close(modes[k].freq_hz, plain[k].freq_hz, 0.0, 0.0);
+		assert_int_equal(modes[k].dominant[0], plain[k].dominant[0]);
+	}
+	/* modes: −2, −7 (the upper-triangular block) and the 3 Hz pair, by frequency */
+	assert_close(part[4 * 2 + 0], 0.5, 1e-12, 0.0);
+	assert_close(part[4 * 2 + 1], 0.5, 1e-12, 0.0);
+	assert_close(part[4 * 0 + 2], 1.0, 1e-12, 0.0);   /* λ = −2: the state 2 alone */
+	pn_ss_destroy(&sys);
+	assert_int_equal(pn_modes_vectors(NULL, modes, v, NULL, part, &count), PN_EARG);
+}
+
 /* No states: no modes, and modes may be NULL. */
 static void test_no_states(void **state)
 {
@@ -133,6 +228,8 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_block_diagonal_modes),
 		cmocka_unit_test(test_equal_frequency_sorts_by_damping),
+		cmocka_unit_test(test_dominant_states_ignore_units),
+		cmocka_unit_test(test_modes_vectors),
 		cmocka_unit_test(test_no_states),
 		cmocka_unit_test(test_bad_arguments),
 	};

@@ -1,0 +1,246 @@
+/* analysis.c — helpers shared by the analysis commands (sweep, campbell, export, run):
+ * frequency grids, signal groups and their units, subsystems, one compile per step. */
+#include "analysis.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "resolve.h"
+#include "units.h"
+
+enum { MAX_DEFAULT_THREADS = 16, MAX_GRID_POINTS = 10000000 };
+
+int analysis_threads(const Options *opt)
+{
+	if (opt && opt->threads > 0)
+		return opt->threads;
+	long n = sysconf(_SC_NPROCESSORS_ONLN);
+	return n < 1 ? 1 : n > MAX_DEFAULT_THREADS ? MAX_DEFAULT_THREADS : (int)n;
+}
+
+/* ---- frequency grids ------------------------------------------------------------------- */
+
+void freq_grid_values(const FreqGrid *g, double *hz)
+{
+	for (int k = 0; k < g->n; k++) {
+		double t = g->n > 1 ? (double)k / (g->n - 1) : 0.0;
+		hz[k] = g->log ? exp(log(g->start) + t * (log(g->stop) - log(g->start)))
+		               : g->start + t * (g->stop - g->start);
+	}
+	hz[0] = g->start;
+	if (g->n > 1)
+		hz[g->n - 1] = g->stop;
+}
+
+/* A frequency as typed: a number in Hz, or a number followed by a frequency unit. */
+static int parse_frequency(const char *text, double *hz)
+{
+	char *end;
+	double v = strtod(text, &end);
+	if (end == text)
+		return -1;
+	while (*end == ' ')
+		end++;
+	if (*end == '\0') {
+		*hz = v;
+		return isfinite(v) ? 0 : -1;
+	}
+	double scale, hz_scale;
+	Dim dim, hz_dim;
+	char bad[32];
+	if (units_parse(end, &scale, &dim, bad, sizeof bad) || units_parse("Hz", &hz_scale, &hz_dim, bad, sizeof bad)
+	    || !dim_equal(dim, hz_dim))
+		return -1;
+	*hz = v * scale / hz_scale;   /* SI frequencies are rad/s */
+	return isfinite(*hz) ? 0 : -1;
+}
+
+static int grid_usage(const char *text, const char *why)
+{
+	fprintf(stderr, "portnet: error: --freq %s: %s (expected START:STOP:N[:log|:lin], in Hz)\n", text, why);
+	return -1;
+}
+
+int freq_grid_parse(const char *text, FreqGrid *g)
+{
+	char buf[256], *part[4] = {0};
+	int n = 0;
+	if (strlen(text) >= sizeof buf)
+		return grid_usage(text, "too long");
+	strcpy(buf, text);
+	for (char *p = buf; p && n < 4; n++) {
+		part[n] = p;
+		p = strchr(p, ':');
+		if (p)
+			*p++ = '\0';
+		if (n == 3 && p)
+			return grid_usage(text, "too many fields");
+	}
+	if (n < 3)
+		return grid_usage(text, "three fields at least");
+	char *end;
+	long count = strtol(part[2], &end, 10);
+	if (parse_frequency(part[0], &g->start) || parse_frequency(part[1], &g->stop))
+		return grid_usage(text, "START and STOP must be frequencies");
+	if (*end || end == part[2] || count < 1 || count > MAX_GRID_POINTS)
+		return grid_usage(text, "N must be a whole number of points, at least 1");
+	g->n = (int)count;
+	g->log = 1;
+	if (part[3] && strcmp(part[3], "log") && strcmp(part[3], "lin"))
+		return grid_usage(text, "the spacing is log or lin");
+	if (part[3])
+		g->log = !strcmp(part[3], "log");
+	return 0;
+}
+
+int analysis_parse_band(const char *text, double *lo, double *hi)
+{
+	char buf[256], *colon = NULL;
+	if (strlen(text) < sizeof buf) {
+		strcpy(buf, text);
+		colon = strchr(buf, ':');
+	}
+	if (colon)
+		*colon = '\0';
+	if (!colon || parse_frequency(buf, lo) || parse_frequency(colon + 1, hi) || !(*hi > *lo) || *lo < 0.0) {
+		fprintf(stderr, "portnet: error: --band needs FMIN:FMAX with 0 <= FMIN < FMAX (Hz), got '%s'\n", text);
+		return -1;
+	}
+	return 0;
+}
+
+int freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *g)
+{
+	if (g->log && !(g->start > 0.0 && g->stop > 0.0)) {
+		diag_error(diag, loc, "a logarithmic frequency grid needs START > 0 and STOP > 0 (got %g Hz, %g Hz)", g->start, g->stop);
+		return -1;
+	}
+	if (!(g->stop > g->start) && !(g->n == 1 && g->stop == g->start)) {
+		diag_error(diag, loc, "the frequency grid must rise: STOP (%g Hz) > START (%g Hz)", g->stop, g->start);
+		return -1;
+	}
+	if (g->start < 0.0) {
+		diag_error(diag, loc, "frequencies must not be negative (START %g Hz)", g->start);
+		return -1;
+	}
+	return 0;
+}
+
+/* ---- groups, subsystems, units ------------------------------------------------------------ */
+
+const SignalGroup *analysis_group(Diag *diag, const Loc *loc, const char *kind, const char *name,
+                                  const SignalGroup *groups, int n_groups)
+{
+	for (int i = 0; i < n_groups; i++)
+		if (!strcmp(groups[i].name, name))
+			return &groups[i];
+	char list[512] = "";
+	const char *names[64] = {0};
+	size_t used = 0;
+	for (int i = 0; i < n_groups && i < 64; i++)
+		names[i] = groups[i].name;
+	for (int i = 0; i < n_groups && used < sizeof list; i++)
+		used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", groups[i].name);
+	const char *near = diag_nearest(name, names, n_groups < 64 ? n_groups : 64);
+	if (near)
+		diag_error(diag, loc, "no %s '%s' in the netlist; did you mean '%s'? (it has %s)", kind, name, near, list);
+	else
+		diag_error(diag, loc, "no %s '%s' in the netlist (it has %s)", kind, name, n_groups ? list : "none");
+	return NULL;
+}
+
+int analysis_subsystem(const pn_ss *sys, int in_off, int nu, int out_off, int ny, pn_ss *out)
+{
+	int nx = sys->nx, status = pn_ss_create(out, nx, nu, ny);
+	if (status)
+		return status;
+	if (nx)
+		memcpy(out->A, sys->A, sizeof(double) * (size_t)nx * (size_t)nx);
+	for (int j = 0; j < nu; j++) {
+		for (int i = 0; i < nx; i++)
+			out->B[(size_t)j * nx + i] = sys->B[(size_t)(in_off + j) * nx + i];
+		for (int r = 0; r < ny; r++)
+			out->D[(size_t)j * ny + r] = sys->D[(size_t)(in_off + j) * sys->ny + out_off + r];
+	}
+	for (int c = 0; c < nx; c++)
+		for (int r = 0; r < ny; r++)
+			out->C[(size_t)c * ny + r] = sys->C[(size_t)c * sys->ny + out_off + r];
+	return 0;
+}
+
+static const char *const force_torque[6] = {"N", "N", "N", "N*m", "N*m", "N*m"};
+static const char *const acc_units[6] = {"m/s^2", "m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2"};
+
+const char *analysis_input_unit(const Netlist *net, const char *name, int ch)
+{
+	for (int i = 0; i < net->n_inputs; i++) {
+		if (strcmp(net->inputs[i].name, name))
+			continue;
+		const Source *s = &net->sources[net->inputs[i].source];
+		if (s->kind == SRC_MOTOR)
+			return "N*m";
+		return ch >= 0 && ch < 6 ? force_torque[ch] : "";
+	}
+	return "";
+}
+
+const char *analysis_output_unit(const Netlist *net, const char *name, int ch)
+{
+	for (int i = 0; i < net->n_outputs; i++) {
+		if (strcmp(net->outputs[i].name, name))
+			continue;
+		const Probe *p = &net->probes[net->outputs[i].probe];
+		if (ch < 0 || ch >= 6)
+			return "";
+		return p->quantity == OUT_ACC ? acc_units[ch] : force_torque[ch];
+	}
+	return "";
+}
+
+const char *analysis_group_units(Arena *arena, const Netlist *net, const char *name, int input)
+{
+	const char *text = "";
+	const char *seen[6];
+	int n_seen = 0;
+	for (int ch = 0; ch < 6; ch++) {
+		const char *u = input ? analysis_input_unit(net, name, ch) : analysis_output_unit(net, name, ch);
+		int dup = !*u;
+		for (int k = 0; k < n_seen; k++)
+			dup |= !strcmp(seen[k], u);
+		if (dup)
+			continue;
+		seen[n_seen++] = u;
+		text = arena_printf(arena, "%s%s%s", text, *text ? ", " : "", u);
+	}
+	return text;
+}
+
+/* ---- one model per parameter step ---------------------------------------------------------- */
+
+int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOverride *ov,
+                     int n_ov, Netlist *net, Model *model)
+{
+	memset(model, 0, sizeof *model);
+	if (resolve_file(arena, diag, file, ov, n_ov, net) || compile_netlist(arena, diag, net, model))
+		return EXIT_MODEL;
+	return 0;
+}
+
+int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k,
+                       ParamOverride **out)
+{
+	if (vary)
+		return cli_overrides_with(arena, opt, vary, k, out);
+	*out = (ParamOverride *)opt->overrides;
+	return opt->n_overrides;
+}
+
+const char *analysis_step_text(Arena *arena, const Vary *vary, int k)
+{
+	if (!vary)
+		return "";
+	return arena_printf(arena, "%s = %.6g%s%s", vary->name, vary->declared[k], vary->unit ? " " : "",
+	                    vary->unit ? vary->unit : "");
+}

@@ -1,0 +1,93 @@
+/* analysis.h — the frequency-domain analyses as jobs: a sweep (singular values, one channel,
+ * or the peak gain) and a Campbell diagram. The commands `portnet sweep` and
+ * `portnet campbell` fill a job from their options, `portnet run` from a netlist's
+ * analysis blocks; both then run the same code (cli_sweep.c, cli_campbell.c).
+ * Everything a job allocates comes from the arena, except the models (freed by the job). */
+#ifndef PORTNET_ANALYSIS_H
+#define PORTNET_ANALYSIS_H
+
+#include "cli.h"
+#include "plot.h"
+
+typedef struct {          /* frequencies, in Hz */
+	double start, stop;
+	int n;
+	int log;               /* 1: logarithmic spacing, 0: linear */
+} FreqGrid;
+
+/* Where a job's settings came from, for diagnostics: locations in the netlist when the job
+ * is an analysis block, all NULL when it comes from the command line. */
+typedef struct {
+	const Loc *block, *from, *to, *channel, *freq;
+} JobLocs;
+
+typedef struct {
+	const char *file;          /* the netlist */
+	const char *name;          /* legend prefix: the analysis block's name when its figure is
+	                              shared with other analyses (run), else NULL */
+	const char *from, *to;     /* input and output group names */
+	int channel_in, channel_out; /* 1-based within the groups; 0: singular values */
+	int peak;                  /* one row per parameter value: the refined peak gain */
+	FreqGrid freq;
+	const Vary *vary;          /* NULL: a single model */
+	const Options *opt;        /* --param overrides (plus the block's `set` items), threads */
+	const char *output;        /* CSV path; NULL or "-" for standard output */
+	JobLocs locs;
+} SweepJob;
+
+typedef struct {
+	const char *file;
+	const char *name;
+	const Vary *vary;          /* required */
+	int has_band;
+	double band_lo, band_hi;   /* Hz */
+	const Options *opt;
+	const char *output;
+	JobLocs locs;
+} CampbellJob;
+
+/* Run a job; its plot (when fig is not NULL) is added to *fig. Return an exit status
+ * (0, EXIT_MODEL) after printing any diagnostic. */
+int sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig);
+int campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig);
+
+/* ---- helpers shared by the analysis commands (analysis.c) ----------------------------- */
+
+/* Number of worker threads: --threads, else the number of online processors. */
+int analysis_threads(const Options *opt);
+
+/* Grid values in Hz into hz[0 .. n-1]; the ends are exactly start and stop. */
+void freq_grid_values(const FreqGrid *grid, double *hz);
+/* "START:STOP:N[:log|:lin]" (START, STOP numbers in Hz, or with a frequency unit such as
+ * 1kHz). Returns 0, or -1 after a usage message naming what is wrong. */
+int freq_grid_parse(const char *text, FreqGrid *grid);
+/* "FMIN:FMAX" (Hz, or with units) for --band. Returns 0, or -1 after a usage message. */
+int analysis_parse_band(const char *text, double *lo, double *hi);
+/* Checks a grid; reports at loc (NULL: command line). Returns 0 if usable. */
+int freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *grid);
+
+/* The group called name among groups (inputs or outputs of a model); reports "no input 'x'
+ * in the netlist (it has ...)" at loc when there is none. kind is "input" or "output". */
+const SignalGroup *analysis_group(Diag *diag, const Loc *loc, const char *kind, const char *name,
+                                  const SignalGroup *groups, int n_groups);
+
+/* *out (created) keeps inputs in_off .. in_off+nu-1 and outputs out_off .. out_off+ny-1. */
+int analysis_subsystem(const pn_ss *sys, int in_off, int nu, int out_off, int ny, pn_ss *out);
+
+/* The SI unit of channel ch of the net's input (or output) group called name: "N", "N*m",
+ * "m/s^2", "rad/s^2". */
+const char *analysis_input_unit(const Netlist *net, const char *name, int ch);
+const char *analysis_output_unit(const Netlist *net, const char *name, int ch);
+/* The distinct units of a whole group, "N, N*m". */
+const char *analysis_group_units(Arena *arena, const Netlist *net, const char *name, int input);
+
+/* Resolves and compiles file with overrides into *net and *model (EXIT_MODEL on error). */
+int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOverride *ov,
+                     int n_ov, Netlist *net, Model *model);
+/* Overrides for parameter step k (vary may be NULL: just the options' overrides). */
+int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k,
+                       ParamOverride **out);
+/* "Omega = 30 Hz" for labels and messages ("" when vary is NULL). */
+const char *analysis_step_text(Arena *arena, const Vary *vary, int k);
+
+#endif

@@ -1,0 +1,207 @@
+/* cli_compare.c — `portnet compare A.csv B.csv [--rtol R] [--atol A]`: golden comparison of
+ * two CSV files, for portnet's own golden tests and for users' regression suites.
+ *
+ * The headers must be equal, the files must have the same number of rows and every row the
+ * same number of cells. A cell that reads as a number in both files passes when
+ *     |a − b| <= atol + rtol · max(|a|, |b|)        (defaults: rtol 1e-9, atol 0)
+ * (symmetric: comparing B with A says the same); any other cell must be the same text in
+ * both. The worst cell (the largest |a − b| / tolerance) is printed with its line and
+ * column, on success as on failure. Exit 0 when everything agrees, 1 otherwise. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+typedef struct {
+	char *text;         /* the whole file, cells cut in place */
+	int n_lines;
+	char **line;        /* each line, without its end of line */
+} CsvFile;
+
+static int read_csv(Arena *arena, const char *path, CsvFile *f)
+{
+	FILE *fp = fopen(path, "rb");
+	if (!fp) {
+		fprintf(stderr, "portnet: error: cannot read '%s': %s\n", path, strerror(errno));
+		return -1;
+	}
+	size_t cap = 1 << 16, len = 0;
+	char *buf = malloc(cap);
+	for (size_t n; buf && (n = fread(buf + len, 1, cap - len - 1, fp)) > 0;) {
+		len += n;
+		if (cap - len - 1 == 0) {
+			char *grown = realloc(buf, cap * 2);
+			if (!grown)
+				free(buf);
+			buf = grown;
+			cap *= 2;
+		}
+	}
+	int failed = ferror(fp) || !buf;
+	fclose(fp);
+	if (failed) {
+		free(buf);
+		fprintf(stderr, "portnet: error: cannot read '%s'\n", path);
+		return -1;
+	}
+	buf[len] = '\0';
+	f->text = arena_strndup(arena, buf, len);
+	free(buf);
+	int n = 1;
+	for (size_t i = 0; i < len; i++)
+		n += f->text[i] == '\n';
+	f->line = arena_alloc(arena, sizeof(char *) * (size_t)n);
+	f->n_lines = 0;
+	for (char *p = f->text; *p;) {
+		char *end = strchr(p, '\n');
+		if (end)
+			*end = '\0';
+		size_t l = strlen(p);
+		if (l && p[l - 1] == '\r')
+			p[l - 1] = '\0';
+		f->line[f->n_lines++] = p;
+		if (!end)
+			break;
+		p = end + 1;
+	}
+	return 0;
+}
+
+/* Splits a line at commas into cells (in place); returns their number. */
+static int cells(Arena *arena, char *line, char ***out)
+{
+	int n = 1;
+	for (char *p = line; *p; p++)
+		n += *p == ',';
+	char **c = arena_alloc(arena, sizeof(char *) * (size_t)n);
+	c[0] = line;
+	for (int i = 1; i < n; i++) {
+		char *comma = strchr(c[i - 1], ',');
+		*comma = '\0';
+		c[i] = comma + 1;
+	}
+	*out = c;
+	return n;
+}
+
+static int number(const char *s, double *v)
+{
+	char *end;
+	if (!*s)
+		return 0;
+	*v = strtod(s, &end);
+	return *end == '\0';
+}
+
+typedef struct {
+	double rtol, atol;
+	long numbers, bad;
+	double worst;             /* largest |a − b| / tolerance */
+	int line, col;            /* of the worst cell, 1-based */
+	double a, b;
+	const char *name;         /* its column's header */
+	const char *text_a, *text_b;   /* a text cell that differs (the first one) */
+	int text_line, text_col;
+} Tally;
+
+static void compare_cell(Tally *t, const char *ca, const char *cb, int line, int col, const char *name)
+{
+	double a, b;
+	if (number(ca, &a) && number(cb, &b)) {
+		t->numbers++;
+		double diff = a == b ? 0.0 : fabs(a - b), tol = t->atol + t->rtol * fmax(fabs(a), fabs(b));
+		double ratio = diff == 0.0 ? 0.0 : tol > 0.0 ? diff / tol : HUGE_VAL;
+		if (isnan(diff))
+			ratio = HUGE_VAL;   /* nan against a number, or nan against nan */
+		t->bad += !(ratio <= 1.0);
+		if (ratio > t->worst || t->line == 0) {
+			t->worst = ratio;
+			t->line = line;
+			t->col = col;
+			t->a = a;
+			t->b = b;
+			t->name = name;
+		}
+	} else if (strcmp(ca, cb)) {
+		t->bad++;
+		if (!t->text_a) {
+			t->text_a = ca;
+			t->text_b = cb;
+			t->text_line = line;
+			t->text_col = col;
+		}
+	}
+}
+
+static int structure_differs(const char *pa, const char *pb, const CsvFile *fa, const CsvFile *fb)
+{
+	if (fa->n_lines != fb->n_lines) {
+		fprintf(stderr, "portnet: compare: '%s' has %d lines, '%s' has %d\n", pa, fa->n_lines, pb, fb->n_lines);
+		return 1;
+	}
+	if (fa->n_lines == 0 || strcmp(fa->line[0], fb->line[0])) {
+		fprintf(stderr, "%s:1: error: the header differs from that of '%s'\n  %s\n  %s\n", pa, pb,
+		        fa->n_lines ? fa->line[0] : "(empty file)", fb->n_lines ? fb->line[0] : "(empty file)");
+		return 1;
+	}
+	return 0;
+}
+
+static void report(FILE *fp, const char *pa, const char *pb, const Tally *t)
+{
+	if (t->text_a)
+		fprintf(fp, "%s:%d: error: column %d: '%s' here, '%s' in '%s'\n", pa, t->text_line,
+		        t->text_col, t->text_a, t->text_b, pb);
+	if (t->line)
+		fprintf(fp, "%s:%d: %s: worst cell, column %d (%s): %.12e here, %.12e in '%s': "
+		        "|diff| %.3g, %.3g of the tolerance\n", pa, t->line, t->bad ? "error" : "note", t->col,
+		        t->name, t->a, t->b, pb, fabs(t->a - t->b), t->worst);
+	fprintf(fp, "portnet: compare: %ld cell%s of %ld numbers differ%s (rtol %g, atol %g)\n", t->bad,
+	        t->bad == 1 ? "" : "s", t->numbers, t->bad ? "" : ": none", t->rtol, t->atol);
+}
+
+static int tolerance(const char *text, const char *what, double fallback, double *out)
+{
+	if (!text) {
+		*out = fallback;
+		return 0;
+	}
+	char *end;
+	*out = strtod(text, &end);
+	if (end == text || *end || !(*out >= 0.0) || isinf(*out)) {
+		fprintf(stderr, "portnet: error: %s needs a number >= 0, got '%s'\n", what, text);
+		return -1;
+	}
+	return 0;
+}
+
+int cli_compare(const Options *opt, Arena *arena, Diag *diag)
+{
+	(void)diag;
+	Tally t = {0};
+	if (tolerance(opt->rtol, "--rtol", 1e-9, &t.rtol) || tolerance(opt->atol, "--atol", 0.0, &t.atol))
+		return EXIT_USAGE;
+	CsvFile fa, fb;
+	if (read_csv(arena, opt->file, &fa) || read_csv(arena, opt->file2, &fb))
+		return EXIT_MODEL;
+	if (structure_differs(opt->file, opt->file2, &fa, &fb))
+		return EXIT_MODEL;
+	char **header;
+	int n_cols = cells(arena, arena_strdup(arena, fa.line[0]), &header);
+	for (int l = 1; l < fa.n_lines; l++) {
+		char **ca, **cb;
+		int na = cells(arena, fa.line[l], &ca), nb = cells(arena, fb.line[l], &cb);
+		if (na != nb || na != n_cols) {
+			fprintf(stderr, "%s:%d: error: %d cells here, %d in '%s' and %d in the header\n", opt->file,
+			        l + 1, na, nb, opt->file2, n_cols);
+			return EXIT_MODEL;
+		}
+		for (int c = 0; c < na; c++)
+			compare_cell(&t, ca[c], cb[c], l + 1, c + 1, header[c]);
+	}
+	report(t.bad ? stderr : stdout, opt->file, opt->file2, &t);
+	return t.bad ? EXIT_MODEL : 0;
+}

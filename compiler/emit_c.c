@@ -1,0 +1,947 @@
+/* emit_c.c — the C emitter (emit_c.h): NAME.h declares the model's sizes, parameters and
+ * functions and documents their accuracy; NAME.c holds the nonzeros as const tables (one
+ * entry per line, named by its row and column signals, so a change to the model reads as a
+ * diff of entries) followed by evaluation code that is the same for every model.
+ *
+ * Numbers that are data are printed with %.17g, which reads back to the same double, so the
+ * emitted model is the compiler's bit for bit; numbers in comments use %.15g. */
+#include "emit_c.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <string.h>
+
+/* ---- identifiers ------------------------------------------------------------------------- */
+
+static const char *const reserved_words[] = {
+	/* C99 */
+	"auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
+	"enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
+	"restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch",
+	"typedef", "union", "unsigned", "void", "volatile", "while",
+	/* C++ (the header is included from C++) */
+	"alignas", "alignof", "and", "and_eq", "asm", "bitand", "bitor", "bool", "catch",
+	"char16_t", "char32_t", "class", "compl", "concept", "constexpr", "const_cast",
+	"decltype", "delete", "dynamic_cast", "explicit", "export", "false", "friend",
+	"mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
+	"or_eq", "private", "protected", "public", "reinterpret_cast", "requires",
+	"static_assert", "static_cast", "template", "this", "thread_local", "throw", "true",
+	"try", "typeid", "typename", "using", "virtual", "wchar_t", "xor", "xor_eq",
+};
+
+int emit_c_valid_identifier(const char *name)
+{
+	if (!isalpha((unsigned char)name[0]))
+		return -1;
+	for (const char *c = name; *c; c++)
+		if (!isalnum((unsigned char)*c) && *c != '_')
+			return -1;
+	for (size_t i = 0; i < sizeof reserved_words / sizeof reserved_words[0]; i++)
+		if (!strcmp(name, reserved_words[i]))
+			return -1;
+	return 0;
+}
+
+/* ---- affinity ---------------------------------------------------------------------------- */
+
+typedef struct {
+	double *v;
+	int n;
+} Span;
+
+/* The four matrices of a model as flat spans, in the order A, B, C, D. */
+static void spans_of(const pn_ss *s, Span out[4])
+{
+	out[0] = (Span){s->A, s->nx * s->nx};
+	out[1] = (Span){s->B, s->nx * s->nu};
+	out[2] = (Span){s->C, s->ny * s->nx};
+	out[3] = (Span){s->D, s->ny * s->nu};
+}
+
+static double largest(const Span *s)
+{
+	double m = 0;
+	for (int i = 0; i < s->n; i++)
+		m = fmax(m, fabs(s->v[i]));
+	return m;
+}
+
+static int same_size(const pn_ss *a, const pn_ss *b)
+{
+	return a->nx == b->nx && a->nu == b->nu && a->ny == b->ny;
+}
+
+int emit_c_slope(const pn_ss *lo, const pn_ss *mid, const pn_ss *hi, const double p[3],
+                 pn_ss *slope, double *residual)
+{
+	memset(slope, 0, sizeof *slope);
+	if (!same_size(lo, mid) || !same_size(hi, mid) || pn_ss_create(slope, mid->nx, mid->nu, mid->ny))
+		return -1;
+	Span l[4], m[4], h[4], d[4];
+	spans_of(lo, l);
+	spans_of(mid, m);
+	spans_of(hi, h);
+	spans_of(slope, d);
+	double worst = 0, width = p[2] - p[0];
+	for (int k = 0; k < 4; k++) {
+		double scale = fmax(largest(&l[k]), fmax(largest(&m[k]), largest(&h[k])));
+		for (int i = 0; i < d[k].n; i++) {
+			d[k].v[i] = (h[k].v[i] - l[k].v[i]) / width;
+			double chord = l[k].v[i] + (p[1] - p[0]) * d[k].v[i];
+			if (scale > 0)
+				worst = fmax(worst, fabs(m[k].v[i] - chord) / scale);
+		}
+	}
+	*residual = worst;
+	return 0;
+}
+
+double emit_c_cross_residual(const pn_ss *nominal, const pn_ss *moved, const EmitParam *params,
+                             const double *step, int n_params)
+{
+	if (!same_size(nominal, moved))
+		return INFINITY;
+	Span n[4], m[4];
+	spans_of(nominal, n);
+	spans_of(moved, m);
+	double worst = 0;
+	for (int k = 0; k < 4; k++) {
+		double scale = fmax(largest(&n[k]), largest(&m[k]));
+		for (int i = 0; i < n[k].n; i++) {
+			double predicted = n[k].v[i];
+			for (int j = 0; j < n_params; j++) {
+				Span s[4];
+				spans_of(&params[j].slope, s);
+				predicted += step[j] * s[k].v[i];
+			}
+			if (scale > 0)
+				worst = fmax(worst, fabs(m[k].v[i] - predicted) / scale);
+		}
+	}
+	return worst;
+}
+
+/* ---- text helpers ------------------------------------------------------------------------ */
+
+static const char *upper(char *buf, size_t size, const char *name)
+{
+	size_t i = 0;
+	for (; name[i] && i + 1 < size; i++)
+		buf[i] = (char)toupper((unsigned char)name[i]);
+	buf[i] = '\0';
+	return buf;
+}
+
+/* Text that is safe inside a C comment: no comment terminator, no line break. */
+static void put_comment_text(FILE *fp, const char *s)
+{
+	for (; *s; s++) {
+		if (*s == '*' && s[1] == '/')
+			fputs("* ", fp);
+		else
+			fputc(*s == '\n' || *s == '\r' ? ' ' : *s, fp);
+	}
+}
+
+/* A C string literal. */
+static void put_string(FILE *fp, const char *s)
+{
+	fputc('"', fp);
+	for (; *s; s++) {
+		unsigned char c = (unsigned char)*s;
+		if (c == '"' || c == '\\')
+			fprintf(fp, "\\%c", c);
+		else if (c < 0x20 || c >= 0x7f)
+			fprintf(fp, "\\%03o", c);
+		else
+			fputc(c, fp);
+	}
+	fputc('"', fp);
+}
+
+/* What a code template's $-words stand for. */
+typedef struct {
+	const char *prefix;        /* $p: the symbol prefix, NAME */
+	const char *upper;         /* $P: NAME in upper case */
+	long stack;                /* $S: bytes of stack taken by NAME_discretize */
+} Words;
+
+static void put_template(FILE *fp, const char *text, const Words *w)
+{
+	for (const char *c = text; *c; c++) {
+		if (c[0] == '$' && c[1] == 'p')
+			fputs(w->prefix, fp);
+		else if (c[0] == '$' && c[1] == 'P')
+			fputs(w->upper, fp);
+		else if (c[0] == '$' && c[1] == 'S')
+			fprintf(fp, "%ld", w->stack);
+		else {
+			fputc(*c, fp);
+			continue;
+		}
+		c++;
+	}
+}
+
+static Words words_of(const EmitC *e, char *up, size_t size)
+{
+	const pn_ss *s = &e->model->sys;
+	return (Words){e->name, upper(up, size, e->name), 7L * s->nx * (s->nx + s->nu) * (long)sizeof(double)};
+}
+
+/* A param's value in its declared unit, for comments: "30 Hz". */
+static void put_declared(FILE *fp, const Param *p, double si)
+{
+	fprintf(fp, "%.15g", si / p->unit_scale);
+	if (p->unit)
+		fprintf(fp, " %s", p->unit);
+}
+
+/* An SI unit as an engineer writes it, for comments: "rad/s", "kg*m^2", "kg/(s^2*rad)". */
+static const char *si_unit(Dim d, char *buf, size_t size)
+{
+	static const char *const base[DIM_N] = {"m", "kg", "s", "rad"};
+	static const int order[DIM_N] = {DIM_KG, DIM_M, DIM_RAD, DIM_S};
+	char part[2][96] = {"", ""};
+	int count[2] = {0, 0};
+	for (int k = 0; k < DIM_N; k++) {
+		int h = d.half[order[k]], side = h < 0, e = h < 0 ? -h : h;
+		if (!h)
+			continue;
+		size_t len = strlen(part[side]);
+		char *at = part[side] + len;
+		size_t room = sizeof part[side] - len;
+		const char *sep = count[side]++ ? "*" : "";
+		if (e == 2)
+			snprintf(at, room, "%s%s", sep, base[order[k]]);
+		else if (e % 2 == 0)
+			snprintf(at, room, "%s%s^%d", sep, base[order[k]], e / 2);
+		else
+			snprintf(at, room, "%s%s^(%d/2)", sep, base[order[k]], e);
+	}
+	const char *num = count[0] ? part[0] : "1";
+	if (!count[1])
+		snprintf(buf, size, "%s", num);
+	else
+		snprintf(buf, size, count[1] > 1 ? "%s/(%s)" : "%s/%s", num, part[1]);
+	return buf;
+}
+
+static int count_nonzeros(const double *v, int n)
+{
+	int count = 0;
+	for (int i = 0; i < n; i++)
+		count += v[i] != 0;
+	return count;
+}
+
+typedef struct {
+	int nonzeros[4];          /* A, B, C, D */
+	int total;
+} Counts;
+
+static Counts counts_of(const pn_ss *s)
+{
+	Span sp[4];
+	spans_of(s, sp);
+	Counts c = {{0}, 0};
+	for (int k = 0; k < 4; k++) {
+		c.nonzeros[k] = count_nonzeros(sp[k].v, sp[k].n);
+		c.total += c.nonzeros[k];
+	}
+	return c;
+}
+
+/* ---- the header -------------------------------------------------------------------------- */
+
+static const char *const matrix_names[4] = {"A", "B", "C", "D"};
+
+static void header_counts(FILE *fp, const EmitC *e)
+{
+	const pn_ss *s = &e->model->sys;
+	Counts c = counts_of(s);
+	int sizes[4] = {s->nx * s->nx, s->nx * s->nu, s->ny * s->nx, s->ny * s->nu};
+	fprintf(fp, " * Nonzeros at the netlist's values:");
+	for (int k = 0; k < 4; k++)
+		fprintf(fp, " %s %d of %d%s", matrix_names[k], c.nonzeros[k], sizes[k], k < 3 ? "," : ".\n");
+	fprintf(fp, " * %s_derivatives multiplies only these: %d multiply-adds", e->name, c.total);
+	if (!e->n_params) {
+		fprintf(fp, ".\n");
+		return;
+	}
+	fprintf(fp, ", plus, for each runtime\n * parameter away from its netlist value, the nonzeros of its slope:");
+	for (int j = 0; j < e->n_params; j++) {
+		Counts d = counts_of(&e->params[j].slope);
+		fprintf(fp, "%s %s %d (", j ? ";" : "", e->params[j].param->name, d.total);
+		for (int k = 0, first = 1; k < 4; k++)
+			if (d.nonzeros[k]) {
+				fprintf(fp, "%s%s %d", first ? "" : ", ", matrix_names[k], d.nonzeros[k]);
+				first = 0;
+			}
+		fprintf(fp, ")");
+	}
+	fprintf(fp, ".\n");
+}
+
+static void header_param(FILE *fp, const EmitParam *ep)
+{
+	char unit[64];
+	const Param *p = ep->param;
+	fprintf(fp, " *   %s (%s): netlist value %.17g (", p->name, si_unit(p->value.dim[0], unit, sizeof unit),
+	        ep->nominal);
+	put_declared(fp, p, ep->nominal);
+	fprintf(fp, "),\n *     compiled at ");
+	put_declared(fp, p, ep->samples[0]);
+	fprintf(fp, " and ");
+	put_declared(fp, p, ep->samples[2]);
+	fprintf(fp, " too: affine to %.0e\n", EMIT_C_AFFINE_TOL);
+}
+
+static int is_runtime(const EmitC *e, const Param *p)
+{
+	for (int j = 0; j < e->n_params; j++)
+		if (e->params[j].param == p)
+			return 1;
+	return 0;
+}
+
+static void header_fixed_params(FILE *fp, const EmitC *e)
+{
+	int any = 0;
+	for (int i = 0; i < e->net->n_params; i++) {
+		const Param *p = &e->net->params[i];
+		if (is_runtime(e, p))
+			continue;
+		if (!any)
+			fprintf(fp, " * Parameters fixed when the code was generated (change with --param, regenerate):\n");
+		any = 1;
+		fprintf(fp, " *   %s = ", p->name);
+		if (value_is_scalar(&p->value))
+			put_declared(fp, p, p->value.v[0]);
+		else
+			fprintf(fp, "(a %dx%d matrix)", p->value.rows, p->value.cols);
+		fprintf(fp, "\n");
+	}
+}
+
+static void header_signals(FILE *fp, const char *what, const SignalGroup *g, int n)
+{
+	fprintf(fp, " * %s:", what);
+	for (int i = 0; i < n; i++)
+		fprintf(fp, "%s %s (%d)", i ? "," : "", g[i].name, g[i].count);
+	fprintf(fp, "%s\n", n ? "" : " none");
+}
+
+static const char header_discretize_doc[] =
+	" * $p_discretize(p, dt, Ad, Bd): the exact zero-order hold x[k+1] = Ad x[k] + Bd u[k],\n"
+	" * Ad = e^(A dt), Bd = (integral over [0, dt] of e^(A s) ds) B, read off the exponential\n"
+	" * of the augmented matrix M = [A B; 0 0] dt (Van Loan 1978). The exponential: an exact\n"
+	" * power-of-two diagonal balancing (Parlett-Reinsch, as LAPACK dgebal without\n"
+	" * permutations), scaling by 2^-s until the 1-norm is at most theta_13 = 5.37, the [13/13]\n"
+	" * Pade approximant solved by Gaussian elimination with partial pivoting, and s squarings\n"
+	" * (Higham, SIAM J. Matrix Anal. Appl. 26(4), 2005, Algorithm 2.3). The Pade truncation\n"
+	" * error is a backward error of at most u = 2^-53 relative to ||M||; rounding in the\n"
+	" * squarings is not bounded a priori. Measured against a long-double reference on the\n"
+	" * paper's netlists (tests/codegen, docs/CODEGEN.md): [Ad Bd] within 10 u max(1, ||M||_1)\n"
+	" * in the balanced coordinates (||M|| about 5e3 dt/s there), the exponential's own\n"
+	" * conditioning; in the model's coordinates, relative to each matrix's largest entry, Ad\n"
+	" * within 1e-14 and Bd within 5e-14 for dt up to 0.01 s; for dt of 1 s to 10 s, Ad within\n"
+	" * 2e-11 and Bd, by then the small static deflection left once the bearing modes have\n"
+	" * decayed (a difference of much larger terms), within 1e-8. Returns 0; -1 when dt is not\n"
+	" * finite or a pointer is NULL; 1 when the result would not be finite (Ad, Bd untouched).\n"
+	" * Stack: about 7 NX (NX + NU) doubles of work arrays ($S bytes here); no heap.\n";
+
+static void header_comment(FILE *fp, const EmitC *e, const Words *w)
+{
+	const char *up = w->upper;
+	const pn_ss *s = &e->model->sys;
+	fprintf(fp, "/* %s.h — generated by portnet from ", e->name);
+	put_comment_text(fp, e->source);
+	fprintf(fp, "; do not edit. Regenerate with\n *     ");
+	put_comment_text(fp, e->command);
+	fprintf(fp, "\n *\n"
+	            " * The netlist's linear model in SI units (angles in rad, frequencies in rad/s):\n"
+	            " *     x' = A x + B u,    y = C x + D u,\n"
+	            " * with %d states, %d inputs and %d outputs, named in %s_state_names etc.\n"
+	            " * Matrices are column-major: A[i + %s_NX * j] is row i, column j of A.\n",
+	        s->nx, s->nu, s->ny, e->name, up);
+	header_signals(fp, "Inputs", e->model->inputs, e->model->n_inputs);
+	header_signals(fp, "Outputs", e->model->outputs, e->model->n_outputs);
+	fprintf(fp, " *\n");
+	header_counts(fp, e);
+	fprintf(fp, " *\n");
+	if (e->n_params) {
+		fprintf(fp, " * Runtime parameters (fields of %s_params, SI units) enter affinely:\n"
+		            " *     M(p) = M(p0) + (p - p0) M_p    for M = A, B, C, D; p0 the netlist's value,\n"
+		            " * so at p = p0 the matrices are portnet's bit for bit. M_p is the chord through\n"
+		            " * portnet's models at two more values, and portnet checked that the model at p0\n"
+		            " * lies on it: every entry within the stated fraction of its matrix's largest%s.\n",
+		        e->name, e->n_params > 1 ? "\n * entry, and likewise with all the parameters moved at once" : " entry");
+		for (int j = 0; j < e->n_params; j++)
+			header_param(fp, &e->params[j]);
+	} else
+		fprintf(fp, " * No runtime parameters (portnet emit-c --runtime-param P keeps one live).\n");
+	header_fixed_params(fp, e);
+	fprintf(fp, " *\n");
+	put_template(fp, header_discretize_doc, w);
+	fprintf(fp, " *\n"
+	            " * Every function is reentrant: no heap, no writable globals, nothing but C99 and\n"
+	            " * its own tables (not even libm). A NULL params pointer means the netlist's values. */\n");
+}
+
+static void header_enums(FILE *fp, const EmitC *e, const char *up)
+{
+	const pn_ss *s = &e->model->sys;
+	fprintf(fp, "enum { %s_NX = %d, %s_NU = %d, %s_NY = %d, %s_NP = %d };\n\n", up, s->nx, up, s->nu,
+	        up, s->ny, up, e->n_params);
+	const Model *m = e->model;
+	if (!m->n_inputs && !m->n_outputs)
+		return;
+	fprintf(fp, "/* Where each input and output group starts in u and y, and its size. */\nenum {");
+	for (int i = 0; i < m->n_inputs + m->n_outputs; i++) {
+		int input = i < m->n_inputs;
+		const SignalGroup *g = input ? &m->inputs[i] : &m->outputs[i - m->n_inputs];
+		const char *kind = input ? "INPUT" : "OUTPUT";
+		fprintf(fp, "%s\n\t%s_%s_%s = %d, %s_%s_%s_SIZE = %d", i ? "," : "", up, kind, g->name, g->offset, up,
+		        kind, g->name, g->count);
+	}
+	fprintf(fp, "\n};\n\n");
+}
+
+static void header_params_struct(FILE *fp, const EmitC *e)
+{
+	fprintf(fp, "/* Runtime parameters, SI units. */\ntypedef struct {\n");
+	for (int j = 0; j < e->n_params; j++) {
+		char unit[64];
+		const Param *p = e->params[j].param;
+		fprintf(fp, "\tdouble %s;    /* %s; netlist value ", p->name, si_unit(p->value.dim[0], unit, sizeof unit));
+		put_declared(fp, p, e->params[j].nominal);
+		fprintf(fp, " */\n");
+	}
+	if (!e->n_params)
+		fprintf(fp, "\tchar unused;    /* the model has no runtime parameters */\n");
+	fprintf(fp, "} %s_params;\n\n", e->name);
+}
+
+static const char header_api[] =
+	"/* Sets *p to the netlist's values. */\n"
+	"void $p_default_params($p_params *p);\n"
+	"\n"
+	"/* A (NX x NX), B (NX x NU), C (NY x NX), D (NY x NU), column-major, for parameters p.\n"
+	" * Any of the four pointers may be NULL (that matrix is skipped). */\n"
+	"void $p_matrices(const $p_params *p, double *A, double *B, double *C, double *D);\n"
+	"\n"
+	"/* dx = A x + B u and y = C x + D u, multiplying nonzeros only. dx or y may be NULL. */\n"
+	"void $p_derivatives(const $p_params *p, const double *x, const double *u,\n"
+	"\tdouble *dx, double *y);\n"
+	"\n"
+	"/* One classical Runge-Kutta step of length dt, u held over the step: x is updated in\n"
+	" * place. Its error per step is O((|lambda| dt)^5) for the fastest mode lambda; the\n"
+	" * bearing modes make the model stiff, so prefer $p_discretize for large steps. */\n"
+	"void $p_step_rk4(const $p_params *p, double *x, const double *u, double dt);\n"
+	"\n"
+	"/* Ad (NX x NX) and Bd (NX x NU), column-major: the exact zero-order hold of step dt\n"
+	" * (method, accuracy and return values above). */\n"
+	"int $p_discretize(const $p_params *p, double dt, double *Ad, double *Bd);\n"
+	"\n"
+	"/* Signal names, in vector order; a NULL entry ends each table. */\n"
+	"extern const char *const $p_state_names[$P_NX + 1];\n"
+	"extern const char *const $p_input_names[$P_NU + 1];\n"
+	"extern const char *const $p_output_names[$P_NY + 1];\n";
+
+void emit_c_header(FILE *fp, const EmitC *e)
+{
+	char up[256];
+	Words w = words_of(e, up, sizeof up);
+	header_comment(fp, e, &w);
+	fprintf(fp, "#ifndef %s_H\n#define %s_H\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n", up, up);
+	header_enums(fp, e, up);
+	header_params_struct(fp, e);
+	put_template(fp, header_api, &w);
+	fprintf(fp, "\n#ifdef __cplusplus\n}\n#endif\n#endif\n");
+}
+
+/* ---- the source: tables ------------------------------------------------------------------ */
+
+typedef struct {
+	const double *v;
+	int rows, cols;
+	const char *const *row_names, *const *col_names;
+} DenseMatrix;
+
+static void dense_of(const Model *m, const pn_ss *s, DenseMatrix out[4])
+{
+	out[0] = (DenseMatrix){s->A, s->nx, s->nx, m->state_names, m->state_names};
+	out[1] = (DenseMatrix){s->B, s->nx, s->nu, m->state_names, m->input_names};
+	out[2] = (DenseMatrix){s->C, s->ny, s->nx, m->output_names, m->state_names};
+	out[3] = (DenseMatrix){s->D, s->ny, s->nu, m->output_names, m->input_names};
+}
+
+/* The nonzeros of one matrix, by rows, one entry per line: {row, column, value}, commented
+ * "state' <- signal" for A and B, "output <- signal" for C and D. */
+static void put_entries(FILE *fp, const char *table, const char *what, const DenseMatrix *d, int derivative)
+{
+	int n = count_nonzeros(d->v, d->rows * d->cols);
+	fprintf(fp, "/* %s: %d nonzero%s */\n", what, n, n == 1 ? "" : "s");
+	if (!n)
+		return;
+	fprintf(fp, "static const entry %s[%d] = {\n", table, n);
+	for (int i = 0; i < d->rows; i++)
+		for (int j = 0; j < d->cols; j++) {
+			double v = d->v[i + d->rows * j];
+			if (v == 0)
+				continue;
+			int width = fprintf(fp, "\t{%d, %d, %.17g},", i, j, v);
+			fprintf(fp, "%*s/* ", width < 36 ? 36 - width : 1, "");
+			put_comment_text(fp, d->row_names[i]);
+			fprintf(fp, "%s <- ", derivative ? "'" : "");
+			put_comment_text(fp, d->col_names[j]);
+			fprintf(fp, " */\n");
+		}
+	fprintf(fp, "};\n");
+}
+
+/* The tables of one term: the model (suffix "0", param NULL) or the slope of a runtime
+ * parameter. */
+static void put_term_tables(FILE *fp, const Model *m, const pn_ss *s, const char *suffix, const char *param)
+{
+	DenseMatrix d[4];
+	dense_of(m, s, d);
+	for (int k = 0; k < 4; k++) {
+		char table[160], label[200];
+		snprintf(table, sizeof table, "%s%s", matrix_names[k], suffix);
+		if (param)
+			snprintf(label, sizeof label, "d%s/d%s, the slope", matrix_names[k], param);
+		else
+			snprintf(label, sizeof label, "%s at the netlist's values", matrix_names[k]);
+		put_entries(fp, table, label, &d[k], k < 2);
+	}
+	fprintf(fp, "\n");
+}
+
+static void put_term(FILE *fp, const pn_ss *s, const char *suffix, int last)
+{
+	Span sp[4];
+	spans_of(s, sp);
+	int n[4];
+	fprintf(fp, "\t{");
+	for (int k = 0; k < 4; k++) {
+		n[k] = count_nonzeros(sp[k].v, sp[k].n);
+		if (n[k])
+			fprintf(fp, "%s%s, ", matrix_names[k], suffix);
+		else
+			fprintf(fp, "0, ");
+	}
+	fprintf(fp, "%d, %d, %d, %d}%s\n", n[0], n[1], n[2], n[3], last ? "" : ",");
+}
+
+static void put_names(FILE *fp, const Words *w, const char *what, const char *count,
+                      const char *const *names, int n)
+{
+	fprintf(fp, "const char *const %s_%s_names[%s_%s + 1] = {\n", w->prefix, what, w->upper, count);
+	for (int i = 0; i < n; i++) {
+		fputc('\t', fp);
+		put_string(fp, names[i]);
+		fprintf(fp, ",\n");
+	}
+	fprintf(fp, "\t0\n};\n");
+}
+
+static void put_tables(FILE *fp, const EmitC *e)
+{
+	const Model *m = e->model;
+	put_term_tables(fp, m, &m->sys, "0", NULL);
+	for (int j = 0; j < e->n_params; j++) {
+		char suffix[160];
+		snprintf(suffix, sizeof suffix, "_%s", e->params[j].param->name);
+		put_term_tables(fp, m, &e->params[j].slope, suffix, e->params[j].param->name);
+	}
+	fprintf(fp, "/* The terms of M(p) = sum over t of w_t M_t: the model, then each slope. */\n");
+	char up[256];
+	fprintf(fp, "static const term terms[%s_NP + 1] = {\n", upper(up, sizeof up, e->name));
+	put_term(fp, &m->sys, "0", e->n_params == 0);
+	for (int j = 0; j < e->n_params; j++) {
+		char suffix[160];
+		snprintf(suffix, sizeof suffix, "_%s", e->params[j].param->name);
+		put_term(fp, &e->params[j].slope, suffix, j + 1 == e->n_params);
+	}
+	fprintf(fp, "};\n\n");
+}
+
+static void put_defaults_and_weights(FILE *fp, const EmitC *e)
+{
+	fprintf(fp, "static const %s_params defaults = {", e->name);
+	for (int j = 0; j < e->n_params; j++)
+		fprintf(fp, "%s%.17g", j ? ", " : "", e->params[j].nominal);
+	fprintf(fp, "%s};\n\n", e->n_params ? "" : "0");
+	fprintf(fp, "/* The weight of each term for parameters p (NULL: the netlist's values). */\n");
+	char up[256];
+	fprintf(fp, "static void weights(const %s_params *p, double w[%s_NP + 1])\n{\n", e->name,
+	        upper(up, sizeof up, e->name));
+	if (e->n_params)
+		fprintf(fp, "\tif (!p)\n\t\tp = &defaults;\n");
+	else
+		fprintf(fp, "\t(void)p;\n");
+	fprintf(fp, "\tw[0] = 1;\n");
+	for (int j = 0; j < e->n_params; j++)
+		fprintf(fp, "\tw[%d] = p->%s - defaults.%s;\n", j + 1, e->params[j].param->name,
+		        e->params[j].param->name);
+	fprintf(fp, "}\n\n");
+}
+/* The evaluation code, the same for every model ($p, $P, $S as in put_template), in pieces
+ * of less than the 4095 characters C guarantees for a string literal. */
+static const char *const source_evaluation[] = {
+	"/* ---- evaluation: the same code for every model ------------------------------------------- */\n"
+	"\n"
+	"static void zero(double *v, int n)\n"
+	"{\n"
+	"	for (int i = 0; i < n; i++)\n"
+	"		v[i] = 0;\n"
+	"}\n"
+	"\n"
+	"/* M[row + ld * col] += w * value for each entry. */\n"
+	"static void scatter(const entry *e, int n, double w, double *M, int ld)\n"
+	"{\n"
+	"	for (int k = 0; k < n; k++)\n"
+	"		M[e[k].row + ld * e[k].col] += w * e[k].value;\n"
+	"}\n"
+	"\n"
+	"/* out[row] += w * (value * v[col]) for each entry. */\n"
+	"static void multiply_add(const entry *e, int n, double w, const double *v, double *out)\n"
+	"{\n"
+	"	for (int k = 0; k < n; k++)\n"
+	"		out[e[k].row] += w * (e[k].value * v[e[k].col]);\n"
+	"}\n"
+	"\n"
+	"void $p_default_params($p_params *p)\n"
+	"{\n"
+	"	*p = defaults;\n"
+	"}\n"
+	"\n"
+	"void $p_matrices(const $p_params *p, double *A, double *B, double *C, double *D)\n"
+	"{\n"
+	"	double w[$P_NP + 1];\n"
+	"	weights(p, w);\n"
+	"	if (A)\n"
+	"		zero(A, $P_NX * $P_NX);\n"
+	"	if (B)\n"
+	"		zero(B, $P_NX * $P_NU);\n"
+	"	if (C)\n"
+	"		zero(C, $P_NY * $P_NX);\n"
+	"	if (D)\n"
+	"		zero(D, $P_NY * $P_NU);\n"
+	"	for (int t = 0; t <= $P_NP; t++) {\n"
+	"		if (w[t] == 0)   /* a parameter at its netlist value: the matrices stay exact */\n"
+	"			continue;\n"
+	"		if (A)\n"
+	"			scatter(terms[t].A, terms[t].nA, w[t], A, $P_NX);\n"
+	"		if (B)\n"
+	"			scatter(terms[t].B, terms[t].nB, w[t], B, $P_NX);\n"
+	"		if (C)\n"
+	"			scatter(terms[t].C, terms[t].nC, w[t], C, $P_NY);\n"
+	"		if (D)\n"
+	"			scatter(terms[t].D, terms[t].nD, w[t], D, $P_NY);\n"
+	"	}\n"
+	"}\n"
+	"\n"
+	"void $p_derivatives(const $p_params *p, const double *x, const double *u, double *dx, double *y)\n"
+	"{\n"
+	"	double w[$P_NP + 1];\n"
+	"	weights(p, w);\n"
+	"	if (dx)\n"
+	"		zero(dx, $P_NX);\n"
+	"	if (y)\n"
+	"		zero(y, $P_NY);\n"
+	"	for (int t = 0; t <= $P_NP; t++) {\n"
+	"		if (w[t] == 0)\n"
+	"			continue;\n"
+	"		if (dx) {\n"
+	"			multiply_add(terms[t].A, terms[t].nA, w[t], x, dx);\n"
+	"			multiply_add(terms[t].B, terms[t].nB, w[t], u, dx);\n"
+	"		}\n"
+	"		if (y) {\n"
+	"			multiply_add(terms[t].C, terms[t].nC, w[t], x, y);\n"
+	"			multiply_add(terms[t].D, terms[t].nD, w[t], u, y);\n"
+	"		}\n"
+	"	}\n"
+	"}\n"
+	"\n"
+	"/* C has no zero-length arrays: state-sized work arrays get a spare element, so that a model\n"
+	" * without states compiles too. */\n"
+	"enum { STATES = $P_NX + 1 };\n"
+	"\n"
+	"void $p_step_rk4(const $p_params *p, double *x, const double *u, double dt)\n"
+	"{\n"
+	"	double k1[STATES], k2[STATES], k3[STATES], k4[STATES], xt[STATES];\n"
+	"	$p_derivatives(p, x, u, k1, 0);\n"
+	"	for (int i = 0; i < $P_NX; i++)\n"
+	"		xt[i] = x[i] + 0.5 * dt * k1[i];\n"
+	"	$p_derivatives(p, xt, u, k2, 0);\n"
+	"	for (int i = 0; i < $P_NX; i++)\n"
+	"		xt[i] = x[i] + 0.5 * dt * k2[i];\n"
+	"	$p_derivatives(p, xt, u, k3, 0);\n"
+	"	for (int i = 0; i < $P_NX; i++)\n"
+	"		xt[i] = x[i] + dt * k3[i];\n"
+	"	$p_derivatives(p, xt, u, k4, 0);\n"
+	"	for (int i = 0; i < $P_NX; i++)\n"
+	"		x[i] += dt / 6 * (k1[i] + 2 * (k2[i] + k3[i]) + k4[i]);\n"
+	"}\n"
+	"\n"
+	"/* ---- the zero-order hold: e^M of M = [A B; 0 0] dt ----------------------------------------\n"
+	" * Every matrix of the computation has the form [X1 X2; 0 c I] (the powers of M, with c = 0,\n"
+	" * the Pade numerator and denominator, the exponential itself with c = 1), so only its top\n"
+	" * ROWS rows are stored: X = [X1 X2], ROWS x COLS, column-major. */\n"
+	"enum { ROWS = $P_NX, COLS = $P_NX + $P_NU, WORK = $P_NX * ($P_NX + $P_NU) + 1 };\n"
+	"\n"
+	"static double magnitude(double v)\n"
+	"{\n"
+	"	return v < 0 ? -v : v;\n"
+	"}\n"
+	"\n",
+	"/* Top rows of P Q, P = [P1 P2; 0 0], Q = [Q1 Q2; 0 q I]: [P1 Q1, P1 Q2 + q P2]. */\n"
+	"static void multiply(const double *P, const double *Q, double q, double *out)\n"
+	"{\n"
+	"	for (int j = 0; j < COLS; j++) {\n"
+	"		for (int i = 0; i < ROWS; i++)\n"
+	"			out[i + ROWS * j] = j < ROWS ? 0 : q * P[i + ROWS * j];\n"
+	"		for (int k = 0; k < ROWS; k++) {\n"
+	"			double qkj = Q[k + ROWS * j];\n"
+	"			if (qkj != 0)   /* Q is mostly zero (and finite: a NaN or Inf stops discretize first) */\n"
+	"				for (int i = 0; i < ROWS; i++)\n"
+	"					out[i + ROWS * j] += P[i + ROWS * k] * qkj;\n"
+	"		}\n"
+	"	}\n"
+	"}\n"
+	"\n"
+	"/* out = a X + b Y + c Z */\n"
+	"static void combine(double a, const double *X, double b, const double *Y, double c,\n"
+	"                    const double *Z, double *out)\n"
+	"{\n"
+	"	for (int i = 0; i < ROWS * COLS; i++)\n"
+	"		out[i] = a * X[i] + b * Y[i] + c * Z[i];\n"
+	"}\n"
+	"\n"
+	"/* Largest column sum of |M|: the 1-norm of the augmented matrix (its bottom rows are 0). */\n"
+	"static double norm1(const double *M)\n"
+	"{\n"
+	"	double norm = 0;\n"
+	"	for (int j = 0; j < COLS; j++) {\n"
+	"		double sum = 0;\n"
+	"		for (int i = 0; i < ROWS; i++)\n"
+	"			sum += magnitude(M[i + ROWS * j]);\n"
+	"		if (!(sum <= norm))\n"
+	"			norm = sum;\n"
+	"	}\n"
+	"	return norm;\n"
+	"}\n"
+	"\n"
+	"/* D^-1 M D with D = diag(d, I), d powers of two chosen so that row i and column i of the\n"
+	" * augmented matrix have similar 1-norms (Parlett and Reinsch 1969; LAPACK dgebal without\n"
+	" * permutations). Exact in floating point. States of very different scales (a wheel's\n"
+	" * momentum next to a bearing deflection) make ||A|| orders of magnitude larger than the\n"
+	" * spectral radius; balancing removes most of that, and with it most of the squarings. */\n"
+	"static void balance(double *M, double *d)\n"
+	"{\n"
+	"	for (int i = 0; i < ROWS; i++)\n"
+	"		d[i] = 1;\n"
+	"	for (int sweep = 0, changed = 1; changed && sweep < 100; sweep++) {\n"
+	"		changed = 0;\n"
+	"		for (int i = 0; i < ROWS; i++) {\n"
+	"			double c = 0, r = 0;\n"
+	"			for (int j = 0; j < COLS; j++)\n"
+	"				if (j != i) {\n"
+	"					r += magnitude(M[i + ROWS * j]);\n"
+	"					if (j < ROWS)\n"
+	"						c += magnitude(M[j + ROWS * i]);\n"
+	"				}\n"
+	"			if (c == 0 || r == 0)\n"
+	"				continue;\n"
+	"			double f = 1, s = c + r;\n"
+	"			for (int e = 0; c < r / 2 && e < 256; e++) {\n"
+	"				f *= 2;\n"
+	"				c *= 2;\n"
+	"				r /= 2;\n"
+	"			}\n"
+	"			for (int e = 0; c / 2 >= r && e < 256; e++) {\n"
+	"				f /= 2;\n"
+	"				c /= 2;\n"
+	"				r *= 2;\n"
+	"			}\n"
+	"			if (c + r >= 0.95 * s || d[i] * f > 1e150 || d[i] * f < 1e-150)\n"
+	"				continue;\n"
+	"			d[i] *= f;\n"
+	"			for (int j = 0; j < COLS; j++)\n"
+	"				M[i + ROWS * j] /= f;\n"
+	"			for (int j = 0; j < ROWS; j++)\n"
+	"				M[j + ROWS * i] *= f;\n"
+	"			changed = 1;\n"
+	"		}\n"
+	"	}\n"
+	"}\n"
+	"\n",
+	"/* Solves L X = R in place (R becomes X; L is destroyed): Gaussian elimination with partial\n"
+	" * pivoting, L ROWS x ROWS, R ROWS x COLS. Returns 1 if a pivot is zero. */\n"
+	"static int solve(double *L, double *R)\n"
+	"{\n"
+	"	for (int k = 0; k < ROWS; k++) {\n"
+	"		int pivot = k;\n"
+	"		for (int i = k + 1; i < ROWS; i++)\n"
+	"			if (magnitude(L[i + ROWS * k]) > magnitude(L[pivot + ROWS * k]))\n"
+	"				pivot = i;\n"
+	"		if (L[pivot + ROWS * k] == 0)\n"
+	"			return 1;\n"
+	"		for (int j = 0; j < COLS && pivot != k; j++) {\n"
+	"			double t;\n"
+	"			if (j >= k && j < ROWS) {\n"
+	"				t = L[k + ROWS * j];\n"
+	"				L[k + ROWS * j] = L[pivot + ROWS * j];\n"
+	"				L[pivot + ROWS * j] = t;\n"
+	"			}\n"
+	"			t = R[k + ROWS * j];\n"
+	"			R[k + ROWS * j] = R[pivot + ROWS * j];\n"
+	"			R[pivot + ROWS * j] = t;\n"
+	"		}\n"
+	"		for (int i = k + 1; i < ROWS; i++) {\n"
+	"			double f = L[i + ROWS * k] / L[k + ROWS * k];\n"
+	"			for (int j = k + 1; j < ROWS; j++)\n"
+	"				L[i + ROWS * j] -= f * L[k + ROWS * j];\n"
+	"			for (int j = 0; j < COLS; j++)\n"
+	"				R[i + ROWS * j] -= f * R[k + ROWS * j];\n"
+	"		}\n"
+	"	}\n"
+	"	for (int k = ROWS - 1; k >= 0; k--)\n"
+	"		for (int j = 0; j < COLS; j++) {\n"
+	"			double sum = R[k + ROWS * j];\n"
+	"			for (int i = k + 1; i < ROWS; i++)\n"
+	"				sum -= L[k + ROWS * i] * R[i + ROWS * j];\n"
+	"			R[k + ROWS * j] = sum / L[k + ROWS * k];\n"
+	"		}\n"
+	"	return 0;\n"
+	"}\n"
+	"\n"
+	"/* M = r13(M), the [13/13] Pade approximant of e^M for ||M||_1 <= theta_13 (Higham 2005,\n"
+	" * eqs. 2.1-2.2 and 10.3.5 of Higham 2008): U = M (M6 (b13 M6 + b11 M4 + b9 M2) + b7 M6 +\n"
+	" * b5 M4 + b3 M2 + b1 I), V = M6 (b12 M6 + b10 M4 + b8 M2) + b6 M6 + b4 M4 + b2 M2 + b0 I,\n"
+	" * r13 = (V - U)^-1 (V + U). In the block form, (V - U) X = V + U reduces to\n"
+	" * (V1 - U1) X1 = V1 + U1 and (V1 - U1) X2 = 2 U2 (the bottom blocks are b0 I on both sides). */\n"
+	"static int pade13(double *M)\n"
+	"{\n"
+	"	static const double b[14] = {\n"
+	"		64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,\n"
+	"		129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0,\n"
+	"		40840800.0, 960960.0, 16380.0, 182.0, 1.0};\n"
+	"	double M2[WORK], M4[WORK], M6[WORK], T[WORK], U[WORK], V[WORK];\n"
+	"	multiply(M, M, 0, M2);\n"
+	"	multiply(M2, M2, 0, M4);\n"
+	"	multiply(M4, M2, 0, M6);\n"
+	"	combine(b[12], M6, b[10], M4, b[8], M2, T);\n"
+	"	multiply(M6, T, 0, V);\n"
+	"	combine(1, V, b[6], M6, b[4], M4, V);\n"
+	"	combine(1, V, b[2], M2, 0, M2, V);\n"
+	"	for (int i = 0; i < ROWS; i++)\n"
+	"		V[i + ROWS * i] += b[0];\n"
+	"	combine(b[13], M6, b[11], M4, b[9], M2, T);\n"
+	"	multiply(M6, T, 0, U);\n"
+	"	combine(1, U, b[7], M6, b[5], M4, U);\n"
+	"	combine(1, U, b[3], M2, 0, M2, U);\n"
+	"	for (int i = 0; i < ROWS; i++)\n"
+	"		U[i + ROWS * i] += b[1];\n"
+	"	multiply(M, U, b[1], T);   /* U = M (...); the bracket's bottom block is b1 I */\n"
+	"	for (int j = 0; j < COLS; j++)\n"
+	"		for (int i = 0; i < ROWS; i++) {\n"
+	"			int k = i + ROWS * j;\n"
+	"			if (j < ROWS)\n"
+	"				M2[k] = V[k] - T[k];\n"
+	"			M[k] = j < ROWS ? V[k] + T[k] : 2 * T[k];\n"
+	"		}\n"
+	"	return solve(M2, M);\n"
+	"}\n"
+	"\n"
+	"static void square(double *M, int s)\n"
+	"{\n"
+	"	double T[WORK];\n"
+	"	for (; s > 0; s--) {\n"
+	"		multiply(M, M, 1, T);\n"
+	"		for (int i = 0; i < ROWS * COLS; i++)\n"
+	"			M[i] = T[i];\n"
+	"	}\n"
+	"}\n"
+	"\n"
+	"static int is_finite(double v)\n"
+	"{\n"
+	"	return v - v == 0;\n"
+	"}\n"
+	"\n",
+	"int $p_discretize(const $p_params *p, double dt, double *Ad, double *Bd)\n"
+	"{\n"
+	"	static const double theta13 = 5.371920351148152;\n"
+	"	double M[WORK], d[STATES];\n"
+	"	if (!Ad || (!Bd && $P_NU > 0) || !is_finite(dt))\n"
+	"		return -1;\n"
+	"	$p_matrices(p, M, M + ROWS * ROWS, 0, 0);\n"
+	"	for (int i = 0; i < ROWS * COLS; i++)\n"
+	"		M[i] *= dt;\n"
+	"	balance(M, d);\n"
+	"	int s = 0;\n"
+	"	double norm = norm1(M), scale = 1;\n"
+	"	for (; !(norm <= theta13) && s < 1100; s++) {\n"
+	"		norm /= 2;\n"
+	"		scale /= 2;\n"
+	"	}\n"
+	"	if (!(norm <= theta13))\n"
+	"		return 1;\n"
+	"	for (int i = 0; i < ROWS * COLS; i++)\n"
+	"		M[i] *= scale;\n"
+	"	if (pade13(M))\n"
+	"		return 1;\n"
+	"	square(M, s);\n"
+	"	for (int j = 0; j < COLS; j++)   /* undo the balancing: e^M = D e^(D^-1 M D) D^-1 */\n"
+	"		for (int i = 0; i < ROWS; i++) {\n"
+	"			M[i + ROWS * j] *= j < ROWS ? d[i] / d[j] : d[i];\n"
+	"			if (!is_finite(M[i + ROWS * j]))\n"
+	"				return 1;\n"
+	"		}\n"
+	"	for (int i = 0; i < ROWS * ROWS; i++)\n"
+	"		Ad[i] = M[i];\n"
+	"	for (int i = 0; i < ROWS * $P_NU; i++)\n"
+	"		Bd[i] = M[ROWS * ROWS + i];\n"
+	"	return 0;\n"
+	"}\n",
+};
+
+static const char source_preamble[] =
+	"#include \"$p.h\"\n"
+	"\n"
+	"/* One nonzero matrix entry. */\n"
+	"typedef struct {\n"
+	"\tint row, col;\n"
+	"\tdouble value;\n"
+	"} entry;\n"
+	"\n"
+	"/* One term of M(p) = M0 + sum over k of (p_k - p0_k) M_k, for M = A, B, C, D: term 0 is\n"
+	" * the model at the netlist's values (weight 1), term k the slope of runtime parameter k\n"
+	" * (weight p_k - p0_k). Each table lists a matrix's nonzeros by rows. */\n"
+	"typedef struct {\n"
+	"\tconst entry *A, *B, *C, *D;\n"
+	"\tint nA, nB, nC, nD;\n"
+	"} term;\n"
+	"\n";
+
+void emit_c_source(FILE *fp, const EmitC *e)
+{
+	char up[256];
+	Words w = words_of(e, up, sizeof up);
+	const Model *m = e->model;
+	fprintf(fp, "/* %s.c — generated by portnet from ", e->name);
+	put_comment_text(fp, e->source);
+	fprintf(fp, "; do not edit.\n * The model, its units, and each function's contract and accuracy: %s.h. */\n", e->name);
+	put_template(fp, source_preamble, &w);
+	put_tables(fp, e);
+	put_names(fp, &w, "state", "NX", m->state_names, m->sys.nx);
+	put_names(fp, &w, "input", "NU", m->input_names, m->sys.nu);
+	put_names(fp, &w, "output", "NY", m->output_names, m->sys.ny);
+	fprintf(fp, "\n");
+	put_defaults_and_weights(fp, e);
+	for (size_t i = 0; i < sizeof source_evaluation / sizeof source_evaluation[0]; i++)
+		put_template(fp, source_evaluation[i], &w);
+}

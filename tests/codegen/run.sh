@@ -1,0 +1,179 @@
+#!/bin/sh
+# tests/codegen/run.sh BUILD [--update] — the C emitter, end to end (docs/CODEGEN.md).
+#
+#  1. golden text: emit-c on tests/codegen/small.pn must give small.h.expected and
+#     small.c.expected exactly (--update rewrites them: read the diff before committing);
+#  2. for each paper netlist (and small.pn): emit, compile the generated .c with gcc and with
+#     clang under -std=c99 -Wall -Wextra -Werror -pedantic, and as C++ with g++, link
+#     driver.c (built with the project's flags against libpncompiler/libportnet) with each
+#     object and run it at the netlist's values and at other values of Omega; it checks
+#     matrices (also against portnet export --format json), derivatives, the frequency
+#     response (also against portnet sweep's CSV) and discretize (the tolerances and why:
+#     driver.c and docs/CODEGEN.md);
+#  3. refusals: a runtime param that is not affine, two whose product appears, an unknown
+#     one, a bad NAME, no -o; a failed run leaves the previous NAME.h in place;
+#  4. examples/harmonic.c against tests/codegen/harmonic.expected (numbers to rtol 1e-9).
+# Prints one line per failure, "codegen: N checks, M failed" at the end; exit 1 on failure.
+BUILD=${1:-build}
+UPDATE=${2:-}
+PORTNET=$BUILD/portnet
+OUT=$BUILD/codegen
+# The driver is built like the tree it links (the Makefile exports these; under make asan
+# they carry the sanitizers, which then also go into the clang build of the generated code).
+CC=${CODEGEN_CC:-cc}
+CFLAGS=${CODEGEN_CFLAGS:--O2 -g}
+LDLIBS=${CODEGEN_LDLIBS:--llapacke -llapack -lblas -lm}
+STRICT="-std=c99 -Wall -Wextra -Werror -pedantic -O2"
+SANITIZE=
+case $CFLAGS in *-fsanitize*) SANITIZE=$CFLAGS;; esac
+export LC_ALL=C
+rm -rf "$OUT"
+mkdir -p "$OUT"
+# Each job below runs in the background (they are independent; two at a time keep a
+# two-core machine busy) and tallies into its own file: a line "ok" per check passed, a
+# line "FAIL ..." per check failed, followed by what explains it.
+TALLY=$OUT/tally
+pass() { echo ok >> "$TALLY"; }
+fail() { echo "FAIL codegen: $*" >> "$TALLY"; }
+# job NAME COMMAND...: COMMAND in the background, its stdout and stderr after its tally
+job() {
+	name=$1
+	shift
+	( TALLY=$OUT/tally.$name; "$@" >> "$OUT/tally.$name" 2>&1 ) &
+}
+
+# ---- 1. golden text --------------------------------------------------------------------------
+golden() {
+	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/small" --runtime-param Omega || { fail "emit-c small.pn"; return; }
+	for ext in h c; do
+		expected=tests/codegen/small.$ext.expected
+		if [ "$UPDATE" = --update ]; then cp "$OUT/small.$ext" "$expected"; fi
+		if diff -u "$expected" "$OUT/small.$ext" > "$OUT/small.$ext.diff"; then pass; else
+			fail "generated small.$ext differs from $expected:"; head -40 "$OUT/small.$ext.diff"
+		fi
+	done
+}
+
+# ---- 2. generate, compile, drive -------------------------------------------------------------
+PROJECT_FLAGS="-std=c11 -D_POSIX_C_SOURCE=200809L $CFLAGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes"
+LIBS="$BUILD/libpncompiler.a $BUILD/libportnet.a $LDLIBS -lpthread"
+driver_object() {
+	$CC $PROJECT_FLAGS -Iruntime -Icompiler -Itests/codegen -c tests/codegen/driver.c -o "$OUT/driver.o"
+}
+
+# model NETLIST NAME PARAM|- IN OUT VALUE...
+model() {
+	netlist=$1 name=$2 param=$3 in=$4 out=$5
+	shift 5
+	upper=$(echo "$name" | tr a-z A-Z)
+	runtime= define=
+	[ "$param" != - ] && runtime="--runtime-param $param" define="-DCG_PARAM=$param"
+	"$PORTNET" emit-c "$netlist" -o "$OUT/$name" $runtime || { fail "emit-c $netlist"; return; }
+	gcc $STRICT -c "$OUT/$name.c" -o "$OUT/$name.gcc.o" || { fail "gcc $name.c"; return; }
+	clang $STRICT $SANITIZE -c "$OUT/$name.c" -o "$OUT/$name.clang.o" || { fail "clang $name.c"; return; }
+	g++ -x c++ -std=c++11 -Wall -Wextra -Werror -pedantic -fsyntax-only "$OUT/$name.c" ||
+		{ fail "g++ -x c++ $name.c"; return; }
+	$CC $PROJECT_FLAGS -Itests/codegen -I"$OUT" -DCG_NAME="$name" -DCG_UPPER="$upper" $define -include "$name.h" \
+		-c tests/codegen/glue.c -o "$OUT/$name.glue.o" || { fail "glue for $name"; return; }
+	pass
+	mkdir -p "$OUT/$name.sweep"
+	for v in default "$@"; do
+		ov=
+		[ "$v" != default ] && ov="--param $param=$v"
+		"$PORTNET" sweep "$netlist" --from "$in" --to "$out" --freq 10:2000:200:lin --sigma $ov \
+			-o "$OUT/$name.sweep/sigma.$v.csv" || { fail "portnet sweep $netlist $ov"; return; }
+		"$PORTNET" export "$netlist" --format json $ov -o "$OUT/$name.sweep/export.$v.json" ||
+			{ fail "portnet export $netlist $ov"; return; }
+	done
+	# every value with the gcc object; the netlist's values with the clang one (the same
+	# source, so only what the compiler can change: constants read back, the arithmetic)
+	for compiler in gcc clang; do
+		$CC $CFLAGS -o "$OUT/driver_$name.$compiler" "$OUT/driver.o" "$OUT/$name.glue.o" "$OUT/$name.$compiler.o" $LIBS ||
+			{ fail "linking the driver for $name"; return; }
+		[ $compiler = clang ] && set --
+		log=$OUT/$name.$compiler.log
+		"$OUT/driver_$name.$compiler" "$netlist" -s "$in,$out,$OUT/$name.sweep" "$@" > "$log"
+		status=$?
+		sed -n "s/^ok .*/ok/p; s/^FAIL /FAIL codegen: $name ($compiler) /p" "$log" >> "$TALLY"
+		[ $status -eq 0 ] || grep -q '^FAIL' "$log" || fail "driver for $name ($compiler) exited $status"
+	done
+}
+
+# ---- 3. refusals -----------------------------------------------------------------------------
+# refuse STATUS EXPECTED-TEXT-OR-- ARGS...: portnet's exit status, and its stderr exactly
+refuse() {
+	status=$1 expected=$2
+	shift 2
+	actual=$("$PORTNET" "$@" 2>&1 >/dev/null)
+	got=$?
+	if [ $got -ne "$status" ]; then fail "portnet $* exited $got, not $status"; return; fi
+	if [ "$expected" != - ] && [ "$actual" != "$(cat "$expected")" ]; then
+		fail "portnet $*: stderr differs from $expected"
+		printf '%s\n' "$actual" | diff "$expected" - | head -10
+		return
+	fi
+	pass
+}
+
+refusals() {
+	refuse 1 tests/codegen/not_affine.expected emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param J_rock
+	refuse 1 tests/codegen/cross_term.expected emit-c tests/codegen/small.pn -o "$OUT/x" \
+		--runtime-param Omega --runtime-param k_rock
+	refuse 1 tests/codegen/unknown_param.expected emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param omega
+	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/int" --runtime-param Omega
+	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/2small"
+	refuse 2 - emit-c tests/codegen/small.pn
+	[ -e "$OUT/x.h" ] || [ -e "$OUT/x.c" ] && fail "a refused emit-c wrote files"
+	# both or neither: NAME.c cannot be written (a directory), so the old NAME.h stays
+	mkdir -p "$OUT/atomic/pair.c/x"
+	echo old > "$OUT/atomic/pair.h"
+	refuse 1 - emit-c tests/codegen/small.pn -o "$OUT/atomic/pair"
+	if [ "$(cat "$OUT/atomic/pair.h")" = old ] && [ "$(ls "$OUT/atomic")" = "pair.c
+pair.h" ]; then pass; else fail "a failed emit-c changed pair.h or left files: $(ls "$OUT/atomic")"; fi
+}
+
+# ---- 4. the example --------------------------------------------------------------------------
+# Every whitespace-separated token equal, numbers to relative 1e-9.
+same_numbers() {
+	awk 'NR == FNR { want[FNR] = $0; n = FNR; next }
+	     { got = FNR; k = split(want[FNR], a); if (split($0, b) != k) bad = 1
+	       for (i = 1; i <= k; i++) {
+	           if (a[i] == b[i]) continue
+	           if (a[i] !~ /^[-+0-9.eE]+$/ || b[i] !~ /^[-+0-9.eE]+$/) { bad = 1; continue }
+	           d = a[i] - b[i]; if (d < 0) d = -d; s = a[i] < 0 ? -a[i] : a[i]
+	           if (d > 1e-9 * s) bad = 1 } }
+	     END { exit bad || got != n }' "$1" "$2"
+}
+
+example() {
+	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$OUT/rwa_sc" --runtime-param Omega ||
+		{ fail "emit-c for the example"; return; }
+	gcc $STRICT -I"$OUT" examples/harmonic.c "$OUT/rwa_sc.c" -lm -o "$OUT/harmonic" || { fail "building examples/harmonic.c"; return; }
+	"$OUT/harmonic" > "$OUT/harmonic.out" || { fail "examples/harmonic failed"; return; }
+	if [ "$UPDATE" = --update ]; then cp "$OUT/harmonic.out" tests/codegen/harmonic.expected; fi
+	if same_numbers tests/codegen/harmonic.expected "$OUT/harmonic.out"; then pass; else
+		fail "examples/harmonic output differs from tests/codegen/harmonic.expected:"
+		diff tests/codegen/harmonic.expected "$OUT/harmonic.out"
+	fi
+}
+
+job golden golden
+driver_object || fail "compiling tests/codegen/driver.c"
+job small model tests/codegen/small.pn small Omega d T 0 10 100
+job rwa model netlists/rwa.pn rwa Omega d F 0 10 100
+wait
+job rwa_isolator model netlists/rwa_isolator.pn rwa_isolator Omega d F 0 10 100
+job rwa_on_spacecraft model netlists/rwa_on_spacecraft.pn rwa_on_spacecraft Omega d acc 0 10 100
+wait
+job rwa_isolator_on_spacecraft model netlists/rwa_isolator_on_spacecraft.pn rwa_isolator_on_spacecraft Omega d acc 0 10 100
+job spacecraft model netlists/spacecraft.pn spacecraft - T acc
+wait
+job refusals refusals
+job example example
+wait
+cat "$OUT"/tally.* >> "$TALLY" 2>/dev/null
+checks=$(grep -c '^ok$\|^FAIL codegen' "$TALLY")
+failed=$(grep -c '^FAIL codegen' "$TALLY")
+grep -v '^ok$' "$TALLY"
+echo "codegen: $checks checks, $failed failed"
+[ "$failed" -eq 0 ]

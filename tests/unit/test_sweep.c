@@ -1,0 +1,282 @@
+/* test_sweep.c — the sweep engine (sweep.c, sigma.c) and the Hessenberg path on a paper
+ * netlist:
+ *  - balanced Hessenberg against dense LU on netlists/rwa_on_spacecraft.pn (Omega = 30 Hz) at
+ *    every lightly damped mode (the spacecraft's at ζ = 1e-3, the bearings' at 1.6e-3 ..
+ *    3.6e-3): at the damped frequency Im λ and at the half-power points. Tolerance 1e-10 of
+ *    max |G_ij| at the point, as issue 4 asks; measured worst 3.4e-11 (0.6 Hz array mode).
+ *    It is justified by the condition estimates: the balanced Hessenberg problem has
+ *    rcond >= 6e-7 at all these points (eps/rcond <= 3.4e-10 bounds its relative error), and
+ *    the two paths agree far better than the dense path's own bound (its rcond, unbalanced,
+ *    is ~1e-11). The undamped gyroscopic pair (7.7e-5 Hz) is a pole: PN_EPOLE.
+ *  - pn_sweep: bitwise identical results for 1, 2, 3 and 8 threads; the first failing point
+ *    reported whatever the thread count; the dense path through pn_sweep.
+ *  - singular values of a diagonal system through pn_sweep (σ_i = 1/|jω + k_i|, rtol 1e-14),
+ *    and pn_sigma_small / pn_sigma_max against zgesvd on random matrices, graded to 1e-9
+ *    (3e-15 of σ̄: both are backward stable to a few ulps of σ̄).
+ *  - the peak of a mass-spring-damper, |G| = 1/|k − mω² + jcω|, at ωn sqrt(1 − 2ζ²) with the
+ *    value 1/(2ζk sqrt(1 − ζ²)), from a 7-point grid that misses the resonance by far
+ *    (the pole's Im λ joins the grid): frequency to 1e-9 relative, value to 1e-12; without
+ *    damping, PN_EPOLE at ωn.
+ *  - pn_mag_phase. */
+#include "assert_close.h"
+#include "compile.h"
+#include "portnet.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define AT(M, ld, i, j) ((M)[(i) + (size_t)(ld) * (j)])
+
+static const double two_pi = 6.283185307179586476925286766559;
+
+static void compile_paper(pn_ss *sys, const char *omega)
+{
+	Arena arena;
+	Diag diag;
+	arena_init(&arena);
+	diag_init(&diag, stderr);
+	ParamOverride ov = {"Omega", omega};
+	Model m;
+	assert_int_equal(compile_file(&arena, &diag, "netlists/rwa_on_spacecraft.pn", &ov, 1, &m), 0);
+	assert_int_equal(pn_ss_copy(sys, &m.sys), PN_OK);
+	model_free(&m);
+	diag_free(&diag);
+	arena_free(&arena);
+}
+
+static double response_error(int n, const double *Ga, const double *Gb)
+{
+	double scale = 0.0, err = 0.0;
+	for (int i = 0; i < n; i++) {
+		scale = fmax(scale, hypot(Gb[2 * i], Gb[2 * i + 1]));
+		err = fmax(err, hypot(Ga[2 * i] - Gb[2 * i], Ga[2 * i + 1] - Gb[2 * i + 1]));
+	}
+	return err / scale;
+}
+
+static void test_hessenberg_matches_dense_on_paper_netlist(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	compile_paper(&sys, "30 Hz");
+	pn_mode modes[64];
+	int count, n = sys.ny * sys.nu, checked = 0, poles = 0;
+	assert_true(sys.nx <= 64);
+	assert_int_equal(pn_modes(&sys, modes, &count), PN_OK);
+	pn_fr *fr;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	double *Gh = malloc(sizeof(double) * 2 * (size_t)n), *Gd = malloc(sizeof(double) * 2 * (size_t)n);
+	for (int k = 0; k < count; k++) {
+		const pn_mode *m = &modes[k];
+		if (m->im <= 0.0)
+			continue;
+		if (fabs(m->damping) < 1e-9) {   /* the free gyroscopic pair: on the pole */
+			double rc;
+			assert_int_equal(pn_fr_eval(fr, m->im, Gh, &rc), PN_EPOLE);
+			assert_true(rc < PN_FR_RCOND_TOL);
+			poles++;
+			continue;
+		}
+		double wn = hypot(m->re, m->im), z = m->damping;
+		double ws[3] = {m->im, wn * (1.0 - z), wn * (1.0 + z)};
+		for (int q = 0; q < 3; q++) {
+			double rc;
+			assert_int_equal(pn_fr_eval(fr, ws[q], Gh, &rc), PN_OK);
+			assert_int_equal(pn_fr_dense(&sys, ws[q], Gd, NULL), PN_OK);
+			assert_true(rc > 5e-7);
+			assert_close(response_error(n, Gh, Gd), 0.0, 0.0, 1e-10);
+			checked++;
+		}
+	}
+	assert_int_equal(poles, 1);
+	assert_true(checked >= 3 * 14);   /* 9 spacecraft modes and 5 bearing modes at least */
+	free(Gh);
+	free(Gd);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+/* Three speeds of the paper netlist, 300 log frequencies: every thread count gives the same
+ * bits, for singular values and for the full response. */
+static void test_threads_give_identical_results(void **state)
+{
+	(void)state;
+	pn_ss models[3];
+	compile_paper(&models[0], "10 Hz");
+	compile_paper(&models[1], "30 Hz");
+	compile_paper(&models[2], "50 Hz");
+	enum { NF = 300 };
+	double omega[NF];
+	for (int k = 0; k < NF; k++)
+		omega[k] = two_pi * pow(10.0, 3.0 * k / (NF - 1));
+	int whats[2] = {PN_SWEEP_SIGMA, PN_SWEEP_RESPONSE}, threads[4] = {1, 2, 3, 8};
+	for (int w = 0; w < 2; w++) {
+		int width = pn_sweep_width(whats[w], models[0].ny, models[0].nu);
+		size_t size = sizeof(double) * 3 * NF * (size_t)width;
+		double *ref = malloc(size), *out = malloc(size);
+		for (int t = 0; t < 4; t++) {
+			pn_sweep_opts o = {whats[w], 0, threads[t]};
+			int bm, bf;
+			assert_int_equal(pn_sweep(3, models, NF, omega, &o, t ? out : ref, NULL, &bm, &bf), PN_OK);
+			assert_int_equal(bm, -1);
+			assert_int_equal(bf, -1);
+			if (t)
+				assert_memory_equal(ref, out, size);
+		}
+		free(ref);
+		free(out);
+	}
+	for (int m = 0; m < 3; m++)
+		pn_ss_destroy(&models[m]);
+}
+
+/* x'' + w² x = u (undamped): grid points on its pole fail. Model 0 has no pole on the grid,
+ * model 1 has one at grid point 4 and model 2 at grid point 2: the report is (model 1,
+ * point 4) for every thread count (the first in model, then frequency, order). */
+static void test_pole_reported_first_in_order(void **state)
+{
+	(void)state;
+	pn_ss models[3];
+	double omega[8] = {1, 2, 3, 4, 5, 6, 7, 8}, values[3 * 8];
+	const double pole[3] = {10.5, 5.0, 3.0};
+	for (int m = 0; m < 3; m++) {
+		assert_int_equal(pn_ss_create(&models[m], 2, 1, 1), PN_OK);
+		AT(models[m].A, 2, 0, 1) = 1.0;
+		AT(models[m].A, 2, 1, 0) = -pole[m] * pole[m];
+		models[m].B[1] = 1.0;
+		models[m].C[0] = 1.0;
+	}
+	for (int threads = 1; threads <= 4; threads++) {
+		pn_sweep_opts o = {PN_SWEEP_SIGMA_MAX, 0, threads};
+		int bm = 7, bf = 7;
+		assert_int_equal(pn_sweep(3, models, 8, omega, &o, values, NULL, &bm, &bf), PN_EPOLE);
+		assert_int_equal(bm, 1);
+		assert_int_equal(bf, 4);
+		o.dense = 1;
+		assert_int_equal(pn_sweep(3, models, 8, omega, &o, values, NULL, &bm, &bf), PN_EPOLE);
+		assert_int_equal(bm, 1);
+		assert_int_equal(bf, 4);
+	}
+	for (int m = 0; m < 3; m++)
+		pn_ss_destroy(&models[m]);
+}
+
+/* A = diag(−1, −2, −3), B = C = I: σ = 1/|jω + k| sorted descending, for both routes. */
+static void test_sigma_of_diagonal_system(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	assert_int_equal(pn_ss_create(&sys, 3, 3, 3), PN_OK);
+	for (int i = 0; i < 3; i++) {
+		AT(sys.A, 3, i, i) = -(i + 1.0);
+		AT(sys.B, 3, i, i) = 1.0;
+		AT(sys.C, 3, i, i) = 1.0;
+	}
+	double omega[4] = {0.0, 0.5, 1.5, 40.0}, sv[4 * 3], smax[4];
+	pn_sweep_opts o = {PN_SWEEP_SIGMA, 0, 2};
+	assert_int_equal(pn_sweep(1, &sys, 4, omega, &o, sv, NULL, NULL, NULL), PN_OK);
+	o.what = PN_SWEEP_SIGMA_MAX;
+	assert_int_equal(pn_sweep(1, &sys, 4, omega, &o, smax, NULL, NULL, NULL), PN_OK);
+	for (int k = 0; k < 4; k++) {
+		for (int i = 0; i < 3; i++)
+			assert_close(sv[3 * k + i], 1.0 / hypot(omega[k], i + 1.0), 1e-14, 0.0);
+		assert_close(smax[k], 1.0 / hypot(omega[k], 1.0), 1e-14, 0.0);
+	}
+	pn_ss_destroy(&sys);
+}
+
+static double rnd(unsigned long long *s)
+{
+	*s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+	return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
+}
+
+static void test_small_svd_matches_zgesvd(void **state)
+{
+	(void)state;
+	unsigned long long seed = 4;
+	double work[256];
+	assert_true(pn_sigma_work_size(7, 6) <= 256);
+	for (int trial = 0; trial < 2000; trial++) {
+		int ny = 1 + trial % 7, nu = 1 + (trial / 7) % 6, k = ny < nu ? ny : nu;
+		double G[2 * 42], ref[6], sv[6], smax;
+		for (int i = 0; i < 2 * ny * nu; i++)
+			G[i] = rnd(&seed);
+		if (trial % 3 == 0)
+			for (int i = 0; i < 2 * ny; i++)
+				G[i] *= 1e-9;   /* a graded matrix: one tiny column */
+		assert_int_equal(pn_sigma(ny, nu, G, ref), PN_OK);
+		assert_int_equal(pn_sigma_small(ny, nu, G, sv, work), PN_OK);
+		assert_int_equal(pn_sigma_max(ny, nu, G, &smax, trial % 2 ? work : NULL), PN_OK);
+		for (int i = 0; i < k; i++)
+			assert_close(sv[i], ref[i], 0.0, 3e-15 * ref[0]);
+		assert_close(smax, ref[0], 3e-15, 0.0);
+	}
+	double zero[8] = {0}, s = 1.0;
+	assert_int_equal(pn_sigma_max(2, 2, zero, &s, NULL), PN_OK);
+	assert_true(s == 0.0);
+	assert_int_equal(pn_sigma_small(-1, 2, zero, zero, NULL), PN_EARG);
+}
+
+/* m x'' + c x' + k x = u, y = x: 1/|k − mω² + jcω| peaks at ωn sqrt(1 − 2ζ²). */
+static void test_peak_of_mass_spring_damper(void **state)
+{
+	(void)state;
+	const double m = 2.0, k = 8.0e4, zeta = 1e-3, wn = sqrt(k / m), c = 2.0 * zeta * sqrt(k * m);
+	pn_ss sys;
+	assert_int_equal(pn_ss_create(&sys, 2, 1, 1), PN_OK);
+	AT(sys.A, 2, 0, 1) = 1.0;
+	AT(sys.A, 2, 1, 0) = -k / m;
+	AT(sys.A, 2, 1, 1) = -c / m;
+	sys.B[1] = 1.0 / m;
+	sys.C[0] = 1.0;
+	double grid[7] = {1.0, 10.0, 60.0, 150.0, 230.0, 400.0, 1000.0};   /* ωn = 200 */
+	double w_peak, g_peak, bad;
+	int bm;
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, -1, -1, 1, &w_peak, &g_peak, &bm, &bad), PN_OK);
+	assert_close(w_peak, wn * sqrt(1.0 - 2.0 * zeta * zeta), 1e-9, 0.0);
+	assert_close(g_peak, 1.0 / (2.0 * zeta * k * sqrt(1.0 - zeta * zeta)), 1e-12, 0.0);
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, 0, 0, 2, &w_peak, &g_peak, &bm, &bad), PN_OK);
+	assert_close(w_peak, wn * sqrt(1.0 - 2.0 * zeta * zeta), 1e-9, 0.0);
+	/* no damping: the peak is unbounded; the pole joins the grid and is reported */
+	AT(sys.A, 2, 1, 1) = 0.0;
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, -1, -1, 1, &w_peak, &g_peak, &bm, &bad), PN_EPOLE);
+	assert_close(bad, wn, 1e-12, 0.0);
+	double on_pole[3] = {100.0, wn, 300.0};
+	assert_int_equal(pn_sweep_peak(1, &sys, 3, on_pole, -1, -1, 1, &w_peak, &g_peak, &bm, &bad), PN_EPOLE);
+	assert_int_equal(bm, 0);
+	assert_close(bad, wn, 1e-15, 0.0);
+	pn_ss_destroy(&sys);
+}
+
+static void test_mag_phase(void **state)
+{
+	(void)state;
+	double mag, ph;
+	pn_mag_phase(-1.0, 0.0, &mag, &ph);
+	assert_close(mag, 1.0, 0.0, 0.0);
+	assert_close(ph, 180.0, 1e-15, 0.0);
+	pn_mag_phase(0.0, -2.0, &mag, &ph);
+	assert_close(mag, 2.0, 0.0, 0.0);
+	assert_close(ph, -90.0, 1e-15, 0.0);
+	pn_mag_phase(3.0, 4.0, &mag, NULL);
+	assert_close(mag, 5.0, 1e-15, 0.0);
+	assert_int_equal(pn_sweep_width(PN_SWEEP_RESPONSE, 6, 5), 60);
+	assert_int_equal(pn_sweep_width(PN_SWEEP_SIGMA, 6, 5), 5);
+	assert_int_equal(pn_sweep_width(PN_SWEEP_SIGMA_MAX, 6, 5), 1);
+	assert_int_equal(pn_sweep_width(9, 6, 5), -1);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_hessenberg_matches_dense_on_paper_netlist),
+		cmocka_unit_test(test_threads_give_identical_results),
+		cmocka_unit_test(test_pole_reported_first_in_order),
+		cmocka_unit_test(test_sigma_of_diagonal_system),
+		cmocka_unit_test(test_small_svd_matches_zgesvd),
+		cmocka_unit_test(test_peak_of_mass_spring_damper),
+		cmocka_unit_test(test_mag_phase),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
