@@ -255,6 +255,8 @@ static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 			error_unknown(r, s, &p->locs[i], "name", p->names[i]);
 			return -1;
 		}
+		if (sym->poisoned)
+			return -1;   /* its declaration failed and was reported */
 		switch (sym->kind) {
 		case SYM_INSTANCE:
 			s = sym->instance;
