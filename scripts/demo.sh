@@ -22,3 +22,12 @@ $PORTNET modes netlists/rwa_on_spacecraft.pn --param Omega=0 | awk 'NR == 1 || $
 
 say "With the isolator: the bearing modes move up and are damped"
 $PORTNET modes netlists/rwa_isolator_on_spacecraft.pn | awk 'NR == 1 || $2 > 5'
+
+say "Largest singular value of d -> acc across the bearing modes, with and without isolator"
+echo "freq_hz        sigma_1 (no isolator)  sigma_1 (isolator)"
+$PORTNET sweep netlists/rwa_on_spacecraft.pn --from d --to acc --freq 50:250:9:lin --sigma > build/demo_bare.csv
+$PORTNET sweep netlists/rwa_isolator_on_spacecraft.pn --from d --to acc --freq 50:250:9:lin --sigma > build/demo_iso.csv
+paste -d, build/demo_bare.csv build/demo_iso.csv | awk -F, 'NR > 1 { printf "%-14.6g %-22.4e %.4e\n", $1, $2, $8 }'
+
+say "Pointing budget at 30 Hz (envelope normalisation, MODEL.md §13)"
+$PORTNET pointing netlists/pointing.pn --analysis rpe | sed -n '/30 Hz/,/axis z/p'
