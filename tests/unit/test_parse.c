@@ -35,6 +35,7 @@ static void put_expr(FILE *f, const Expr *e)
 	case EX_TUPLE: fputs("(tuple", f); break;
 	case EX_MATRIX: fprintf(f, "(matrix %dx%d", e->rows, e->cols); break;
 	case EX_RANGE: fputs("(range", f); break;
+	case EX_STRING: fprintf(f, "\"%s\"", e->text); return;
 	}
 	for (int i = 0; i < e->n; i++) {
 		fputc(' ', f);
