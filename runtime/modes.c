@@ -11,6 +11,7 @@
 #include "portnet.h"
 
 #include <lapacke.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -139,15 +140,34 @@ static void sort_entries(Entry *e, int count)
 
 /* dgeev stores a complex pair as consecutive eigenvalues, positive imaginary part first,
  * with eigenvector VR(:,j) ± i VR(:,j+1): the pair becomes one mode. */
-static int collect_entries(int n, const double *wr, const double *wi, Entry *e)
+static int collect_entries(int n, const double *wr, const double *wi, double zero, Entry *e)
 {
 	int count = 0;
 	for (int j = 0; j < n; j++) {
 		int pair = wi[j] > 0.0 && j + 1 < n;
-		e[count++] = (Entry){make_mode(wr[j], wi[j]), j, pair};
+		/* a real part below the backward error is rounding too: an undamped pair reads 0 */
+		double re = fabs(wr[j]) <= zero ? 0.0 : wr[j];
+		int is_zero = hypot(wr[j], wi[j]) <= zero;
+		e[count++] = (Entry){is_zero ? make_mode(0.0, 0.0) : make_mode(re, wi[j]), j, pair};
 		j += pair;
 	}
 	return count;
+}
+
+/* Eigenvalues this close to 0 are rounding, not dynamics: n eps |A|_1, the backward error of
+ * dgeev. A structural zero (a conserved quantity, a free rigid mode) then reads frequency 0,
+ * damping 0, instead of a sign-random |lambda| ~ 1e-14 with damping +-1; likewise a real
+ * part that small (the undamped gyroscopic pair of a free spacecraft) reads damping 0. */
+static double zero_threshold(int n, const double *A)
+{
+	double norm = 0.0;
+	for (int j = 0; j < n; j++) {
+		double col = 0.0;
+		for (int i = 0; i < n; i++)
+			col += fabs(A[(size_t)j * (size_t)n + (size_t)i]);
+		norm = col > norm ? col : norm;
+	}
+	return n * DBL_EPSILON * norm;
 }
 
 /* The right eigenvector of e as interleaved complex numbers, scaled to unit 2-norm and
@@ -266,7 +286,7 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *le
 		                                   vl, n, vr, n));
 	}
 	if (status == PN_OK) {
-		int m = collect_entries(n, w, w + n, e);
+		int m = collect_entries(n, w, w + n, zero_threshold(n, sys->A), e);
 		sort_entries(e, m);
 		Outputs o = {right, left, participation, w + 2 * n, w + 3 * n, w + 4 * n};
 		fill_outputs(n, vl, vr, e, m, modes, &o);

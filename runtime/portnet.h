@@ -90,7 +90,9 @@ typedef struct {
 /* Eigenvalues of A (dgeev) as modes sorted by frequency, then by damping (frequencies equal
  * to PN_MODE_FREQ_TIE relative are ordered by damping). modes must hold nx entries (may be
  * NULL when nx = 0); *count receives the number written (pairs counted once). A with a NaN
- * or Inf entry is PN_EARG; PN_ELAPACK when dgeev does not converge. */
+ * or Inf entry is PN_EARG; PN_ELAPACK when dgeev does not converge. An eigenvalue within
+ * nx eps |A|_1 of zero (dgeev's backward error) is reported as exactly 0: re = im = 0,
+ * frequency 0, damping 0; a real part that small is reported as 0 (damping 0). */
 int pn_modes(const pn_ss *sys, pn_mode *modes, int *count);
 
 /* pn_modes with, for mode k (in the same order), its right eigenvector r in

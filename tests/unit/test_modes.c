@@ -195,6 +195,33 @@ static void test_modes_vectors(void **state)
 	assert_int_equal(pn_modes_vectors(NULL, modes, v, NULL, part, &count), PN_EARG);
 }
 
+/* Rounding is not dynamics: with |A|_1 = 1e6, an eigenvalue of 1e-14 (a structural zero as
+ * dgeev returns it) reads exactly 0, and an undamped pair whose real part is 1e-14 reads
+ * damping 0, while a real damping ratio of 1e-3 is kept. Block diagonal, column-major. */
+static void test_rounding_is_not_dynamics(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	assert_int_equal(pn_ss_create(&sys, 5, 0, 0), PN_OK);
+	double *A = sys.A;
+	A[0] = 1e-14;                               /* state 0: lambda = 1e-14 */
+	A[1 + 5 * 2] = 1e6;                         /* states 1, 2: [1e-14 1e6; -1 1e-14], */
+	A[2 + 5 * 1] = -1;                          /* lambda = 1e-14 +- 1e3 j */
+	A[1 + 5 * 1] = A[2 + 5 * 2] = 1e-14;
+	A[3 + 5 * 4] = 1;                           /* states 3, 4: w = 1, zeta = 1e-3 */
+	A[4 + 5 * 3] = -1;
+	A[4 + 5 * 4] = -2e-3;
+	pn_mode m[5];
+	int count;
+	assert_int_equal(pn_modes(&sys, m, &count), PN_OK);
+	assert_int_equal(count, 3);
+	assert_true(m[0].freq_hz == 0 && m[0].damping == 0 && m[0].re == 0);
+	assert_close(m[1].damping, 1e-3, 1e-9, 0);
+	assert_close(m[2].freq_hz, 1e3 / 6.283185307179586, 1e-12, 0);
+	assert_true(m[2].damping == 0);
+	pn_ss_destroy(&sys);
+}
+
 /* No states: no modes, and modes may be NULL. */
 static void test_no_states(void **state)
 {
@@ -230,6 +257,7 @@ int main(void)
 		cmocka_unit_test(test_equal_frequency_sorts_by_damping),
 		cmocka_unit_test(test_dominant_states_ignore_units),
 		cmocka_unit_test(test_modes_vectors),
+		cmocka_unit_test(test_rounding_is_not_dynamics),
 		cmocka_unit_test(test_no_states),
 		cmocka_unit_test(test_bad_arguments),
 	};
