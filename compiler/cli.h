@@ -56,6 +56,8 @@ int cli_compare(const Options *opt, Arena *arena, Diag *diag);
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
+/* Reads a pointing or harmonic analysis block without running it (for check); 0 if valid. */
+int pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b);
 /* |W_RPE(j w)| of MODEL eq. 21 (cli_pointing.c). */
 double pointing_rpe_gain(double t_delta, double w);
 

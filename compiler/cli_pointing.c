@@ -167,12 +167,41 @@ static int vary_item(Diag *diag, const Block *b, Job *job)
 	return 0;
 }
 
+/* Every item of the block must be one this kind reads: a misspelt field is not ignored. */
+static int known_items(Diag *diag, const Block *b, int harmonic)
+{
+	static const char *const pointing[] = {"from", "to", "freq", "coefficients", "normalisation", "t_delta",
+	                                       "eps_max", "speed", "output", "plot"};
+	static const char *const harmonic_fields[] = {"from", "to", "Us", "Ud", "alpha_z", "output", "plot"};
+	const char *const *names = harmonic ? harmonic_fields : pointing;
+	int n = harmonic ? 7 : 10, status = 0;
+	for (int i = 0; i < b->n_items; i++) {
+		const Item *it = b->items[i];
+		if (it->kind == IT_QUALIFIED && !strcmp(it->qualifier, "vary"))
+			continue;
+		int known = 0;
+		for (int k = 0; it->kind == IT_FIELD && k < n; k++)
+			known |= !strcmp(it->name, names[k]);
+		if (known)
+			continue;
+		const Loc *loc = it->kind == IT_BLOCK ? &it->block->keyword_loc : &it->name_loc;
+		const char *name = it->kind == IT_BLOCK ? it->block->keyword : it->name;
+		const char *near = diag_nearest(name, names, n);
+		diag_error(diag, loc, "%s analysis '%s' has no field '%s'%s%s%s", b->keyword, b->name, name,
+		           near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+		status = -1;
+	}
+	return status;
+}
+
 static int read_job(Arena *arena, Diag *diag, const Netlist *net, const Block *b, Job *job)
 {
 	memset(job, 0, sizeof *job);
 	job->block = b;
 	job->name = b->name;
 	int harmonic = !strcmp(b->keyword, "harmonic");
+	if (known_items(diag, b, harmonic))
+		return -1;
 	const char *norm = NULL;
 	int status = name_field(diag, b, "from", 1, &job->from) | name_field(diag, b, "to", 1, &job->to) |
 	             name_field(diag, b, "output", 0, &job->output) | name_field(diag, b, "plot", 0, &job->plot) |
@@ -207,6 +236,12 @@ static int read_job(Arena *arena, Diag *diag, const Netlist *net, const Block *b
 		status = -1;
 	}
 	return status ? -1 : 0;
+}
+
+int pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b)
+{
+	Job job;
+	return read_job(arena, diag, net, b, &job);
 }
 
 /* ---- numbers ------------------------------------------------------------------------------ */

@@ -161,6 +161,14 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 	Netlist net;
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
+	int bad = 0;
+	for (int i = 0; i < net.n_analyses; i++) {
+		const Block *b = net.analyses[i];
+		if (!strcmp(b->keyword, "pointing") || !strcmp(b->keyword, "harmonic"))
+			bad |= pointing_check_block(arena, diag, &net, b) != 0;
+	}
+	if (bad)
+		return EXIT_MODEL;
 	OutFile out;
 	if (outfile_open(&out, opt->output))
 		return EXIT_MODEL;
