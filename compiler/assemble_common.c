@@ -16,6 +16,18 @@ int asm_load_port(const AsmCommon *a, int e)
 	return a->c->port_offset[e] + a->net->elements[e].n_ports;
 }
 
+void asm_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx)
+{
+	const Netlist *net = a->net;
+	double map[36];
+	for (int i = 0; i < net->n_inputs; i++) {
+		const Source *src = &net->sources[net->inputs[i].source];
+		for (int e = 0; e < net->n_elements; e++)
+			if (source_load_map(net, src, e, map))
+				visit(ctx, asm_load_port(a, e), a->input_offset[i], map, src->channels);
+	}
+}
+
 int asm_build_models(AsmCommon *a)
 {
 	const Netlist *net = a->net;

@@ -28,6 +28,11 @@ void asm_free_models(AsmCommon *a);
 void asm_count_signals(AsmCommon *a);
 /* Checks that every source acts on elements that can take a load. Returns 0 or -1. */
 int asm_check_sources(AsmCommon *a);
+/* Calls visit once per (top-level input, element it loads): p the element's load port,
+ * input the first model input of the source, map its 6 x channels wrench map (elements.h). */
+typedef void (*LoadVisit)(void *ctx, int p, int input, const double *map, int channels);
+void asm_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx);
+
 /* The load port's signal-port index of element e (bodies and flywheels). */
 int asm_load_port(const AsmCommon *a, int e);
 /* State, input and output names, element forms and removed states into the model. */

@@ -43,6 +43,15 @@ static int stack_models(Lft *l)
 	return status;
 }
 
+static void load_into_n(void *ctx, int p, int input, const double *map, int channels)
+{
+	Lft *l = ctx;
+	size_t ns = (size_t)l->ns;
+	for (int ch = 0; ch < channels; ch++)
+		for (int r = 0; r < 6; r++)
+			l->N[(size_t)(input + ch) * ns + (size_t)(6 * p + r)] += map[ch * 6 + r];
+}
+
 static void wire(Lft *l)
 {
 	AsmCommon *a = l->a;
@@ -56,19 +65,7 @@ static void wire(Lft *l)
 		for (int i = 0; i < 6; i++)
 			l->M[(size_t)(6 * q + i) * ns + (size_t)(6 * p + i)] = gain;
 	}
-	double map[36];
-	const Netlist *net = a->net;
-	for (int i = 0; i < net->n_inputs; i++) {
-		const Source *src = &net->sources[net->inputs[i].source];
-		for (int e = 0; e < net->n_elements; e++) {
-			if (!source_load_map(net, src, e, map))
-				continue;
-			int p = asm_load_port(a, e);
-			for (int ch = 0; ch < src->channels; ch++)
-				for (int r = 0; r < 6; r++)
-					l->N[(size_t)(a->input_offset[i] + ch) * ns + (size_t)(6 * p + r)] += map[ch * 6 + r];
-		}
-	}
+	asm_visit_loads(a, load_into_n, l);
 }
 
 /* z rows of one probe: the port's output, or the wiring rows of M and N that feed it. */

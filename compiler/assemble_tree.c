@@ -141,6 +141,18 @@ static int is_child_link(const Tree *t, int p)
 	return q >= 0 && t->parent[t->owner[q]] == q && q != p;
 }
 
+static void load_into_known(void *ctx, int p, int input, const double *map, int channels)
+{
+	Tree *t = ctx;
+	acc_add(&t->acc_scratch, NULL, 1, &t->known[p]);
+	for (int ch = 0; ch < channels; ch++) {
+		double *out = acc_column(&t->acc_scratch, t->a->nx + input + ch);
+		for (int r = 0; r < 6; r++)
+			out[r] += map[ch * 6 + r];
+	}
+	t->known[p] = acc_take(&t->acc_scratch, t->a->arena);
+}
+
 /* Wrench on the element at a port that is not a child link: minus the spring's output, the
  * loads of the top-level inputs, or nothing (a free port). */
 static void known_wrenches(Tree *t)
@@ -156,22 +168,7 @@ static void known_wrenches(Tree *t)
 			t->known[p] = acc_take(&t->acc_scratch, a->arena);
 		}
 	}
-	double map[36];
-	for (int i = 0; i < net->n_inputs; i++) {
-		const Source *src = &net->sources[net->inputs[i].source];
-		for (int e = 0; e < net->n_elements; e++) {
-			if (!source_load_map(net, src, e, map))
-				continue;
-			int p = asm_load_port(a, e);
-			acc_add(&t->acc_scratch, NULL, 1, &t->known[p]);
-			for (int ch = 0; ch < src->channels; ch++) {
-				double *out = acc_column(&t->acc_scratch, a->nx + a->input_offset[i] + ch);
-				for (int r = 0; r < 6; r++)
-					out[r] += map[ch * 6 + r];
-			}
-			t->known[p] = acc_take(&t->acc_scratch, a->arena);
-		}
-	}
+	asm_visit_loads(a, load_into_known, t);
 }
 
 /* ---- orientation --------------------------------------------------------------------------- */
