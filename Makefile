@@ -5,7 +5,7 @@ BUILD   ?= build
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 CPPFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Iruntime -Icompiler -I$(BUILD)/gen
-LDLIBS  := -llapacke -llapack -lblas -lm
+LDLIBS  := -llapacke -llapack -lblas -lm -pthread
 
 RUNTIME_SRC  := $(wildcard runtime/*.c)
 COMPILER_SRC := $(filter-out compiler/main.c,$(wildcard compiler/*.c))
@@ -16,7 +16,7 @@ RUNTIME_OBJ  := $(RUNTIME_SRC:%.c=$(BUILD)/obj/%.o)
 COMPILER_OBJ := $(COMPILER_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/parser.o $(BUILD)/obj/gen/lexer.o
 UNIT_BIN     := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all deps demo test asan fuzz bench golden-update clean
+.PHONY: all deps demo test asan fuzz valgrind bench install golden-update clean
 all: $(BUILD)/portnet
 
 deps:
@@ -95,8 +95,27 @@ export CODEGEN_LDLIBS = $(LDLIBS)
 codegen: $(BUILD)/portnet
 	@LC_ALL=C sh tests/codegen/run.sh $(BUILD)
 
+# The whole suite again with every portnet run and unit binary under memcheck (slow; see
+# tests/golden/valgrind.sh, whose quick pass is part of make test).
+valgrind: $(BUILD)/portnet $(UNIT_BIN)
+	@VALGRIND_ALL=1 BUILD=$(BUILD) PORTNET=$(BUILD)/portnet sh tests/golden/valgrind.sh
+
 bench: $(BUILD)/portnet
 	@./bench/run.sh $(BUILD)
+
+# make install [PREFIX=/usr/local] [DESTDIR=...]: the tool, the library and its header, a
+# pkg-config file (dist/portnet.pc.in) and the man page (docs/portnet.1).
+PREFIX  ?= /usr/local
+VERSION := $(shell sed -n 's/^\#define PN_VERSION "\(.*\)"/\1/p' runtime/portnet.h)
+install: $(BUILD)/portnet $(BUILD)/libportnet.a
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include \
+		$(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(BUILD)/portnet $(DESTDIR)$(PREFIX)/bin/portnet
+	install -m 644 $(BUILD)/libportnet.a $(DESTDIR)$(PREFIX)/lib/libportnet.a
+	install -m 644 runtime/portnet.h $(DESTDIR)$(PREFIX)/include/portnet.h
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' dist/portnet.pc.in \
+		> $(DESTDIR)$(PREFIX)/lib/pkgconfig/portnet.pc
+	install -m 644 docs/portnet.1 $(DESTDIR)$(PREFIX)/share/man/man1/portnet.1
 
 golden-update: $(BUILD)/portnet
 	@LC_ALL=C ./tests/run.sh $(BUILD) --update

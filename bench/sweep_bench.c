@@ -4,7 +4,7 @@
  *   - the balanced Hessenberg path (pn_sweep, PN_SWEEP_SIGMA_MAX) on 1 thread and on T,
  *   - the dense-LU oracle in the same run (pn_fr_dense, then the same σ̄),
  * printing wall times, microseconds per point, the ratios, and the largest relative
- * difference between the two paths. Models are compiled once, outside the timings.
+ * difference of each path from the dense one. Models are compiled once, outside the timings.
  * Usage: sweep_bench [NETLIST [N [THREADS]]] */
 #include <math.h>
 #include <stdio.h>
@@ -61,6 +61,19 @@ static double timed_sweep(int n_models, const pn_ss *models, int nf, const doubl
 	return t;
 }
 
+static double worst_difference(size_t n, const double *a, const double *ref)
+{
+	double worst = 0.0;
+	for (size_t i = 0; i < n; i++)
+		worst = fmax(worst, fabs(a[i] - ref[i]) / ref[i]);
+	return worst;
+}
+
+static void line(const char *what, double t, size_t points, const char *extra)
+{
+	printf("%-28s %8.3f s  %7.2f us/point%s\n", what, t, 1e6 * t / (double)points, extra);
+}
+
 int main(int argc, char **argv)
 {
 	const char *file = argc > 1 ? argv[1] : "netlists/rwa_isolator_on_spacecraft.pn";
@@ -74,33 +87,30 @@ int main(int argc, char **argv)
 	freq_grid_values(&grid, hz);
 	for (int k = 0; k < nf; k++)
 		omega[k] = 6.283185307179586 * hz[k];
-	size_t points = (size_t)N_SPEEDS * (size_t)nf;
-	double *h1 = malloc(sizeof(double) * points), *h2 = malloc(sizeof(double) * points);
-	double *dn = malloc(sizeof(double) * points);
-	double t1 = timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, h1);
-	double tt = timed_sweep(N_SPEEDS, models, nf, omega, 0, threads, h2);
-	double td = timed_sweep(N_SPEEDS, models, nf, omega, 1, 1, dn);
-	double worst = 0.0;
-	int identical = 1;
-	for (size_t i = 0; i < points; i++) {
-		worst = fmax(worst, fabs(h1[i] - dn[i]) / dn[i]);
-		identical &= h1[i] == h2[i];
-	}
-	printf("model: %s, %d states; %d frequencies x %d speeds = %zu points\n", file, models[0].nx, nf,
-	       N_SPEEDS, points);
-	printf("hessenberg, 1 thread : %8.3f s  %7.2f us/point\n", t1, 1e6 * t1 / (double)points);
-	printf("hessenberg, %d threads: %8.3f s  %7.2f us/point  (%.2fx the 1-thread run)\n", threads, tt,
-	       1e6 * tt / (double)points, t1 / tt);
-	printf("dense LU,   1 thread : %8.3f s  %7.2f us/point  (hessenberg is %.1fx faster)\n", td,
-	       1e6 * td / (double)points, td / t1);
-	printf("largest |hessenberg - dense| / dense: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n",
-	       worst, threads, identical ? "bitwise identical to" : "DIFFERS from");
+	size_t points = (size_t)N_SPEEDS * (size_t)nf, size = sizeof(double) * points;
+	double *hess = malloc(size), *hess_t = malloc(size), *dense = malloc(size);
+	double th = timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);
+	double tht = timed_sweep(N_SPEEDS, models, nf, omega, 0, threads, hess_t);
+	double td = timed_sweep(N_SPEEDS, models, nf, omega, 1, 1, dense);
+	char extra[160], what[64];
+	printf("model: %s, %d states; %d log frequencies 1 Hz .. 1 kHz x %d speeds = %zu points, sigma_max\n", file,
+	       models[0].nx, nf, N_SPEEDS, points);
+	snprintf(extra, sizeof extra, "  (%.1fx faster than dense LU)", td / th);
+	line("hessenberg, 1 thread", th, points, extra);
+	snprintf(what, sizeof what, "hessenberg, %d threads", threads);
+	snprintf(extra, sizeof extra, "  (%.2fx the 1-thread run)", th / tht);
+	line(what, tht, points, extra);
+	line("dense LU (oracle), 1 thread", td, points, "");
+	double wh = worst_difference(points, hess, dense);
+	int identical = !memcmp(hess, hess_t, size);
+	printf("largest |hessenberg - dense| / dense: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n", wh,
+	       threads, identical ? "bitwise identical to" : "DIFFERS from");
 	for (int k = 0; k < N_SPEEDS; k++)
 		pn_ss_destroy(&models[k]);
 	free(omega);
 	free(hz);
-	free(h1);
-	free(h2);
-	free(dn);
-	return !(worst <= 1e-9 && identical);
+	free(hess);
+	free(hess_t);
+	free(dense);
+	return !(wh <= 1e-9 && identical);
 }

@@ -84,8 +84,10 @@ int freq_grid_parse(const char *text, FreqGrid *g)
 	long count = strtol(part[2], &end, 10);
 	if (parse_frequency(part[0], &g->start) || parse_frequency(part[1], &g->stop))
 		return grid_usage(text, "START and STOP must be frequencies");
-	if (*end || end == part[2] || count < 1 || count > MAX_GRID_POINTS)
+	if (*end || end == part[2] || count < 1)
 		return grid_usage(text, "N must be a whole number of points, at least 1");
+	if (count > MAX_GRID_POINTS)
+		return grid_usage(text, "N is more than the limit of 10000000 points");
 	g->n = (int)count;
 	g->log = 1;
 	if (part[3] && strcmp(part[3], "log") && strcmp(part[3], "lin"))

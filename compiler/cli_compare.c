@@ -21,35 +21,39 @@ typedef struct {
 	char **line;        /* each line, without its end of line */
 } CsvFile;
 
-static int read_csv(Arena *arena, const char *path, CsvFile *f)
+/* The whole file into the arena (NUL-terminated); *len its size. */
+static char *slurp(Arena *arena, const char *path, size_t *len)
 {
 	FILE *fp = fopen(path, "rb");
 	if (!fp) {
 		fprintf(stderr, "portnet: error: cannot read '%s': %s\n", path, strerror(errno));
-		return -1;
+		return NULL;
 	}
-	size_t cap = 1 << 16, len = 0;
+	size_t cap = 1 << 16, n;
 	char *buf = malloc(cap);
-	for (size_t n; buf && (n = fread(buf + len, 1, cap - len - 1, fp)) > 0;) {
-		len += n;
-		if (cap - len - 1 == 0) {
-			char *grown = realloc(buf, cap * 2);
-			if (!grown)
-				free(buf);
-			buf = grown;
-			cap *= 2;
-		}
+	*len = 0;
+	while (buf && (n = fread(buf + *len, 1, cap - *len - 1, fp)) > 0) {
+		*len += n;
+		char *grown = *len + 1 == cap ? realloc(buf, cap *= 2) : buf;
+		if (!grown)
+			free(buf);
+		buf = grown;
 	}
 	int failed = ferror(fp) || !buf;
 	fclose(fp);
-	if (failed) {
-		free(buf);
-		fprintf(stderr, "portnet: error: cannot read '%s'\n", path);
-		return -1;
-	}
-	buf[len] = '\0';
-	f->text = arena_strndup(arena, buf, len);
+	char *text = failed ? NULL : arena_strndup(arena, buf, *len);
 	free(buf);
+	if (failed)
+		fprintf(stderr, "portnet: error: cannot read '%s'\n", path);
+	return text;
+}
+
+/* Cuts the text into lines in place (without their ends of line, \r\n or \n). */
+static int read_csv(Arena *arena, const char *path, CsvFile *f)
+{
+	size_t len;
+	if (!(f->text = slurp(arena, path, &len)))
+		return -1;
 	int n = 1;
 	for (size_t i = 0; i < len; i++)
 		n += f->text[i] == '\n';

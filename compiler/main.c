@@ -27,7 +27,8 @@ static const char usage[] =
 	"                                 the model as an Octave/MATLAB script or JSON\n"
 	"  compare A.csv B.csv [--rtol R] [--atol A]\n"
 	"                                 numeric comparison of two CSV files\n"
-	"  run FILE [--analysis NAME]     the netlist's analysis blocks\n"
+	"  run FILE [--analysis NAME]     the netlist's analysis blocks, each writing the files it\n"
+	"                                 names (in the current directory)\n"
 	"  pointing FILE [--analysis NAME] [-o CSV] [--plot SVG]\n"
 	"                                 RPE budget per axis (margin, PASS/FAIL) and harmonic response\n"
 	"  emit-c FILE -o DIR/NAME [--runtime-param P]...\n"
@@ -38,7 +39,7 @@ static const char usage[] =
 	"  --param NAME=VALUE   override a top-level param (VALUE may carry a unit: 2400rpm;\n"
 	"                       a bare number is in the param's declared unit)\n"
 	"  -o FILE              write the result to FILE (whole or not at all; - is stdout)\n"
-	"  --plot FILE.svg      draw the result with gnuplot (sweep, campbell)\n"
+	"  --plot FILE.svg      draw the result with gnuplot (sweep, campbell; run --analysis)\n"
 	"  --threads N          worker threads for sweeps (default: one per processor;\n"
 	"                       the results do not depend on it)\n"
 	"  --help, --version\n";

@@ -111,7 +111,9 @@ static int write_script(FILE *fp, const Figure *fig, const char *svg)
 	fprintf(fp, "set encoding utf8\nset terminal svg size 1000,%d dynamic font 'Helvetica,13' background rgb 'white'\n", height);
 	fprintf(fp, "set output ");
 	put_string(fp, svg);
-	fprintf(fp, "\nset termoption noenhanced\nset grid\nset key outside right top noenhanced\n");
+	/* a fixed right margin for the legend, so that stacked panels keep the same width */
+	fprintf(fp, "\nset termoption noenhanced\nset grid\nset key outside right top noenhanced\n"
+	            "set rmargin at screen 0.76\n");
 	for (int p = 0; p < fig->n_panels; p++)
 		for (int i = 0; i < fig->panels[p].n_curves; i++)
 			if (curve_points(&fig->panels[p], &fig->panels[p].curves[i])) {

@@ -4,12 +4,14 @@
  * (dgebal, permute and scale) and reduce it to upper Hessenberg form H = Qᵀ T⁻¹ A T Q
  * (dgehrd, dorghr), carrying B and C along; then each frequency costs one pivoted complex
  * Hessenberg LU of jωI − H, O(nx²), and O(nx²) per input column for the solves.
- * A 1-norm condition estimate (Hager/Higham, zlacn2) of jωI − H is computed at every point:
+ * A 1-norm condition estimate (Hager/Higham, the steps of zlacn2) of jωI − H is computed at
+ * every point:
  * a point on or numerically at a pole is refused with PN_EPOLE instead of producing inf/NaN.
  * pn_fr_dense is the dense-LU oracle (zgetrf/zgecon/zgetrs of jωI − A) for the tests. */
 #include "portnet.h"
 
 #include <complex.h>
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -24,7 +26,7 @@ struct pn_fr {
 	double complex *rpiv;   /* nx: 1 / U(k, k), so that the solves multiply instead of divide */
 	unsigned char *swapped; /* nx: rows k and k+1 were interchanged at step k */
 	double complex *X;      /* nx*nu: (jωI − H)^-1 B */
-	double complex *v, *w;  /* nx each: zlacn2 work vectors */
+	double complex *w;      /* nx: the condition estimate's vector */
 	double complex *G;      /* ny*nu: the response before it is checked and copied out */
 };
 
@@ -258,8 +260,10 @@ static void hess_solve(int n, const double complex *U, const double complex *mul
                        const unsigned char *swapped, const double complex *rpiv,
                        double complex *X, int nrhs)
 {
-	double *x = (double *)X;
-	const double *u = (const double *)U, *mu = (const double *)mult, *rp = (const double *)rpiv;
+	/* restrict: X is never one of the factors, so the inner loops may be vectorised */
+	double *restrict x = (double *)X;
+	const double *restrict u = (const double *)U;
+	const double *restrict mu = (const double *)mult, *restrict rp = (const double *)rpiv;
 	size_t ld = 2 * (size_t)n;
 	for (int c = 0; c < nrhs; c++) {
 		double *xc = x + ld * (size_t)c;
@@ -280,7 +284,7 @@ static void hess_solve(int n, const double complex *U, const double complex *mul
 		const double *uj = u + ld * (size_t)j;
 		double pr = rp[2 * j], pi = rp[2 * j + 1];
 		for (int c = 0; c < nrhs; c++) {
-			double *xc = x + ld * (size_t)c;
+			double *restrict xc = x + ld * (size_t)c;
 			double ar = xc[2 * j], ai = xc[2 * j + 1];
 			double br = ar * pr - ai * pi, bi = ar * pi + ai * pr;
 			xc[2 * j] = br;
@@ -294,42 +298,112 @@ static void hess_solve(int n, const double complex *U, const double complex *mul
 }
 
 /* x ← Z^-H x. With E = M_{n-2} P_{n-2} ... M_0 P_0 the row operations, Z = E^-1 U, so
- * Z^-H = E^H U^-H: forward-substitute with U^H, then apply M_k^H and P_k for k descending. */
+ * Z^-H = E^H U^-H: forward-substitute with U^H, then apply M_k^H and P_k for k descending.
+ * Real arithmetic on the parts, as in hess_solve. */
 static void hess_solve_h(int n, const double complex *U, const double complex *mult,
                          const unsigned char *swapped, const double complex *rpiv,
-                         double complex *x)
+                         double complex *X)
 {
+	double *restrict x = (double *)X;
+	const double *restrict u = (const double *)U;
+	const double *restrict mu = (const double *)mult, *restrict rp = (const double *)rpiv;
 	for (int j = 0; j < n; j++) {
-		double complex s = x[j];
-		for (int i = 0; i < j; i++)
-			s -= conj(U[i + count(n, j)]) * x[i];
-		x[j] = s * conj(rpiv[j]);
+		const double *uj = u + 2 * (size_t)n * (size_t)j;
+		double sr = x[2 * j], si = x[2 * j + 1];
+		for (int i = 0; i < j; i++) {   /* s −= conj(u_ij) x_i */
+			sr -= uj[2 * i] * x[2 * i] + uj[2 * i + 1] * x[2 * i + 1];
+			si -= uj[2 * i] * x[2 * i + 1] - uj[2 * i + 1] * x[2 * i];
+		}
+		double pr = rp[2 * j], pi = -rp[2 * j + 1];   /* conj(1 / u_jj) */
+		x[2 * j] = sr * pr - si * pi;
+		x[2 * j + 1] = sr * pi + si * pr;
 	}
-	for (int k = n - 2; k >= 0; k--) {
-		x[k] -= conj(mult[k]) * x[k + 1];
+	for (int k = n - 2; k >= 0; k--) {   /* x_k −= conj(m_k) x_{k+1} */
+		double mr = mu[2 * k], mi = -mu[2 * k + 1], br = x[2 * k + 2], bi = x[2 * k + 3];
+		x[2 * k] -= mr * br - mi * bi;
+		x[2 * k + 1] -= mr * bi + mi * br;
 		if (swapped[k]) {
-			double complex t = x[k];
-			x[k] = x[k + 1];
-			x[k + 1] = t;
+			double tr = x[2 * k], ti = x[2 * k + 1];
+			x[2 * k] = x[2 * k + 2];
+			x[2 * k + 1] = x[2 * k + 3];
+			x[2 * k + 2] = tr;
+			x[2 * k + 3] = ti;
 		}
 	}
 }
 
-/* 1 / (||Z||_1 est(||Z^-1||_1)), the estimate zgecon would give, from the Hessenberg factors:
- * zlacn2 asks for a few products with Z^-1 and Z^-H (reverse communication). */
-static double hess_rcond(struct pn_fr *fr, double anorm)
+/* ---- the condition estimate (Hager 1984, Higham 1988: the algorithm of LAPACK's zlacn2) -- */
+
+static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
+
+static double sum_moduli(int n, const double complex *x)
+{
+	double s = 0.0;
+	for (int i = 0; i < n; i++)
+		s += modulus(x[i]);
+	return s;
+}
+
+/* x_i ← x_i / |x_i| (1 where x_i is 0): the subgradient of the 1-norm. */
+static void signs(int n, double complex *x)
+{
+	for (int i = 0; i < n; i++) {
+		double m = modulus(x[i]);
+		x[i] = m > DBL_MIN ? make_complex(creal(x[i]) / m, cimag(x[i]) / m) : 1.0;
+	}
+}
+
+static int largest(int n, const double complex *x)
+{
+	int j = 0;
+	for (int i = 1; i < n; i++)
+		j = modulus(x[i]) > modulus(x[j]) ? i : j;
+	return j;
+}
+
+/* A lower bound of ||Z^-1||_1, usually within a factor 3 of it, from a few solves with the
+ * Hessenberg factors and their conjugate transpose. The same steps as zlacn2, written out
+ * instead of by reverse communication, so that no LAPACK or BLAS routine runs per point. */
+static double inverse_norm_estimate(struct pn_fr *fr)
 {
 	int n = fr->nx;
-	double est = 0.0;
-	lapack_int kase = 0, isave[3] = {0, 0, 0};
-	do {
-		LAPACKE_zlacn2(n, fr->v, fr->w, &est, &kase, isave);
-		if (kase == 1)
-			hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, fr->w, 1);
-		else if (kase == 2)
-			hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, fr->w);
-	} while (kase != 0);
-	return est > 0.0 && anorm > 0.0 ? 1.0 / (anorm * est) : 0.0;
+	double complex *x = fr->w;
+	for (int i = 0; i < n; i++)
+		x[i] = 1.0 / n;
+	hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+	if (n == 1)
+		return modulus(x[0]);
+	double est = sum_moduli(n, x);
+	signs(n, x);
+	hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
+	int j = largest(n, x);
+	for (int iter = 2;; iter++) {   /* x = Z^-1 e_j: a column of the inverse */
+		for (int i = 0; i < n; i++)
+			x[i] = i == j ? 1.0 : 0.0;
+		hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+		double old = est;
+		est = sum_moduli(n, x);
+		if (est <= old)
+			break;
+		signs(n, x);
+		hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
+		int last = j;
+		j = largest(n, x);
+		if (modulus(x[last]) == modulus(x[j]) || iter >= 5)
+			break;
+	}
+	for (int i = 0; i < n; i++)   /* a last, alternating-sign test vector guards the estimate */
+		x[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + (double)i / (n - 1));
+	hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+	double alt = 2.0 * sum_moduli(n, x) / (3.0 * n);
+	return alt > est ? alt : est;
+}
+
+/* 1 / (||Z||_1 est(||Z^-1||_1)), the estimate zgecon would give, from the Hessenberg factors. */
+static double hess_rcond(struct pn_fr *fr, double anorm)
+{
+	double est = inverse_norm_estimate(fr);
+	return est > 0.0 && anorm > 0.0 && isfinite(est) ? 1.0 / (anorm * est) : 0.0;
 }
 
 /* ---- the workspace --------------------------------------------------------------------- */
@@ -347,7 +421,6 @@ void pn_fr_destroy(pn_fr *fr)
 	free(fr->rpiv);
 	free(fr->swapped);
 	free(fr->X);
-	free(fr->v);
 	free(fr->w);
 	free(fr->G);
 	free(fr);
@@ -365,7 +438,6 @@ static int allocate(struct pn_fr *fr)
 	fr->rpiv = take((size_t)n, sizeof(double complex), &failed);
 	fr->swapped = take((size_t)n, 1, &failed);
 	fr->X = take(count(n, fr->nu), sizeof(double complex), &failed);
-	fr->v = take((size_t)n, sizeof(double complex), &failed);
 	fr->w = take((size_t)n, sizeof(double complex), &failed);
 	fr->G = take(count(fr->ny, fr->nu), sizeof(double complex), &failed);
 	return failed ? PN_ENOMEM : PN_OK;

@@ -1,16 +1,18 @@
 /* sweep.c — frequency sweeps of many models (one per parameter value) on many threads,
  * the peak gain over a band, and magnitude/phase.
  *
+ * Paths. Each point is computed by the balanced Hessenberg path (pn_fr_eval), or by the
+ * dense-LU oracle (pn_fr_dense) for tests and benchmarks.
+ *
  * Threads (pthreads). The work is cut into items, (model, block of frequencies), taken in
  * turn from a shared counter. Every point is computed by the same code from the same
  * balanced Hessenberg form whatever item and thread it falls to, so the results are
  * bitwise identical for any thread count. The workspaces (pn_fr_create: dgebal, dgehrd,
  * dorghr) are all made by the calling thread before any worker starts, and a worker calls
- * no BLAS or LAPACK routine that allocates or locks: the per-point code is pn_fr_eval
- * (plain C plus zlacn2, whose only BLAS call is the level-1 zcopy) and the plain-C
- * singular values of sigma.c. The serial OpenBLAS Debian ships (libopenblas0-serial,
- * built without locking) is therefore safe, and so is a threaded OpenBLAS, since no level-2
- * or level-3 routine runs inside the threads. The dense-LU oracle (zgetrf, which OpenBLAS
+ * no BLAS or LAPACK routine at all: the per-point code is pn_fr_eval (plain C, its condition
+ * estimator included) and the plain-C singular values of sigma.c. The serial OpenBLAS Debian
+ * ships (libopenblas0-serial, built without locking) is therefore safe, and so is a
+ * threaded OpenBLAS, which never runs inside the threads. The dense-LU oracle (zgetrf, which OpenBLAS
  * reimplements with its own buffers) always runs on the calling thread alone.
  *
  * Failures. The first failing point in (model, frequency) order is reported. A worker skips

@@ -139,22 +139,22 @@ static void test_dominant_states_ignore_units(void **state)
 }
 
 /* pn_modes_vectors: A r = λ r for the vector of each mode, unit norm with its largest entry
- * real and positive, participation fractions that sum to 1 (0.5 on position and velocity of
- * an oscillator), and the same modes as pn_modes. */
+ * real and positive; lᴴA = λ lᴴ with lᴴr = 1; participation fractions that sum to 1 (0.5 on
+ * position and velocity of an oscillator); the same modes as pn_modes. */
 static void test_modes_vectors(void **state)
 {
 	(void)state;
 	const double w = two_pi * 3.0;
 	pn_ss sys;
 	pn_mode modes[4], plain[4];
-	double v[2 * 4 * 4], part[4 * 4];
+	double v[2 * 4 * 4], left[2 * 4 * 4], part[4 * 4];
 	int count, n_plain;
 	assert_int_equal(pn_ss_create(&sys, 4, 0, 0), PN_OK);
 	put_oscillator(sys.A, 4, 0, w, 0.02);
 	AT(sys.A, 4, 2, 2) = -2.0;
 	AT(sys.A, 4, 3, 3) = -7.0;
 	AT(sys.A, 4, 2, 3) = 1.5;
-	assert_int_equal(pn_modes_vectors(&sys, modes, v, NULL, part, &count), PN_OK);
+	assert_int_equal(pn_modes_vectors(&sys, modes, v, left, part, &count), PN_OK);
 	assert_int_equal(pn_modes(&sys, plain, &n_plain), PN_OK);
 	assert_int_equal(count, 3);
 	assert_int_equal(n_plain, 3);
@@ -183,6 +183,24 @@ static void test_modes_vectors(void **state)
 				im += AT(sys.A, 4, i, j) * r[2 * j + 1];
 			}
 			assert_close(hypot(re, im), 0.0, 0.0, 1e-12 * w);
+		}
+		const double *l = left + 8 * k;
+		double dr = 0.0, di = 0.0;   /* lᴴr = 1 */
+		for (int i = 0; i < 4; i++) {
+			dr += l[2 * i] * r[2 * i] + l[2 * i + 1] * r[2 * i + 1];
+			di += l[2 * i] * r[2 * i + 1] - l[2 * i + 1] * r[2 * i];
+		}
+		assert_close(dr, 1.0, 1e-12, 0.0);
+		assert_close(di, 0.0, 0.0, 1e-12);
+		for (int j = 0; j < 4; j++) {   /* (lᴴA − λ lᴴ)_j = Σ_i conj(l_i) A_ij − λ conj(l_j) */
+			double re = 0.0, im = 0.0;
+			for (int i = 0; i < 4; i++) {
+				re += l[2 * i] * AT(sys.A, 4, i, j);
+				im -= l[2 * i + 1] * AT(sys.A, 4, i, j);
+			}
+			re -= modes[k].re * l[2 * j] + modes[k].im * l[2 * j + 1];
+			im -= modes[k].im * l[2 * j] - modes[k].re * l[2 * j + 1];
+			assert_close(hypot(re, im), 0.0, 0.0, 1e-11 * w);
 		}
 		assert_close(modes[k].freq_hz, plain[k].freq_hz, 0.0, 0.0);
 		assert_int_equal(modes[k].dominant[0], plain[k].dominant[0]);

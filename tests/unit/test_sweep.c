@@ -11,8 +11,9 @@
  *  - pn_sweep: bitwise identical results for 1, 2, 3 and 8 threads; the first failing point
  *    reported whatever the thread count; the dense path through pn_sweep.
  *  - singular values of a diagonal system through pn_sweep (σ_i = 1/|jω + k_i|, rtol 1e-14),
- *    and pn_sigma_small / pn_sigma_max against zgesvd on random matrices, graded to 1e-9
- *    (3e-15 of σ̄: both are backward stable to a few ulps of σ̄).
+ *    and pn_sigma_small / pn_sigma_max on G = U Σ Vᴴ built from known unitary factors, Σ
+ *    graded to 1e-9 (1e-14 of σ̄: the rounding of the construction and of the methods, both
+ *    backward stable to a few ulps of σ̄).
  *  - the peak of a mass-spring-damper, |G| = 1/|k − mω² + jcω|, at ωn sqrt(1 − 2ζ²) with the
  *    value 1/(2ζk sqrt(1 − ζ²)), from a 7-point grid that misses the resonance by far
  *    (the pole's Im λ joins the grid): frequency to 1e-9 relative, value to 1e-12; without
@@ -191,26 +192,67 @@ static double rnd(unsigned long long *s)
 	return (double)(*s >> 11) / 4503599627370496.0 - 1.0;
 }
 
-static void test_small_svd_matches_zgesvd(void **state)
+/* Q (n x n, interleaved complex) ← a product of three random Householder reflectors
+ * I − 2 v vᴴ / vᴴv: unitary, and known to be so without any library. */
+static void random_unitary(int n, double *Q, unsigned long long *seed)
+{
+	memset(Q, 0, sizeof(double) * 2 * (size_t)(n * n));
+	for (int i = 0; i < n; i++)
+		Q[2 * (i + n * i)] = 1.0;
+	for (int r = 0; r < 3; r++) {
+		double v[16], vv = 0.0;
+		for (int i = 0; i < 2 * n; i++) {
+			v[i] = rnd(seed);
+			vv += v[i] * v[i];
+		}
+		for (int j = 0; j < n; j++) {   /* column j of Q ← (I − 2vvᴴ/vv) q_j */
+			double *q = Q + 2 * (size_t)n * j, dr = 0.0, di = 0.0;
+			for (int i = 0; i < n; i++) {   /* vᴴ q */
+				dr += v[2 * i] * q[2 * i] + v[2 * i + 1] * q[2 * i + 1];
+				di += v[2 * i] * q[2 * i + 1] - v[2 * i + 1] * q[2 * i];
+			}
+			for (int i = 0; i < n; i++) {
+				q[2 * i] -= 2.0 * (v[2 * i] * dr - v[2 * i + 1] * di) / vv;
+				q[2 * i + 1] -= 2.0 * (v[2 * i] * di + v[2 * i + 1] * dr) / vv;
+			}
+		}
+	}
+}
+
+/* G = U Σ Vᴴ with U, V unitary (Householder products) and Σ chosen, graded down to 1e-9:
+ * pn_sigma_small must return Σ, and pn_sigma_max its first entry, to the rounding of the
+ * construction (a few eps σ̄). zgesvd is not the reference here: OpenBLAS's zgemv kernels,
+ * which it calls, read past their arrays under valgrind. */
+static void test_small_svd_of_known_matrices(void **state)
 {
 	(void)state;
 	unsigned long long seed = 4;
 	double work[256];
 	assert_true(pn_sigma_work_size(7, 6) <= 256);
-	for (int trial = 0; trial < 2000; trial++) {
+	for (int trial = 0; trial < 500; trial++) {
 		int ny = 1 + trial % 7, nu = 1 + (trial / 7) % 6, k = ny < nu ? ny : nu;
-		double G[2 * 42], ref[6], sv[6], smax;
-		for (int i = 0; i < 2 * ny * nu; i++)
-			G[i] = rnd(&seed);
-		if (trial % 3 == 0)
-			for (int i = 0; i < 2 * ny; i++)
-				G[i] *= 1e-9;   /* a graded matrix: one tiny column */
-		assert_int_equal(pn_sigma(ny, nu, G, ref), PN_OK);
+		double U[2 * 49], V[2 * 36], sigma[6], G[2 * 42], sv[6], smax;
+		random_unitary(ny, U, &seed);
+		random_unitary(nu, V, &seed);
+		for (int i = 0; i < k; i++)
+			sigma[i] = (trial % 3 == 0 && i == k - 1 && k > 1) ? 1e-9 : 3.0 - i * (2.5 / k);
+		for (int c = 0; c < nu; c++)
+			for (int r = 0; r < ny; r++) {   /* G(r, c) = Σ_i U(r, i) σ_i conj(V(c, i)) */
+				double gr = 0.0, gi = 0.0;
+				for (int i = 0; i < k; i++) {
+					double ur = U[2 * (r + ny * i)], ui = U[2 * (r + ny * i) + 1];
+					double vr = V[2 * (c + nu * i)], vi = -V[2 * (c + nu * i) + 1];
+					gr += sigma[i] * (ur * vr - ui * vi);
+					gi += sigma[i] * (ur * vi + ui * vr);
+				}
+				G[2 * (r + ny * c)] = gr;
+				G[2 * (r + ny * c) + 1] = gi;
+			}
 		assert_int_equal(pn_sigma_small(ny, nu, G, sv, work), PN_OK);
 		assert_int_equal(pn_sigma_max(ny, nu, G, &smax, trial % 2 ? work : NULL), PN_OK);
 		for (int i = 0; i < k; i++)
-			assert_close(sv[i], ref[i], 0.0, 3e-15 * ref[0]);
-		assert_close(smax, ref[0], 3e-15, 0.0);
+			assert_close(sv[i], sigma[i], 0.0, 1e-14 * sigma[0]);
+		assert_close(smax, sigma[0], 1e-14, 0.0);
 	}
 	double zero[8] = {0}, s = 1.0;
 	assert_int_equal(pn_sigma_max(2, 2, zero, &s, NULL), PN_OK);
@@ -274,7 +316,7 @@ int main(void)
 		cmocka_unit_test(test_threads_give_identical_results),
 		cmocka_unit_test(test_pole_reported_first_in_order),
 		cmocka_unit_test(test_sigma_of_diagonal_system),
-		cmocka_unit_test(test_small_svd_matches_zgesvd),
+		cmocka_unit_test(test_small_svd_of_known_matrices),
 		cmocka_unit_test(test_peak_of_mass_spring_damper),
 		cmocka_unit_test(test_mag_phase),
 	};

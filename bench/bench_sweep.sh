@@ -1,0 +1,33 @@
+#!/bin/sh
+# Frequency-sweep benchmark (issue 4): sigma_max(d -> acc) of the isolated RWA on the flexible
+# spacecraft, 2000 log-spaced frequencies from 1 Hz to 1 kHz x 41 wheel speeds (10 .. 50 Hz).
+# Prints wall time and microseconds per point of the Hessenberg path on 1 and on 2 threads,
+# and, in the same run, the ratio against the dense-LU path and the largest relative
+# difference between the two (goal 1e-9). When octave-cli with the control package is
+# installed, the same sweep by Octave's sigma() on the exported models gives the ratio the
+# issue asks for (goal: at least 20x faster single-threaded); otherwise that part is skipped.
+BUILD=${1:-build}
+set -e
+dir=$BUILD/bench
+mkdir -p "$dir"
+net=netlists/rwa_isolator_on_spacecraft.pn
+cc -std=c11 -D_POSIX_C_SOURCE=200809L -O2 -Iruntime -Icompiler -I"$BUILD/gen" -o "$dir/sweep_bench" \
+	bench/sweep_bench.c "$BUILD/libpncompiler.a" "$BUILD/libportnet.a" -llapacke -llapack -lblas -lm -pthread
+"$dir/sweep_bench" "$net" 2000 2 | tee "$dir/sweep_bench.txt"
+if ! command -v octave-cli > /dev/null 2>&1 || ! octave-cli --no-gui --eval "pkg load control" > /dev/null 2>&1; then
+	echo "octave-cli with the control package is not installed: the Octave sigma() comparison is skipped"
+	exit 0
+fi
+speed=10
+while [ $speed -le 50 ]; do
+	"$BUILD/portnet" export "$net" --format m --from d --to acc --param Omega=$speed -o "$dir/model_$speed.m"
+	speed=$((speed + 1))
+done
+us=$(awk '/hessenberg, 1 thread/ { print $(NF - 1) }' "$dir/sweep_bench.txt")
+octave-cli --no-gui --eval "
+  pkg load control; w = 2 * pi * logspace(0, 3, 2000); t = 0;
+  for s = 10:50
+    run(sprintf('$dir/model_%d.m', s)); sys = ss(A, B, C, D);
+    tic; sv = sigma(sys, w); t = t + toc;
+  end
+  printf('octave sigma()       : %8.3f s  %7.2f us/point  (portnet 1 thread is %.1fx faster)\n', t, 1e6 * t / (41 * 2000), 1e6 * t / (41 * 2000) / $us);"

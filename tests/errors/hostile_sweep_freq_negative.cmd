@@ -1,0 +1,1 @@
+sweep --from d --to F --freq -5:100:10:lin

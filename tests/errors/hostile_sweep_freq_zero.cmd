@@ -1,0 +1,1 @@
+sweep --from d --to F --freq 0:100:10
