@@ -6,8 +6,8 @@
 #include <string.h>
 
 #include "cli.h"
+#include "portnet.h"
 
-#define PORTNET_VERSION "0.1.0"
 
 static const char usage[] =
 	"usage: portnet COMMAND FILE [options]\n"
@@ -160,7 +160,7 @@ int main(int argc, char **argv)
 			return 0;
 		}
 		if (!strcmp(argv[i], "--version")) {
-			puts("portnet " PORTNET_VERSION);
+			puts("portnet " PN_VERSION);
 			return 0;
 		}
 	}

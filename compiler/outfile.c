@@ -33,6 +33,11 @@ int outfile_open(OutFile *out, const char *path)
 		return -1;
 	}
 	int fd = mkstemp(out->tmp);
+	/* mkstemp makes the file 0600; an output is an ordinary file: 0666 less the umask */
+	mode_t mask = umask(0);
+	umask(mask);
+	if (fd >= 0)
+		fchmod(fd, 0666 & ~mask);
 	if (fd < 0 || !(out->fp = fdopen(fd, "w"))) {
 		fprintf(stderr, "portnet: error: cannot write '%s': %s\n", path, strerror(errno));
 		if (fd >= 0) {
