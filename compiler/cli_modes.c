@@ -53,7 +53,9 @@ int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spe
 	}
 	double count = floor((v[2] - v[0]) / v[1] + 1e-9) + 1;
 	if (count > VARY_MAX_POINTS) {
-		diag_error(diag, NULL, "--vary %s: %.3g values is more than the limit of %d", vary->name, count, VARY_MAX_POINTS);
+		diag_error(diag, NULL, count < 1e15 ? "--vary %s: %.0f values is more than the limit of %d"
+		                                     : "--vary %s: %.3g values is more than the limit of %d",
+		           vary->name, count, VARY_MAX_POINTS);
 		return -1;
 	}
 	vary->n = (int)count;

@@ -183,7 +183,13 @@ static void report(Diag *diag, const char *kind, const Loc *loc, const char *fmt
 		fprintf(diag->out, "%s: %s: ", loc->file, kind);
 	else
 		fprintf(diag->out, "portnet: %s: ", kind);
-	vfprintf(diag->out, fmt, ap);
+	/* A message quotes names and values the user wrote; a 5 MB name must not make a 5 MB
+	 * message. The source line itself is quoted as a window (quote). */
+	char msg[1024];
+	int n = vsnprintf(msg, sizeof msg, fmt, ap);
+	fputs(msg, diag->out);
+	if (n >= (int)sizeof msg)
+		fputs("...", diag->out);
 	fputc('\n', diag->out);
 	if (loc && loc->file)
 		quote(diag, loc);
@@ -274,13 +280,16 @@ static size_t levenshtein(const char *a, const char *b, size_t limit)
 
 const char *diag_nearest(const char *name, const char *const *candidates, int n)
 {
-	size_t limit = strlen(name) / 3;
+	size_t len = strlen(name);
+	if (len > 128)
+		return NULL;   /* no one mistypes a name that long; and the distance is quadratic */
+	size_t limit = len / 3;
 	if (limit < 1)
 		limit = 1;
 	const char *best = NULL;
 	size_t best_d = limit + 1;
 	for (int i = 0; i < n; i++) {
-		if (!candidates[i])
+		if (!candidates[i] || strlen(candidates[i]) > 128)
 			continue;
 		size_t d = levenshtein(name, candidates[i], limit);
 		if (d < best_d) {

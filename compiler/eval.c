@@ -135,6 +135,8 @@ static int mat_mul(EvalEnv *env, const Expr *e, const Value *a, const Value *b, 
 {
 	if (a->cols != b->rows)
 		return fail(env, &e->loc, "%s: inner dimensions of the product do not agree", "'*'");
+	if ((double)a->rows * b->cols > EVAL_MAX_ENTRIES)
+		return fail(env, &e->loc, "%s: the product would have more than 2^20 entries", "'*'");
 	*out = value_matrix(env->arena, a->rows, b->cols);
 	for (int r = 0; r < a->rows; r++)
 		for (int c = 0; c < b->cols; c++) {
@@ -316,6 +318,9 @@ static int call_diag(EvalEnv *env, const Expr *e, Value *out)
 			return e->n == 0 ? fail(env, &e->loc, "%s() needs at least one entry", "diag") : -1;
 	}
 	int n = entries.rows;
+	if ((double)n * n > EVAL_MAX_ENTRIES)
+		return fail(env, &e->loc, "diag() of %s entries: a matrix that large is not a netlist's (limit 1024)",
+		            arena_printf(env->arena, "%d", n));
 	*out = value_matrix(env->arena, n, n);
 	for (int i = 0; i < n; i++) {
 		out->v[i * n + i] = entries.v[i];

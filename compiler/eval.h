@@ -33,7 +33,7 @@ typedef struct {
 	const char *(*nearest)(void *ctx, const char *name);   /* "did you mean"; may be NULL */
 } EvalEnv;
 
-enum { EVAL_MAX_DEPTH = 256 };
+enum { EVAL_MAX_DEPTH = 256, EVAL_MAX_ENTRIES = 1 << 20 };   /* a value has at most 2^20 entries */
 
 int eval_expr(EvalEnv *env, const Expr *e, Value *out);
 
