@@ -1220,6 +1220,11 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	Unit unit;
 	if (parse_file(arena, diag, path, NULL, &unit))
 		return -1;
+	if (unit.n_stmts == 0) {
+		Loc whole = {path, 0, 0, 0};
+		diag_error(diag, &whole, "the netlist is empty: no declaration, nothing to check or compile");
+		return -1;
+	}
 	char *real = realpath(path, NULL);
 	r.files[r.n_files++] = real ? arena_strdup(arena, real) : path;
 	free(real);
