@@ -26,6 +26,7 @@ typedef struct {
 	int sigma, peak;             /* --sigma, --peak */
 	int threads;                 /* --threads N; 0: one per online processor */
 	int json;
+	int force;                   /* --force: past the soft limits on sweep sizes */
 	int n_overrides;
 	ParamOverride overrides[64];
 	char override_names[64][128];
@@ -43,6 +44,11 @@ typedef struct {
 
 /* Parses --vary against the netlist's params; prints a diagnostic and returns -1 if bad. */
 int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spec, Vary *vary);
+/* Soft limits on the size of a command-line analysis, past which --force is needed (the hard
+ * limits stay: 10000 --vary values, 10^7 frequencies). Returns 0, or EXIT_USAGE after a
+ * message. n_freq 0: no frequency grid. */
+enum { SOFT_VARY_VALUES = 1000, SOFT_FREQ_POINTS = 100000 };
+int cli_check_size(const Options *opt, const Vary *vary, int n_freq);
 /* Overrides of opt plus NAME=value (SI, written with full precision in the declared unit). */
 int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out);
 

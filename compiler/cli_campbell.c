@@ -257,6 +257,8 @@ int cli_campbell(const Options *opt, Arena *arena, Diag *diag)
 	    || cli_parse_vary(arena, diag, &net, opt->vary, &vary))
 		return EXIT_MODEL;
 	job.vary = &vary;
+	if (cli_check_size(opt, &vary, 0))
+		return EXIT_USAGE;
 	Figure fig = {0};
 	int status = campbell_job_run(&job, arena, diag, opt->plot ? &fig : NULL);
 	if (!status && opt->plot && plot_write_svg(&fig, opt->plot))

@@ -69,6 +69,23 @@ int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spe
 	return 0;
 }
 
+int cli_check_size(const Options *opt, const Vary *vary, int n_freq)
+{
+	if (opt->force)
+		return 0;
+	if (vary && vary->n > SOFT_VARY_VALUES) {
+		fprintf(stderr, "portnet: error: --vary %s: %d values is more than %d; add --force to run it anyway\n",
+		        vary->name, vary->n, SOFT_VARY_VALUES);
+		return EXIT_USAGE;
+	}
+	if (n_freq > SOFT_FREQ_POINTS) {
+		fprintf(stderr, "portnet: error: --freq: %d points is more than %d; add --force to run it anyway\n",
+		        n_freq, SOFT_FREQ_POINTS);
+		return EXIT_USAGE;
+	}
+	return 0;
+}
+
 int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out)
 {
 	int n = opt->n_overrides;
@@ -147,6 +164,8 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 		    cli_parse_vary(arena, diag, &net, opt->vary, &vary))
 			return EXIT_MODEL;
 		vp = &vary;
+		if (cli_check_size(opt, vp, 0))
+			return EXIT_USAGE;
 	}
 	OutFile out = {0};
 	int n_points = vp ? vp->n : 1;

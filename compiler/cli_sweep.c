@@ -383,6 +383,8 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 			return EXIT_MODEL;
 		job.vary = &vary;
 	}
+	if (cli_check_size(opt, job.vary, job.freq.n))
+		return EXIT_USAGE;
 	Figure fig = {0};
 	int status = sweep_job_run(&job, arena, diag, opt->plot ? &fig : NULL);
 	if (!status && opt->plot && plot_write_svg(&fig, opt->plot))

@@ -39,6 +39,7 @@ static const char usage[] =
 	"  --param NAME=VALUE   override a top-level param (VALUE may carry a unit: 2400rpm;\n"
 	"                       a bare number is in the param's declared unit)\n"
 	"  -o FILE              write the result to FILE (whole or not at all; - is stdout)\n"
+	"  --force              run a sweep past the soft limits (1000 --vary values, 100000 frequencies)\n"
 	"  --plot FILE.svg      draw the result with gnuplot (sweep, campbell; run --analysis)\n"
 	"  --threads N          worker threads for sweeps (default: one per processor;\n"
 	"                       the results do not depend on it)\n"
@@ -134,6 +135,8 @@ static int parse_options(int argc, char **argv, Options *opt)
 			opt->vary = v;
 		else if (!strncmp(a, "--dump=", 7))
 			opt->dump = a + 7;
+		else if (!strcmp(a, "--force"))
+			opt->force = 1;
 		else if (!strcmp(a, "--json"))
 			opt->json = 1;
 		else if (!strcmp(a, "-o") && i + 1 < argc)

@@ -1,0 +1,1 @@
+sweep --from d --to F --freq 1:100:200000

@@ -1,0 +1,1 @@
+modes --vary Omega=0:0.01:30
