@@ -401,11 +401,10 @@ typedef struct {
 	Figure fig;
 } Run;
 
-static int compile_step(Run *run, const Job *job, const Vary *vary, int k, Netlist *net, Model *m)
+static int compile_step(Run *run, const Vary *vary, int k, Netlist *net, Model *m)
 {
 	ParamOverride *ov = (ParamOverride *)run->opt->overrides;
 	int n_ov = vary ? cli_overrides_with(run->arena, run->opt, vary, k, &ov) : run->opt->n_overrides;
-	(void)job;
 	if (resolve_file(run->arena, run->diag, run->opt->file, ov, n_ov, net) ||
 	    compile_netlist(run->arena, run->diag, net, m))
 		return -1;
@@ -448,11 +447,10 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 	int n = varied ? vary.n : 1;
 	const char *header = varied ? arena_printf(run->arena, "%s,freq_hz,sigma_x,sigma_y,sigma_z,requirement\n", vary.name)
 	                            : "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n";
-	int worst_fail = 0;
 	for (int k = 0; k < n; k++) {
 		Netlist net;
 		Model m;
-		if (compile_step(run, job, varied ? &vary : NULL, k, &net, &m))
+		if (compile_step(run, varied ? &vary : NULL, k, &net, &m))
 			return EXIT_MODEL;
 		double speed = varied ? vary.si[k] : job->speed;
 		Budget b;
@@ -462,8 +460,6 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 			return EXIT_MODEL;
 		const char *step = varied ? arena_printf(run->arena, "%s = %.6g %s", vary.name, vary.declared[k], vary.unit ? vary.unit : "(SI)") : "";
 		print_budget(job, &b, step);
-		for (int a = 0; a < 3; a++)
-			worst_fail |= b.margin[a] < 1;
 		for (int i = 0; i < job->n_freq; i++) {
 			if (varied)
 				fprintf(run->csv.fp, "%.12e,", vary.declared[k]);
@@ -479,8 +475,7 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 			plot_add_curve(run->arena, &run->fig.panels[0],
 			               &(PlotCurve){"requirement eps_max / |W_RPE|", job->n_freq, b.hz, b.req, 1, 3 * n, 0, 1});
 	}
-	(void)worst_fail;
-	return 0;
+	return 0;   /* a FAIL is a result, not an error: the exit status stays 0 */
 }
 
 static int run_harmonic(Run *run, const Job *job, const Netlist *first)
@@ -494,7 +489,7 @@ static int run_harmonic(Run *run, const Job *job, const Netlist *first)
 		Model m;
 		Response r = {0};
 		double theta[3];
-		if (compile_step(run, job, &vary, k, &net, &m))
+		if (compile_step(run, &vary, k, &net, &m))
 			return EXIT_MODEL;
 		int status = open_response(run->arena, run->diag, job, &m, &r) || harmonic(run->diag, &r, job, vary.si[k], theta);
 		pn_fr_destroy(r.fr);
