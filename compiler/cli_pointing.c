@@ -363,9 +363,12 @@ static void print_budget(const Job *job, const Budget *b, const char *step)
 	printf("pointing '%s'%s%s: RPE window %.3g s, eps_max %.3g rad/sqrt(Hz), %s normalisation (%s)\n",
 	       job->name, step[0] ? " at " : "", step, job->t_delta, job->eps_max, job->envelope ? "harmonic envelope" : "fixed speed",
 	       job->envelope ? "d = a w^2 d~ at each analysis frequency w" : "d = a Omega^2 d~, Omega the model's wheel speed");
-	for (int a = 0; a < 3; a++)
-		printf("  axis %c: margin %10.4g at %10.5g Hz  %s\n", axes[a], b->margin[a], b->at_hz[a],
-		       b->margin[a] >= 1 ? "PASS" : "FAIL");
+	for (int a = 0; a < 3; a++) {
+		/* a minimum on the grid's first or last point may lie beyond it: say so */
+		int edge = b->at_hz[a] == job->f_start || b->at_hz[a] == b->hz[job->n_freq - 1];
+		printf("  axis %c: margin %10.4g at %10.5g Hz  %s%s\n", axes[a], b->margin[a], b->at_hz[a],
+		       b->margin[a] >= 1 ? "PASS" : "FAIL", edge ? "  (at the edge of the grid: widen freq)" : "");
+	}
 }
 
 /* ---- harmonic response ------------------------------------------------------------------------ */
