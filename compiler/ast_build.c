@@ -145,8 +145,16 @@ Expr *ast_list(ParseCtx *ctx, Expr *first)
 	return ast_list_add(ctx, list, first);
 }
 
+/* A list stops growing at PARSE_MAX_LIST entries (said once): a 10 MB tuple would otherwise
+ * take a gigabyte of tree before anything could refuse it. */
 Expr *ast_list_add(ParseCtx *ctx, Expr *list, Expr *next)
 {
+	if (list->n >= PARSE_MAX_LIST) {
+		if (list->rows != -1)   /* a tuple's rows are unused: -1 marks "already said" */
+			diag_error(ctx->diag, &next->loc, "a list of more than %d entries is not a netlist's", PARSE_MAX_LIST);
+		list->rows = -1;
+		return list;
+	}
 	PUSH(ctx, list->a, list->n, next);
 	return list;
 }

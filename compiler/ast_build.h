@@ -13,7 +13,7 @@
 
 /* Deepest nesting of ( [ { the lexer accepts, and highest expression tree the builders
  * accept: guards the parser stack and every recursive pass after it. */
-enum { PARSE_MAX_DEPTH = 256 };
+enum { PARSE_MAX_DEPTH = 256, PARSE_MAX_LIST = 1 << 20, PARSE_MAX_FILE_BYTES = 64 << 20 };
 
 /* Location of a token or a rule (bison's YYLTYPE). Lines and columns are 1-based, offsets
  * 0-based into the source text; "last" is one past the last byte, so an empty rule has

@@ -66,6 +66,12 @@ static char *read_file(const char *path, size_t *len)
 		n += fread(buf + n, 1, cap - n, f);
 		if (n < cap)
 			break;
+		if (cap >= PARSE_MAX_FILE_BYTES) {   /* /dev/zero, or a file that is not a netlist */
+			free(buf);
+			fclose(f);
+			errno = EFBIG;
+			return NULL;
+		}
 		char *bigger = realloc(buf, cap *= 2);
 		if (!bigger)
 			free(buf);
@@ -89,7 +95,11 @@ int parse_file(Arena *arena, Diag *diag, const char *path, const Loc *from_loc, 
 	errno = 0;
 	char *text = read_file(path, &len);
 	if (!text) {
-		diag_error(diag, from_loc, "cannot read '%s': %s", path, strerror(errno));
+		if (errno == EFBIG)
+			diag_error(diag, from_loc, "cannot read '%s': more than %d MB, too large for a netlist", path,
+			           PARSE_MAX_FILE_BYTES >> 20);
+		else
+			diag_error(diag, from_loc, "cannot read '%s': %s", path, strerror(errno));
 		unit->path = arena_strdup(arena, path);
 		unit->n_stmts = 0;
 		unit->stmts = NULL;
