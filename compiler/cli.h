@@ -62,6 +62,8 @@ int cli_compare(const Options *opt, Arena *arena, Diag *diag);
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
+/* Reads every analysis block of net without running any (for check); 0 if all are valid. */
+int analysis_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net);
 /* Reads a pointing or harmonic analysis block without running it (for check); 0 if valid. */
 int pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b);
 /* |W_RPE(j w)| of MODEL eq. 21 (cli_pointing.c). */

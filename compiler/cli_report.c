@@ -161,13 +161,7 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 	Netlist net;
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
-	int bad = 0;
-	for (int i = 0; i < net.n_analyses; i++) {
-		const Block *b = net.analyses[i];
-		if (!strcmp(b->keyword, "pointing") || !strcmp(b->keyword, "harmonic"))
-			bad |= pointing_check_block(arena, diag, &net, b) != 0;
-	}
-	if (bad)
+	if (analysis_check_blocks(opt, arena, diag, &net))
 		return EXIT_MODEL;
 	OutFile out;
 	if (outfile_open(&out, opt->output))

@@ -303,6 +303,7 @@ typedef struct {
 	const Options *opt;
 	const Netlist *net;
 	int single;               /* --analysis selected one block: -o and --plot apply to it */
+	int check_only;           /* portnet check: read every block, run none */
 	int n_figs;
 	NamedFigure figs[64];
 } Run;
@@ -370,6 +371,26 @@ static int files(Run *run, Reader *r, const char **csv, const char **svg)
 	return 0;
 }
 
+/* For check: the sweep's input and output are ones the netlist declares (the model itself is
+ * not built, so channels are checked when the sweep runs). */
+static int check_groups(Reader *r, const SweepJob *job)
+{
+	const Netlist *net = r->net;
+	const char *names[2] = {job->from, job->to};
+	const Loc *locs[2] = {job->locs.from, job->locs.to};
+	for (int k = 0; k < 2; k++) {
+		int n = k ? net->n_outputs : net->n_inputs, found = 0;
+		for (int i = 0; i < n; i++)
+			found |= !strcmp(k ? net->outputs[i].name : net->inputs[i].name, names[k]);
+		if (!found) {
+			diag_error(r->diag, locs[k] ? locs[k] : &r->b->name_loc, "the netlist has no %s '%s'",
+			           k ? "output" : "input", names[k]);
+			return EXIT_MODEL;
+		}
+	}
+	return 0;
+}
+
 static int run_sweep(Run *run, Reader *r, const char *file)
 {
 	static const char *const fields[] = {"from", "to", "freq", "show", "output", "plot"};
@@ -387,6 +408,8 @@ static int run_sweep(Run *run, Reader *r, const char *file)
 	    || show_field(r, &job) || vary_item(r, &vary, 0, &has_vary)
 	    || options_for(r, has_vary ? vary.name : NULL, &opt) || files(run, r, &job.output, &svg))
 		return EXIT_MODEL;
+	if (run->check_only)
+		return check_groups(r, &job);
 	job.vary = has_vary ? &vary : NULL;
 	job.opt = &opt;
 	NamedFigure *named;
@@ -430,6 +453,8 @@ static int run_campbell(Run *run, Reader *r, const char *file)
 	if (check_items(r, fields, 3, quals, 2) || vary_item(r, &vary, 1, &has_vary) || band_field(r, &job)
 	    || options_for(r, vary.name, &opt) || files(run, r, &job.output, &svg))
 		return EXIT_MODEL;
+	if (run->check_only)
+		return 0;
 	job.vary = &vary;
 	job.opt = &opt;
 	NamedFigure *named;
@@ -450,6 +475,27 @@ static int run_pointing_block(Run *run, const Block *b)
 	if (!run->single)
 		opt.output = opt.plot = NULL;
 	return cli_pointing(&opt, run->arena, run->diag);
+}
+
+int analysis_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net)
+{
+	Run *run = calloc(1, sizeof *run);
+	if (!run)
+		die("out of memory");
+	*run = (Run){arena, diag, opt, net, 0, 1, 0, {{0}}};
+	int failed = 0;
+	for (int i = 0; i < net->n_analyses; i++) {
+		const Block *b = net->analyses[i];
+		Reader r = {arena, diag, net, b, opt};
+		if (!strcmp(b->keyword, "sweep"))
+			failed |= run_sweep(run, &r, opt->file) != 0;
+		else if (!strcmp(b->keyword, "campbell"))
+			failed |= run_campbell(run, &r, opt->file) != 0;
+		else
+			failed |= pointing_check_block(arena, diag, net, b) != 0;
+	}
+	free(run);
+	return failed ? -1 : 0;
 }
 
 int cli_run(const Options *opt, Arena *arena, Diag *diag)
@@ -475,7 +521,7 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag)
 	Run *run = calloc(1, sizeof *run);
 	if (!run)
 		die("out of memory");
-	*run = (Run){arena, diag, opt, &net, n_selected == 1, 0, {{0}}};
+	*run = (Run){arena, diag, opt, &net, n_selected == 1, 0, 0, {{0}}};
 	int failed = 0;
 	for (int i = 0; i < net.n_analyses; i++) {
 		const Block *b = net.analyses[i];
