@@ -205,6 +205,27 @@ static void name_model(Loop *l, Model *m)
 	m->exported = l->plant.exported;
 }
 
+/* An algebraic loop has no unique solution: name the blocks with feed-through that wires run
+ * both into and out of, the only ones that can close such a loop with the mechanism. */
+static void report_ill_posed(Loop *l, double rcond)
+{
+	const Netlist *net = l->net;
+	diag_error(l->diag, NULL, "the loop of wires and blocks is ill-posed (I - D M has rcond %.2e): an algebraic loop through feed-through blocks and the mechanism has no unique solution",
+	           rcond);
+	for (int b = 0; b < net->n_blocks; b++) {
+		const SignalBlock *k = &net->blocks[b];
+		int feeds = 0, fed = 0, through = 0;
+		for (int i = 0; i < k->nu * k->ny; i++)
+			through |= k->D[i] != 0;
+		for (int w = 0; w < net->n_wires; w++) {
+			fed |= net->wires[w].to.kind == END_BLOCK_IN && net->wires[w].to.index == b;
+			feeds |= net->wires[w].from.kind == END_BLOCK_OUT && net->wires[w].from.index == b;
+		}
+		if (through && fed && feeds)
+			diag_note(l->diag, &k->loc, "%s '%s' passes its input straight to its output, inside the loop", k->kind_name, k->path);
+	}
+}
+
 int loop_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model)
 {
 	memset(model, 0, sizeof *model);
@@ -221,8 +242,7 @@ int loop_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c,
 		double rcond = 0;
 		int pn = pn_ss_interconnect(&l.stacked, l.M, l.N, l.P, l.Q, l.nw, l.nz, &model->sys, &rcond);
 		if (pn == PN_EILLPOSED)
-			diag_error(diag, NULL, "the loop of wires and blocks is ill-posed (I - D M has rcond %.2e): an algebraic loop through feed-through blocks and the mechanism has no unique solution",
-			           rcond);
+			report_ill_posed(&l, rcond);
 		else if (pn)
 			diag_error(diag, NULL, "closing the signal loop: %s", pn_strerror(pn));
 		status = pn ? -1 : 0;
