@@ -663,7 +663,16 @@ static int resolve_include(Resolver *r, Scope *s, const Stmt *st, int top)
 	free(real);
 	for (int i = 0; i < r->n_files; i++)
 		if (!strcmp(r->files[i], key)) {
-			diag_error(r->diag, &st->loc, "include cycle: '%s' includes itself", st->name);
+			if (i == r->n_files - 1) {
+				diag_error(r->diag, &st->loc, "include cycle: '%s' includes itself", st->name);
+				return -1;
+			}
+			const char *chain = "";   /* the files of the cycle, by their last path part */
+			for (int k = i; k < r->n_files; k++) {
+				const char *base = strrchr(r->files[k], '/');
+				chain = arena_printf(r->arena, "%s'%s' -> ", chain, base ? base + 1 : r->files[k]);
+			}
+			diag_error(r->diag, &st->loc, "include cycle: %s'%s'", chain, st->name);
 			return -1;
 		}
 	if (r->n_files >= RESOLVE_MAX_INCLUDES) {
