@@ -371,6 +371,17 @@ static int files(Run *run, Reader *r, const char **csv, const char **svg)
 	return 0;
 }
 
+/* After a job: a failed one spoils the figure it shares (drawn at the end); a finished one
+ * says what it wrote. Returns the job's status. */
+static int job_done(Run *run, const Reader *r, NamedFigure *named, const char *csv, const char *svg, int status)
+{
+	if (status && named)
+		named->failed = 1;
+	if (!status)
+		printf("%s: wrote %s%s%s\n", r->b->name, csv, svg ? " (plot " : "", svg ? arena_printf(run->arena, "%s)", svg) : "");
+	return status;
+}
+
 /* For check: the sweep's input and output are ones the netlist declares (the model itself is
  * not built, so channels are checked when the sweep runs). */
 static int check_groups(Reader *r, const SweepJob *job)
@@ -414,12 +425,7 @@ static int run_sweep(Run *run, Reader *r, const char *file)
 	job.opt = &opt;
 	NamedFigure *named;
 	Figure *fig = figure_for(run, svg, &named);
-	int status = sweep_job_run(&job, run->arena, run->diag, fig);
-	if (status && named)
-		named->failed = 1;
-	if (!status)
-		printf("%s: wrote %s%s%s\n", r->b->name, job.output, svg ? " (plot " : "", svg ? arena_printf(run->arena, "%s)", svg) : "");
-	return status;
+	return job_done(run, r, named, job.output, svg, sweep_job_run(&job, run->arena, run->diag, fig));
 }
 
 static int band_field(Reader *r, CampbellJob *job)
@@ -459,12 +465,7 @@ static int run_campbell(Run *run, Reader *r, const char *file)
 	job.opt = &opt;
 	NamedFigure *named;
 	Figure *fig = figure_for(run, svg, &named);
-	int status = campbell_job_run(&job, run->arena, run->diag, fig);
-	if (status && named)
-		named->failed = 1;
-	if (!status)
-		printf("%s: wrote %s%s%s\n", r->b->name, job.output, svg ? " (plot " : "", svg ? arena_printf(run->arena, "%s)", svg) : "");
-	return status;
+	return job_done(run, r, named, job.output, svg, campbell_job_run(&job, run->arena, run->diag, fig));
 }
 
 /* pointing and harmonic blocks: the pointing command runs one block by name. */
