@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis.h"
 #include "cli.h"
 #include "resolve.h"
 
@@ -170,8 +171,8 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 	OutFile out = {0};
 	int n_points = vp ? vp->n : 1;
 	for (int k = 0; k < n_points; k++) {
-		ParamOverride *ov = (ParamOverride *)opt->overrides;
-		int n_ov = vp ? cli_overrides_with(arena, opt, vp, k, &ov) : opt->n_overrides;
+		ParamOverride *ov;
+		int n_ov = analysis_overrides(arena, opt, vp, k, &ov);
 		Model model;
 		pn_mode *modes;
 		int count;

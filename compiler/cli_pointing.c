@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis.h"
 #include "cli.h"
 #include "plot.h"
 #include "resolve.h"
@@ -406,8 +407,8 @@ typedef struct {
 
 static int compile_step(Run *run, const Vary *vary, int k, Netlist *net, Model *m)
 {
-	ParamOverride *ov = (ParamOverride *)run->opt->overrides;
-	int n_ov = vary ? cli_overrides_with(run->arena, run->opt, vary, k, &ov) : run->opt->n_overrides;
+	ParamOverride *ov;
+	int n_ov = analysis_overrides(run->arena, run->opt, vary, k, &ov);
 	if (resolve_file(run->arena, run->diag, run->opt->file, ov, n_ov, net) ||
 	    compile_netlist(run->arena, run->diag, net, m))
 		return -1;
