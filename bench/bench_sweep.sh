@@ -23,7 +23,7 @@ while [ $speed -le 50 ]; do
 	"$BUILD/portnet" export "$net" --format m --from d --to acc --param Omega=$speed -o "$dir/model_$speed.m"
 	speed=$((speed + 1))
 done
-us=$(awk '/hessenberg, 1 thread/ { for (i = 2; i <= NF; i++) if ($i == "us/point") print $(i - 1) }' "$dir/sweep_bench.txt")
+us=$(awk '/^pn_fr.*, 1 thread/ { for (i = 2; i <= NF; i++) if ($i == "us/point") print $(i - 1) }' "$dir/sweep_bench.txt")
 octave-cli --no-gui --eval "
   pkg load control; w = 2 * pi * logspace(0, 3, 2000); t = 0;
   for s = 10:50

@@ -1,7 +1,8 @@
 /* sweep_bench.c — the frequency-sweep benchmark of issue 4 (make bench):
  * σ̄(d → acc) of a netlist (default netlists/rwa_isolator_on_spacecraft.pn) at N log-spaced
  * frequencies from 1 Hz to 1 kHz for each wheel speed Omega = 10, 11, ..., 50 Hz, by
- *   - the balanced Hessenberg path (pn_sweep, PN_SWEEP_SIGMA_MAX) on 1 thread and on T,
+ *   - pn_fr (the modal path when the eigenvector basis is well conditioned, else the balanced
+ *     Hessenberg path; pn_sweep, PN_SWEEP_SIGMA_MAX) on 1 thread and on T,
  *   - the dense-LU oracle in the same run (pn_fr_dense, then the same σ̄),
  * printing wall times, microseconds per point, the ratios, and the largest relative
  * difference of each path from the dense one. Models are compiled once, outside the timings.
@@ -96,14 +97,14 @@ int main(int argc, char **argv)
 	printf("model: %s, %d states; %d log frequencies 1 Hz .. 1 kHz x %d speeds = %zu points, sigma_max\n", file,
 	       models[0].nx, nf, N_SPEEDS, points);
 	snprintf(extra, sizeof extra, "  (%.1fx faster than dense LU)", td / th);
-	line("hessenberg, 1 thread", th, points, extra);
-	snprintf(what, sizeof what, "hessenberg, %d threads", threads);
+	line("pn_fr (modal when well conditioned, else Hessenberg), 1 thread", th, points, extra);
+	snprintf(what, sizeof what, "pn_fr, %d threads", threads);
 	snprintf(extra, sizeof extra, "  (%.2fx the 1-thread run)", th / tht);
 	line(what, tht, points, extra);
 	line("dense LU (oracle), 1 thread", td, points, "");
 	double wh = worst_difference(points, hess, dense);
 	int identical = !memcmp(hess, hess_t, size);
-	printf("largest |hessenberg - dense| / dense: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n", wh,
+	printf("largest |pn_fr - dense| / dense: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n", wh,
 	       threads, identical ? "bitwise identical to" : "DIFFERS from");
 	for (int k = 0; k < N_SPEEDS; k++)
 		pn_ss_destroy(&models[k]);

@@ -192,6 +192,15 @@ int pn_fr_create(pn_fr **fr, const pn_ss *sys);
 /* Frees a workspace; NULL is allowed. */
 void pn_fr_destroy(pn_fr *fr);
 
+/* pn_fr_create also diagonalises the balanced A; when the eigenvector basis V is well
+ * conditioned (|V|_1 |V^-1|_1 <= PN_FR_MODAL_KAPPA) pn_fr_eval sums the modes, O(nx nu ny)
+ * per point, with an error near eps times that bound; otherwise (a defective or nearly
+ * defective A) it takes the Hessenberg path. pn_fr_use_hessenberg forces the Hessenberg path
+ * (tests, benchmarks); pn_fr_is_modal says which path a workspace takes. */
+#define PN_FR_MODAL_KAPPA 1e4
+void pn_fr_use_hessenberg(pn_fr *fr);
+int pn_fr_is_modal(const pn_fr *fr);
+
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
  * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of
  * j omega I - H (H the balanced Hessenberg form of A; 1 when nx = 0). When it is below

@@ -138,6 +138,51 @@ static void test_hessenberg_matches_dense_near_resonance(void **state)
 	pn_ss_destroy(&sys);
 }
 
+/* The same comparison with each path in turn: the lightly damped system is well conditioned
+ * in its modes, so pn_fr_create picks the modal path; forced, the Hessenberg path must agree
+ * with the dense oracle too (1e-10 of max|G| both). */
+static void test_both_paths_match_dense(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	lightly_damped_system(&sys);
+	for (int path = 0; path < 2; path++) {
+		pn_fr *fr;
+		assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+		if (path)
+			pn_fr_use_hessenberg(fr);
+		assert_int_equal(pn_fr_is_modal(fr), !path);
+		for (int k = 0; k < NOSC; k++) {
+			double wn = two_pi * osc_hz[k];
+			assert_paths_agree(&sys, fr, wn * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
+			assert_paths_agree(&sys, fr, wn * (1.0 + osc_zeta));
+			assert_paths_agree(&sys, fr, wn * 0.61);
+		}
+		pn_fr_destroy(fr);
+	}
+	pn_ss_destroy(&sys);
+}
+
+/* A Jordan block (a double integrator) has no eigenvector basis: the Hessenberg path runs. */
+static void test_defective_takes_hessenberg(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	assert_int_equal(pn_ss_create(&sys, 2, 1, 1), PN_OK);
+	sys.A[2] = 1;   /* A = [0 1; 0 0] */
+	sys.B[1] = 1;
+	sys.C[0] = 1;
+	pn_fr *fr;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_int_equal(pn_fr_is_modal(fr), 0);
+	double G[2], rcond;
+	assert_int_equal(pn_fr_eval(fr, 2.0, G, &rcond), PN_OK);
+	assert_close(G[0], -0.25, 1e-14, 0);   /* 1 / (j w)^2 at w = 2 */
+	assert_close(G[1], 0, 0, 1e-15);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
 /* Renumbers the states: new state i is old state order[i] (A, B, C permuted alike). */
 static void renumber_states(pn_ss *sys, const int *order)
 {
@@ -413,6 +458,8 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_hessenberg_matches_dense_near_resonance),
+		cmocka_unit_test(test_both_paths_match_dense),
+		cmocka_unit_test(test_defective_takes_hessenberg),
 		cmocka_unit_test(test_balancing_permutation_matches_dense),
 		cmocka_unit_test(test_mass_spring_damper_closed_form),
 		cmocka_unit_test(test_pole_hit_exactly),
