@@ -64,9 +64,15 @@ static void test_hessenberg_matches_dense_on_paper_netlist(void **state)
 	int count, n = sys.ny * sys.nu, checked = 0, poles = 0;
 	assert_true(sys.nx <= 64);
 	assert_int_equal(pn_modes(&sys, modes, &count), PN_OK);
+	double *Gh = malloc(sizeof(double) * 2 * (size_t)n), *Gd = malloc(sizeof(double) * 2 * (size_t)n);
+	/* path 0: the Hessenberg path, forced (its rcond estimate is the one asserted below);
+	 * path 1: whatever pn_fr_create chose (the modal path here), against the same oracle */
+	for (int path = 0; path < 2; path++) {
 	pn_fr *fr;
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
-	double *Gh = malloc(sizeof(double) * 2 * (size_t)n), *Gd = malloc(sizeof(double) * 2 * (size_t)n);
+	if (path == 0)
+		pn_fr_use_hessenberg(fr);
+	checked = poles = 0;
 	for (int k = 0; k < count; k++) {
 		const pn_mode *m = &modes[k];
 		if (m->im <= 0.0)
@@ -84,16 +90,19 @@ static void test_hessenberg_matches_dense_on_paper_netlist(void **state)
 			double rc;
 			assert_int_equal(pn_fr_eval(fr, ws[q], Gh, &rc), PN_OK);
 			assert_int_equal(pn_fr_dense(&sys, ws[q], Gd, NULL), PN_OK);
-			assert_true(rc > 5e-7);
-			assert_close(response_error(n, Gh, Gd), 0.0, 0.0, 1e-10);
+			assert_true(path ? rc > 0.0 : rc > 5e-7);
+			/* Hessenberg: 1e-10 of max|G|. Modal: 1e-9, the issue's agreement goal: its error
+			 * is eps |V| |V^-1| (<= 1e4) times the resonant amplification (~1e3 here). */
+			assert_close(response_error(n, Gh, Gd), 0.0, 0.0, path ? 1e-9 : 1e-10);
 			checked++;
 		}
 	}
 	assert_int_equal(poles, 1);
 	assert_true(checked >= 3 * 14);   /* 9 spacecraft modes and 5 bearing modes at least */
+	pn_fr_destroy(fr);
+	}
 	free(Gh);
 	free(Gd);
-	pn_fr_destroy(fr);
 	pn_ss_destroy(&sys);
 }
 
