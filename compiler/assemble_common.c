@@ -5,7 +5,6 @@
 
 #include "assemble_internal.h"
 
-static const char *const dof_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
 static const char *const wrench_names[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
 static const char *const disturbance_names[5] = {"Fx", "Fy", "Fz", "Tx", "Ty"};
 
@@ -108,7 +107,7 @@ const char *asm_source_channel(Arena *arena, const char *group, const Source *sr
 
 const char *asm_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch)
 {
-	return arena_printf(arena, "%s.%s", group, pr->quantity == OUT_ACC ? dof_names[ch] : wrench_names[ch]);
+	return arena_printf(arena, "%s.%s", group, pr->quantity == OUT_ACC ? element_dof_names[ch] : wrench_names[ch]);
 }
 
 static void name_signals(AsmCommon *a)
@@ -154,8 +153,8 @@ void asm_name_model(AsmCommon *a)
 				s++;
 				continue;
 			}
-			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dq.%s", el->path, dof_names[d]);
-			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dqdot.%s", el->path, dof_names[d]);
+			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dq.%s", el->path, element_dof_names[d]);
+			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dqdot.%s", el->path, element_dof_names[d]);
 		}
 	}
 }

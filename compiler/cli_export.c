@@ -91,7 +91,7 @@ static void write_m(FILE *fp, Arena *arena, const char *file, const Netlist *net
 	m_names(fp, "OutputName", out);
 }
 
-static void json_string(FILE *fp, const char *s)
+void json_string(FILE *fp, const char *s)
 {
 	fputc('"', fp);
 	for (; *s; s++) {

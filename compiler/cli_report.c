@@ -174,17 +174,6 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 }
 
 /* ---- info ----------------------------------------------------------------------------- */
-static void json_string(FILE *fp, const char *s)
-{
-	fputc('"', fp);
-	for (; *s; s++) {
-		if (*s == '"' || *s == '\\')
-			fputc('\\', fp);
-		fputc(*s, fp);
-	}
-	fputc('"', fp);
-}
-
 static void json_list(FILE *fp, const char *key, const char *const *items, int n, int last)
 {
 	fprintf(fp, "  \"%s\": [", key);

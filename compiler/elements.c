@@ -6,6 +6,8 @@
 
 #include "geom.h"
 
+const char *const element_dof_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
 /* M (column-major, ld rows) [r0.., c0..] += scale * blk (6x6 row-major, rows x cols used). */
 static void add_block(double *M, int ld, int r0, int c0, const double *blk, int rows, int cols,
                       int blk_cols, double scale)
@@ -195,7 +197,7 @@ int element_model(const Element *e, const unsigned char *roles, pn_ss *sys, Elem
 
 void element_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names)
 {
-	static const char *const dof[6] = {"x", "y", "z", "rx", "ry", "rz"};
+	const char *const *dof = element_dof_names;
 	switch (e->kind) {
 	case EL_SPRING:
 		for (int s = 0; s < form->n_kept; s++) {

@@ -16,6 +16,9 @@
 
 enum { ROLE_WRENCH = 0, ROLE_ACC = 1 };
 
+/* Names of the 6 DOFs of a port, translations then rotations: x y z rx ry rz. */
+extern const char *const element_dof_names[6];
+
 typedef struct {
 	int kept_dof[6];      /* springs: local DOFs carried as states (K, C not all zero) */
 	int n_kept;
