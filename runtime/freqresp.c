@@ -10,6 +10,8 @@
  * pn_fr_dense is the dense-LU oracle (zgetrf/zgecon/zgetrs of jωI − A) for the tests. */
 #include "portnet.h"
 
+#include "fr_modal.h"
+
 #include <complex.h>
 #include <float.h>
 #include <lapacke.h>
@@ -28,12 +30,8 @@ struct pn_fr {
 	double complex *X;      /* nx*nu: (jωI − H)^-1 B */
 	double complex *w;      /* nx: the condition estimate's vector */
 	double complex *G;      /* ny*nu: the response before it is checked and copied out */
-	/* modal path (used when the balanced eigenvector basis is well conditioned) */
-	int modal;              /* 1: pn_fr_eval sums the modes */
-	double complex *lambda; /* nx eigenvalues of H */
-	double complex *CV;     /* ny*nx: C V */
-	double complex *WB;     /* nx*nu: V^-1 B */
-	double kappa, hnorm;    /* |V|_1 |V^-1|_1, |H|_1 */
+	FrModal *modal;         /* the modal path, when the eigenvector basis of H is well
+	                           conditioned (fr_modal.c); NULL otherwise */
 };
 
 static int from_lapack(lapack_int info)
@@ -429,9 +427,7 @@ void pn_fr_destroy(pn_fr *fr)
 	free(fr->X);
 	free(fr->w);
 	free(fr->G);
-	free(fr->lambda);
-	free(fr->CV);
-	free(fr->WB);
+	fr_modal_destroy(fr->modal);
 	free(fr);
 }
 
@@ -452,106 +448,15 @@ static int allocate(struct pn_fr *fr)
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
-/* ---- modal path ------------------------------------------------------------------------
- * G(jw) = D + sum_k (C v_k)(w_k B) / (jw - lambda_k) with V the eigenvectors of the balanced H
- * and W = V^-1: O(nx nu ny) per point instead of O(nx^2 nu). Used only when the basis is well
- * conditioned, kappa = |V|_1 |W|_1 <= PN_FR_MODAL_KAPPA, so that the evaluation error stays
- * near eps kappa (1e-11); otherwise (defective or nearly defective A, such as a double mode
- * at rest) the Hessenberg path runs. */
-static double complex column_entry(const double *vr, const double *wi, int n, int i, int k)
-{
-	if (wi[k] == 0.0)
-		return vr[i + count(n, k)];
-	int first = k > 0 && wi[k - 1] == -wi[k] && wi[k] < 0.0 ? k - 1 : k;   /* pair: v = a +- j b */
-	double complex v = make_complex(vr[i + count(n, first)], vr[i + count(n, first + 1)]);
-	return k == first ? v : conj(v);
-}
-
-static int modal_setup(struct pn_fr *fr)
-{
-	int n = fr->nx, failed = 0;
-	double *h = take(count(n, n), sizeof(double), &failed), *wr = take((size_t)n, sizeof(double), &failed);
-	double *wi = take((size_t)n, sizeof(double), &failed), *vr = take(count(n, n), sizeof(double), &failed);
-	double complex *V = take(count(n, n), sizeof(double complex), &failed);
-	lapack_int *ipiv = take((size_t)n, sizeof(lapack_int), &failed);
-	fr->lambda = take((size_t)n, sizeof(double complex), &failed);
-	fr->CV = take(count(fr->ny, n), sizeof(double complex), &failed);
-	fr->WB = take(count(n, fr->nu), sizeof(double complex), &failed);
-	int ok = !failed;
-	if (ok) {
-		memcpy(h, fr->H, sizeof(double) * count(n, n));
-		ok = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, h, n, wr, wi, NULL, 1, vr, n) == 0;
-	}
-	for (int k = 0; ok && k < n; k++) {
-		fr->lambda[k] = make_complex(wr[k], wi[k]);
-		for (int i = 0; i < n; i++)
-			V[i + count(n, k)] = column_entry(vr, wi, n, i, k);
-	}
-	double vnorm = ok ? LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, V, n) : 0.0;
-	for (int k = 0; ok && k < n; k++)   /* C V */
-		for (int r = 0; r < fr->ny; r++) {
-			double complex sum = 0.0;
-			for (int i = 0; i < n; i++)
-				sum += fr->C[r + count(fr->ny, i)] * V[i + count(n, k)];
-			fr->CV[r + count(fr->ny, k)] = sum;
-		}
-	ok = ok && LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, V, n, ipiv) == 0 &&
-	     LAPACKE_zgetri(LAPACK_COL_MAJOR, n, V, n, ipiv) == 0;   /* V now holds W = V^-1 */
-	double wnorm = ok ? LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, V, n) : 0.0;
-	for (int c = 0; ok && c < fr->nu; c++)   /* W B */
-		for (int k = 0; k < n; k++) {
-			double complex sum = 0.0;
-			for (int i = 0; i < n; i++)
-				sum += V[k + count(n, i)] * fr->B[i + count(n, c)];
-			fr->WB[k + count(n, c)] = sum;
-		}
-	fr->kappa = ok ? vnorm * wnorm : INFINITY;
-	fr->hnorm = ok ? LAPACKE_dlange(LAPACK_COL_MAJOR, '1', n, n, fr->H, n) : 0.0;
-	fr->modal = ok && isfinite(fr->kappa) && fr->kappa <= PN_FR_MODAL_KAPPA;
-	free(h);
-	free(wr);
-	free(wi);
-	free(vr);
-	free(V);
-	free(ipiv);
-	return failed ? PN_ENOMEM : PN_OK;
-}
-
-/* One point by the modes. rcond is the bound min|jw - lambda| / (kappa (|w| + |H|_1)) on the
- * reciprocal condition of jwI - H, so that a pole is refused as on the Hessenberg path. */
-static int modal_eval(struct pn_fr *fr, double omega, double *rc)
-{
-	int n = fr->nx, nu = fr->nu, ny = fr->ny;
-	double complex s = make_complex(0.0, omega);
-	double nearest = INFINITY;
-	for (int k = 0; k < n; k++) {
-		double d = cabs(s - fr->lambda[k]);
-		nearest = d < nearest ? d : nearest;
-	}
-	*rc = nearest / (fr->kappa * (fabs(omega) + fr->hnorm));
-	if (!(*rc >= PN_FR_RCOND_TOL))
-		return PN_EPOLE;
-	for (int c = 0; c < nu; c++)
-		for (int r = 0; r < ny; r++)
-			fr->G[r + count(ny, c)] = fr->D[r + count(ny, c)];
-	for (int k = 0; k < n; k++) {
-		double complex g = 1.0 / (s - fr->lambda[k]);
-		for (int c = 0; c < nu; c++) {
-			double complex b = g * fr->WB[k + count(n, c)];
-			for (int r = 0; r < ny; r++)
-				fr->G[r + count(ny, c)] += fr->CV[r + count(ny, k)] * b;
-		}
-	}
-	return PN_OK;
-}
-
 void pn_fr_use_hessenberg(pn_fr *fr)
 {
-	if (fr)
-		fr->modal = 0;
+	if (fr) {
+		fr_modal_destroy(fr->modal);
+		fr->modal = NULL;
+	}
 }
 
-int pn_fr_is_modal(const pn_fr *fr) { return fr && fr->modal; }
+int pn_fr_is_modal(const pn_fr *fr) { return fr && fr->modal != NULL; }
 
 int pn_fr_create(pn_fr **out, const pn_ss *sys)
 {
@@ -575,7 +480,8 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 		if (fr->nx > 0)
 			status = balance(fr, sys);
 		if (status == PN_OK && fr->nx > 0)
-			status = modal_setup(fr);
+			status = fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C,
+			                         fr->D, PN_FR_MODAL_KAPPA);
 	}
 	if (status != PN_OK) {
 		pn_fr_destroy(fr);
@@ -593,11 +499,11 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 		return PN_EARG;
 	int n = fr->nx;
 	double rc = 1.0;   /* no states: G = D, nothing to invert */
-	if (n > 0 && fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
-		int status = modal_eval(fr, omega, &rc);
+	if (fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
+		int status = fr_modal_eval(fr->modal, omega, G, &rc);
 		if (rcond)
 			*rcond = rc;
-		return status ? status : response_to_user(fr->ny, fr->nu, fr->G, G);
+		return status;
 	}
 	if (n > 0) {
 		double anorm = shifted_hessenberg(fr, omega);

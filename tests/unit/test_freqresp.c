@@ -163,6 +163,48 @@ static void test_both_paths_match_dense(void **state)
 	pn_ss_destroy(&sys);
 }
 
+/* The modal path's real terms beside its pairs: three lightly damped oscillators, an
+ * overdamped one (ζ = 3: two real poles), two first-order lags and a pole at −40 Hz, in a
+ * random basis. Modal against dense at each resonance, between, on the real poles' corner
+ * frequencies and at negative frequencies (1e-10 of max |G|, as the other comparisons). */
+static void test_modal_with_real_poles(void **state)
+{
+	(void)state;
+	static const double hz[3] = {2.0, 7.5, 31.0};
+	unsigned long long seed = 7;
+	int n = 11;
+	pn_ss sys;
+	assert_int_equal(pn_ss_create(&sys, n, 2, 3), PN_OK);
+	for (int k = 0; k < 3; k++)
+		put_scaled_oscillator(sys.A, n, 2 * k, two_pi * hz[k], osc_zeta);
+	put_scaled_oscillator(sys.A, n, 6, two_pi * 4.0, 3.0);
+	AT(sys.A, n, 8, 8) = -two_pi * 0.3;
+	AT(sys.A, n, 9, 9) = -two_pi * 12.0;
+	AT(sys.A, n, 10, 10) = -two_pi * 40.0;
+	change_basis(n, sys.A, &seed);
+	for (int i = 0; i < n * 2; i++)
+		sys.B[i] = rnd(&seed);
+	for (int i = 0; i < 3 * n; i++)
+		sys.C[i] = rnd(&seed);
+	for (int i = 0; i < 6; i++)
+		sys.D[i] = rnd(&seed);
+	pn_fr *fr;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_int_equal(pn_fr_is_modal(fr), 1);
+	for (int k = 0; k < 3; k++) {
+		double wn = two_pi * hz[k];
+		assert_paths_agree(&sys, fr, wn * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
+		assert_paths_agree(&sys, fr, -wn * (1.0 + osc_zeta));
+		assert_paths_agree(&sys, fr, wn * 1.37);
+	}
+	/* the overdamped pair at 4 (3 -+ sqrt 8) Hz */
+	static const double corner_hz[] = {0.3, 12.0, 40.0, 0.686291501015239, 23.31370849898476, -0.3, 1e-3, 1e3};
+	for (size_t i = 0; i < sizeof corner_hz / sizeof corner_hz[0]; i++)
+		assert_paths_agree(&sys, fr, two_pi * corner_hz[i]);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
 /* A Jordan block (a double integrator) has no eigenvector basis: the Hessenberg path runs. */
 static void test_defective_takes_hessenberg(void **state)
 {
@@ -459,6 +501,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_hessenberg_matches_dense_near_resonance),
 		cmocka_unit_test(test_both_paths_match_dense),
+		cmocka_unit_test(test_modal_with_real_poles),
 		cmocka_unit_test(test_defective_takes_hessenberg),
 		cmocka_unit_test(test_balancing_permutation_matches_dense),
 		cmocka_unit_test(test_mass_spring_damper_closed_form),

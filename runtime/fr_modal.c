@@ -1,0 +1,253 @@
+/* fr_modal.c — G(jω) as a sum over the modes of a well-conditioned diagonalisable H:
+ *
+ *   G(jω) = D + Σ_k R_k / (jω − λ_k),   R_k = (C v_k)(w_k B),   W = V⁻¹,
+ *
+ * O(nx nu ny) per point instead of the Hessenberg path's O(nx² nu). H, B and C are real, so
+ * the eigenvalues come in conjugate pairs whose residues are conjugate; one pair adds
+ *
+ *   a R + conj(b R),   a = 1/(jω − λ),   b = 1/(−jω − λ)
+ *
+ * (λ the member with positive imaginary part), i.e. four real multiply-adds per entry for
+ * the two modes, in split real/imaginary storage that the compiler can vectorise. Used only
+ * when κ = |V|_1 |W|_1 is at most the caller's limit, so that the evaluation error stays near
+ * eps κ relative to the largest term; a defective or nearly defective H (a double mode at
+ * rest) has no modal path and the caller takes the Hessenberg one. */
+#include "fr_modal.h"
+
+#include "portnet.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct FrModal {
+	int terms;            /* real eigenvalues + conjugate pairs */
+	int entries;          /* ny * nu */
+	double *lr, *li;      /* terms: the eigenvalue (li > 0: a pair's upper member; 0: real) */
+	double *Rr, *Ri;      /* terms * entries: the residue, column-major ny x nu per term */
+	double *D;            /* entries */
+	double *coef;         /* 4 * terms: this point's multipliers of Rr, Ri (see fr_modal_eval) */
+	double *re, *im;      /* entries: this point's sum */
+	double kappa, hnorm;  /* |V|_1 |W|_1, |H|_1 */
+};
+
+static size_t count(int rows, int cols) { return (size_t)rows * (size_t)cols; }
+
+/* Zeroed storage that does not count an empty request (NULL) as a failure. */
+static void *take(size_t n, size_t size, int *failed)
+{
+	if (n == 0)
+		return NULL;
+	void *p = calloc(n, size);
+	*failed |= p == NULL;
+	return p;
+}
+
+void fr_modal_destroy(FrModal *m)
+{
+	if (m == NULL)
+		return;
+	free(m->lr);
+	free(m->li);
+	free(m->Rr);
+	free(m->Ri);
+	free(m->D);
+	free(m->coef);
+	free(m->re);
+	free(m->im);
+	free(m);
+}
+
+/* Column k of V as dgeev returns it: real, or a ± jb stored as columns (a, b) of a pair. */
+static double complex column_entry(const double *vr, const double *wi, int n, int i, int k)
+{
+	if (wi[k] == 0.0)
+		return vr[i + count(n, k)];
+	int first = k > 0 && wi[k - 1] == -wi[k] && wi[k] < 0.0 ? k - 1 : k;
+	double complex v = vr[i + count(n, first)] + vr[i + count(n, first + 1)] * I;
+	return k == first ? v : conj(v);
+}
+
+/* The eigen-decomposition of H: eigenvalues (wr, wi) and V (complex columns). */
+typedef struct {
+	int n;
+	double *wr, *wi;
+	double complex *V, *W;   /* V, then W = V⁻¹ */
+	double kappa;
+} Eigen;
+
+static void eigen_free(Eigen *e)
+{
+	free(e->wr);
+	free(e->wi);
+	free(e->V);
+	free(e->W);
+}
+
+/* Fills e; e->kappa is INFINITY when dgeev or the inversion fails. Returns PN_ENOMEM or
+ * PN_OK. */
+static int eigen_decompose(Eigen *e, int n, const double *H)
+{
+	int failed = 0;
+	e->n = n;
+	e->kappa = INFINITY;
+	e->wr = take((size_t)n, sizeof(double), &failed);
+	e->wi = take((size_t)n, sizeof(double), &failed);
+	e->V = take(count(n, n), sizeof(double complex), &failed);
+	e->W = take(count(n, n), sizeof(double complex), &failed);
+	double *h = take(count(n, n), sizeof(double), &failed), *vr = take(count(n, n), sizeof(double), &failed);
+	lapack_int *ipiv = take((size_t)n, sizeof(lapack_int), &failed);
+	int ok = !failed;
+	if (ok) {
+		memcpy(h, H, sizeof(double) * count(n, n));
+		ok = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', n, h, n, e->wr, e->wi, NULL, 1, vr, n) == 0;
+	}
+	for (int k = 0; ok && k < n; k++)
+		for (int i = 0; i < n; i++)
+			e->V[i + count(n, k)] = column_entry(vr, e->wi, n, i, k);
+	if (ok) {
+		memcpy(e->W, e->V, sizeof(double complex) * count(n, n));
+		ok = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, e->W, n, ipiv) == 0 &&
+		     LAPACKE_zgetri(LAPACK_COL_MAJOR, n, e->W, n, ipiv) == 0;
+	}
+	if (ok)
+		e->kappa = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, e->V, n) *
+		           LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, e->W, n);
+	free(h);
+	free(vr);
+	free(ipiv);
+	return failed ? PN_ENOMEM : PN_OK;
+}
+
+/* Term t's residue (C v_k)(w_k B) for eigenvalue k. */
+static void residue(FrModal *m, const Eigen *e, int k, int t, int nu, int ny, const double *B,
+                    const double *C)
+{
+	int n = e->n;
+	for (int c = 0; c < nu; c++) {
+		double complex wb = 0.0;
+		for (int i = 0; i < n; i++)
+			wb += e->W[k + count(n, i)] * B[i + count(n, c)];
+		for (int r = 0; r < ny; r++) {
+			double complex cv = 0.0;
+			for (int i = 0; i < n; i++)
+				cv += C[r + count(ny, i)] * e->V[i + count(n, k)];
+			size_t at = count(m->entries, t) + r + count(ny, c);
+			m->Rr[at] = creal(cv * wb);
+			m->Ri[at] = cimag(cv * wb);
+		}
+	}
+}
+
+static int allocate(FrModal *m, int n, int entries)
+{
+	int failed = 0;
+	m->entries = entries;
+	m->lr = take((size_t)n, sizeof(double), &failed);
+	m->li = take((size_t)n, sizeof(double), &failed);
+	m->Rr = take(count(n, entries), sizeof(double), &failed);
+	m->Ri = take(count(n, entries), sizeof(double), &failed);
+	m->D = take((size_t)entries, sizeof(double), &failed);
+	m->coef = take(4 * (size_t)n, sizeof(double), &failed);
+	m->re = take((size_t)entries, sizeof(double), &failed);
+	m->im = take((size_t)entries, sizeof(double), &failed);
+	return failed ? PN_ENOMEM : PN_OK;
+}
+
+int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const double *B,
+                    const double *C, const double *D, double kappa_limit)
+{
+	*out = NULL;
+	if (n <= 0)
+		return PN_OK;
+	Eigen e;
+	int status = eigen_decompose(&e, n, H);
+	if (status != PN_OK || !(e.kappa <= kappa_limit)) {
+		eigen_free(&e);
+		return status;
+	}
+	FrModal *m = calloc(1, sizeof *m);
+	status = m ? allocate(m, n, ny * nu) : PN_ENOMEM;
+	for (int k = 0; status == PN_OK && k < n; k++) {
+		if (e.wi[k] < 0.0)
+			continue;   /* the lower member of a pair: its conjugate term carries it */
+		m->lr[m->terms] = e.wr[k];
+		m->li[m->terms] = e.wi[k];
+		residue(m, &e, k, m->terms, nu, ny, B, C);
+		m->terms++;
+	}
+	if (status == PN_OK) {
+		if (m->entries > 0)
+			memcpy(m->D, D, sizeof(double) * (size_t)m->entries);
+		m->kappa = e.kappa;
+		m->hnorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', n, n, H, n);
+		*out = m;
+	} else {
+		fr_modal_destroy(m);
+	}
+	eigen_free(&e);
+	return status;
+}
+
+/* The multipliers of term t at jω, and the squared distance from jω to its nearer pole.
+ * Real λ: a R, so Re += ar Rr − ai Ri, Im += ai Rr + ar Ri. A pair: a R + conj(b R), so
+ * Re += (ar + br) Rr − (ai + bi) Ri, Im += (ai − bi) Rr + (ar − br) Ri. */
+static double multipliers(double lr, double li, double omega, double *coef)
+{
+	double x = -lr, y1 = omega - li, m1 = x * x + y1 * y1;   /* jω − λ = x + j y1 */
+	double ar = x / m1, ai = -y1 / m1;
+	if (li == 0.0) {
+		coef[0] = ar;
+		coef[1] = -ai;
+		coef[2] = ai;
+		coef[3] = ar;
+		return m1;
+	}
+	double y2 = -omega - li, m2 = x * x + y2 * y2;           /* −jω − λ = x + j y2 */
+	double br = x / m2, bi = -y2 / m2;
+	coef[0] = ar + br;
+	coef[1] = -(ai + bi);
+	coef[2] = ai - bi;
+	coef[3] = ar - br;
+	return m1 < m2 ? m1 : m2;
+}
+
+static void accumulate(int entries, const double *coef, const double *restrict rr,
+                       const double *restrict ri, double *restrict re, double *restrict im)
+{
+	double alpha = coef[0], beta = coef[1], gamma = coef[2], delta = coef[3];
+	for (int e = 0; e < entries; e++) {
+		re[e] += alpha * rr[e] + beta * ri[e];
+		im[e] += gamma * rr[e] + delta * ri[e];
+	}
+}
+
+int fr_modal_eval(FrModal *m, double omega, double *G, double *rcond)
+{
+	double nearest = INFINITY;
+	for (int t = 0; t < m->terms; t++) {
+		double d2 = multipliers(m->lr[t], m->li[t], omega, m->coef + 4 * t);
+		nearest = d2 < nearest ? d2 : nearest;
+	}
+	*rcond = sqrt(nearest) / (m->kappa * (fabs(omega) + m->hnorm));
+	if (!(*rcond >= PN_FR_RCOND_TOL))
+		return PN_EPOLE;
+	int entries = m->entries;
+	for (int e = 0; e < entries; e++) {
+		m->re[e] = m->D[e];
+		m->im[e] = 0.0;
+	}
+	for (int t = 0; t < m->terms; t++)
+		accumulate(entries, m->coef + 4 * t, m->Rr + count(entries, t), m->Ri + count(entries, t),
+		           m->re, m->im);
+	for (int e = 0; e < entries; e++)
+		if (!isfinite(m->re[e]) || !isfinite(m->im[e]))
+			return PN_EPOLE;   /* overflow on a near-pole point; nothing is written */
+	for (int e = 0; e < entries; e++) {
+		G[2 * e] = m->re[e];
+		G[2 * e + 1] = m->im[e];
+	}
+	return PN_OK;
+}

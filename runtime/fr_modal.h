@@ -1,0 +1,22 @@
+/* fr_modal.h — the modal path of the frequency response (fr_modal.c), internal to the
+ * runtime: freqresp.c builds one beside each pn_fr and asks it first. */
+#ifndef PORTNET_FR_MODAL_H
+#define PORTNET_FR_MODAL_H
+
+typedef struct FrModal FrModal;
+
+/* Diagonalises H (n x n, column-major; B n x nu, C ny x n, D ny x nu) and keeps one residue
+ * matrix per real eigenvalue or conjugate pair. *out is NULL when the eigenvector basis is
+ * not well conditioned (|V|_1 |V^-1|_1 > kappa_limit) or dgeev fails: the caller then has
+ * no modal path. Returns PN_OK or PN_ENOMEM. */
+int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const double *B,
+                    const double *C, const double *D, double kappa_limit);
+void fr_modal_destroy(FrModal *m);
+
+/* G(jω) (2 ny nu doubles, interleaved) for omega != 0. *rcond receives the bound
+ * min|jω − λ| / (κ (|ω| + |H|_1)) on the reciprocal condition of jωI − H; below
+ * PN_FR_RCOND_TOL, or when the sum is not finite, PN_EPOLE and G untouched. Writes the
+ * workspace inside m: one thread at a time. */
+int fr_modal_eval(FrModal *m, double omega, double *G, double *rcond);
+
+#endif
