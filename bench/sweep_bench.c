@@ -90,6 +90,7 @@ int main(int argc, char **argv)
 		omega[k] = 6.283185307179586 * hz[k];
 	size_t points = (size_t)N_SPEEDS * (size_t)nf, size = sizeof(double) * points;
 	double *hess = malloc(size), *hess_t = malloc(size), *dense = malloc(size);
+	timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);   /* warm-up: page faults, caches */
 	double th = timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);
 	double tht = timed_sweep(N_SPEEDS, models, nf, omega, 0, threads, hess_t);
 	double td = timed_sweep(N_SPEEDS, models, nf, omega, 1, 1, dense);

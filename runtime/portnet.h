@@ -223,8 +223,9 @@ int pn_sigma(int ny, int nu, const double *G, double *sv);
  * doubles, or is NULL (then it is allocated and freed). */
 int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work);
 /* σ̄ alone, the largest singular value, exactly (to a few ulps) and more cheaply: the largest
- * eigenvalue of the min(ny, nu)-square Gram matrix, by tridiagonal reduction and Sturm
- * bisection. Plain C, thread-safe; work as for pn_sigma_small. */
+ * eigenvalue of the min(ny, nu)-square Gram matrix, by tridiagonal reduction and Laguerre's
+ * iteration checked by Sturm counts (bisection where they disagree). Plain C, thread-safe;
+ * work as for pn_sigma_small. */
 int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work);
 size_t pn_sigma_work_size(int ny, int nu);
 

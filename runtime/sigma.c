@@ -9,10 +9,13 @@
  *
  * pn_sigma_max: only σ̄, by the cheaper exact route: σ̄² is the largest eigenvalue of the
  * k x k Gram matrix H = WᴴW (k = min(ny, nu)), Householder-reduced to a real tridiagonal T
- * (a unitary similarity: Hermitian tridiagonal, then a diagonal phase scaling), whose
- * largest eigenvalue is found by Sturm-count bisection to the last bit. Forming H costs
- * an absolute error eps ‖G‖² in λ_max = σ̄², i.e. a relative error of order eps in σ̄:
- * exact for σ̄ (it is the small singular values that squaring would spoil). */
+ * (a unitary similarity: Hermitian tridiagonal, then a diagonal phase scaling). Its largest
+ * eigenvalue is found by Laguerre's iteration on det(xI − T) from above (monotone, cubic: a
+ * handful of steps where bisection needs 52), confirmed by two Sturm counts and finished by
+ * bisection when they disagree (close pairs; see largest_of_block). W is first scaled by a
+ * power of two so that no sum of squares overflows. Forming H costs an absolute error
+ * eps ‖G‖² in λ_max = σ̄², i.e. a relative error of order eps in σ̄: exact for σ̄ (it is the
+ * small singular values that squaring would spoil). */
 #include "portnet.h"
 
 #include <complex.h>
@@ -54,8 +57,10 @@ static int rotate_pair(int r, double complex *p, double complex *q)
 		beta += creal(q[i]) * creal(q[i]) + cimag(q[i]) * cimag(q[i]);
 		gamma += conj(p[i]) * q[i];
 	}
+	/* Orthogonal to the rounding of pᴴq itself (dgesvj's tolerance, sqrt(r) eps): a
+	 * tighter test can keep rotating on that noise for ever. */
 	double g = cabs(gamma);
-	if (!(g > DBL_EPSILON * sqrt(alpha) * sqrt(beta)))
+	if (!(g > sqrt((double)r) * DBL_EPSILON * sqrt(alpha) * sqrt(beta)))
 		return 0;
 	/* q e^{-iφ} makes pᴴq real and positive; then a real Jacobi rotation zeroes it. */
 	double complex phase = conj(gamma) / g;
@@ -117,6 +122,33 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 
 /* ---- σ̄ only ------------------------------------------------------------------------ */
 
+static double sum_squares(int n, const double complex *x)
+{
+	double s = 0.0;
+	for (int i = 0; i < n; i++)
+		s += creal(x[i]) * creal(x[i]) + cimag(x[i]) * cimag(x[i]);
+	return s;
+}
+
+static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
+
+/* Scales W (n entries) by the power of two that brings its largest component into
+ * [0.5, 1): exact, and it keeps sums of squares from overflowing or losing σ̄ to underflow.
+ * Returns the exponent that undoes it (0 for a zero W). */
+static int scale_to_unit(size_t n, double complex *W)
+{
+	double top = 0.0;
+	for (size_t i = 0; i < n; i++)
+		top = fmax(top, fmax(fabs(creal(W[i])), fabs(cimag(W[i]))));
+	if (top == 0.0)
+		return 0;
+	int exponent;
+	frexp(top, &exponent);
+	for (size_t i = 0; i < n; i++)
+		W[i] = ldexp(creal(W[i]), -exponent) + ldexp(cimag(W[i]), -exponent) * I;
+	return exponent;
+}
+
 /* H = WᴴW (k x k, full Hermitian, column-major). */
 static void gram(int r, int k, const double complex *W, double complex *H)
 {
@@ -141,18 +173,14 @@ static void tridiagonalise(int k, double complex *H, double complex *v, double c
 	for (int c = 0; c + 2 < k; c++) {
 		int m = k - c - 1;                 /* the reflector acts on rows c+1 .. k-1 */
 		double complex *x = H + (size_t)k * c + c + 1;
-		double norm = 0.0;
-		for (int i = 0; i < m; i++)
-			norm = hypot(norm, cabs(x[i]));
+		double norm = sqrt(sum_squares(m, x));   /* no overflow: pn_sigma_max scaled W */
 		if (norm == 0.0)
 			continue;
-		double complex alpha = x[0] != 0.0 ? -norm * x[0] / cabs(x[0]) : -norm;
+		double complex alpha = x[0] != 0.0 ? -norm * x[0] / modulus(x[0]) : -norm;
 		for (int i = 0; i < m; i++)
 			v[i] = x[i];
 		v[0] -= alpha;                     /* v = x − αe1, P = I − 2vvᴴ/vᴴv maps x to αe1 */
-		double vv = 0.0;
-		for (int i = 0; i < m; i++)
-			vv += creal(v[i]) * creal(v[i]) + cimag(v[i]) * cimag(v[i]);
+		double vv = sum_squares(m, v);
 		double complex *S = H + (size_t)k * (c + 1) + c + 1;
 		/* S ← P S P with p = S v (2/vᴴv), w = p − (vᴴp / vᴴv) v: S − v wᴴ − w vᴴ */
 		double complex vp = 0.0;
@@ -176,7 +204,7 @@ static void tridiagonalise(int k, double complex *H, double complex *v, double c
 	for (int i = 0; i < k; i++)
 		d[i] = creal(H[(size_t)k * i + i]);
 	for (int i = 0; i + 1 < k; i++)
-		e[i] = cabs(H[(size_t)k * i + i + 1]);
+		e[i] = modulus(H[(size_t)k * i + i + 1]);
 }
 
 /* Number of eigenvalues of the symmetric tridiagonal (d, e) below x (Sturm sequence, in
@@ -195,16 +223,10 @@ static int count_below(int k, const double *d, const double *e, double x, double
 	}
 }
 
-/* The largest eigenvalue by bisection on [lo, hi] (Gershgorin), until the interval stops
- * shrinking in floating point. */
-static double largest_eigenvalue(int k, const double *d, const double *e)
+/* The largest eigenvalue of (d, e) in [lo, hi] by bisection, until the interval stops
+ * shrinking in floating point: the fallback when Laguerre's iteration does not settle. */
+static double bisect_largest(int k, const double *d, const double *e, double lo, double hi)
 {
-	double lo = d[0], hi = d[0];
-	for (int i = 0; i < k; i++) {
-		double radius = (i > 0 ? e[i - 1] : 0.0) + (i + 1 < k ? e[i] : 0.0);
-		lo = fmin(lo, d[i] - radius);
-		hi = fmax(hi, d[i] + radius);
-	}
 	double tiny = DBL_MIN / DBL_EPSILON * fmax(1.0, fmax(fabs(lo), fabs(hi)));
 	for (int it = 0; it < 200; it++) {
 		double mid = 0.5 * (lo + hi);
@@ -216,6 +238,104 @@ static double largest_eigenvalue(int k, const double *d, const double *e)
 			lo = mid;
 	}
 	return hi;
+}
+
+/* q(x) = det(xI − T) and its first two derivatives by the three-term recurrence (Wilkinson:
+ * backward stable for a symmetric tridiagonal). A common scale factor, which Laguerre's step
+ * does not see, keeps them in range for any k. */
+static void characteristic(int k, const double *d, const double *e, double x, double q[3])
+{
+	double p0 = 1.0, p1 = 0.0, p2 = 0.0;          /* q_i, q_i', q_i'' */
+	double m0 = 0.0, m1 = 0.0, m2 = 0.0;          /* q_{i−1}, ... */
+	for (int i = 0; i < k; i++) {
+		double t = x - d[i], e2 = i > 0 ? e[i - 1] * e[i - 1] : 0.0;
+		double n0 = t * p0 - e2 * m0, n1 = p0 + t * p1 - e2 * m1, n2 = 2.0 * p1 + t * p2 - e2 * m2;
+		m0 = p0, m1 = p1, m2 = p2;
+		p0 = n0, p1 = n1, p2 = n2;
+		if (fabs(p0) > 1e150 || fabs(p1) > 1e150 || fabs(p2) > 1e150) {
+			p0 *= 1e-150, p1 *= 1e-150, p2 *= 1e-150;
+			m0 *= 1e-150, m1 *= 1e-150, m2 *= 1e-150;
+		}
+	}
+	q[0] = p0, q[1] = p1, q[2] = p2;
+}
+
+/* Laguerre steps allowed. From above the largest root of a polynomial with real roots they
+ * decrease monotonically to it, cubically for a simple root (a handful of steps) and by a
+ * factor near 0.3 per step into a close pair. */
+enum { LAGUERRE_MAX_STEPS = 64 };
+
+/* Laguerre from hi, where q > 0, stopped when a step no longer decreases x or rounding has
+ * taken x to where q <= 0 (past the root: the steps would then head for the next one down).
+ * In exact arithmetic the result is the largest root; in floating point the derivatives
+ * near a close pair are not those of the perturbed q whose sign the recurrence gets right,
+ * so a step can stop short or jump past the pair: largest_of_block checks the result. */
+static double laguerre_from_above(int k, const double *d, const double *e, double lo, double hi)
+{
+	double x = hi;
+	for (int step = 0; step < LAGUERRE_MAX_STEPS; step++) {
+		double q[3];
+		characteristic(k, d, e, x, q);
+		if (!(q[0] > 0.0))
+			return x;
+		double g = q[1] / q[0], h = g * g - q[2] / q[0];
+		double root = sqrt(fmax(0.0, (k - 1) * (k * h - g * g)));
+		double next = x - k / (g + root);
+		if (!(next < x) || !(next >= lo))
+			return x;
+		x = next;
+	}
+	return x;
+}
+
+/* The largest eigenvalue of an unreduced block (d, e) of k rows, whose eigenvalues lie in
+ * [lo, hi]. Laguerre's answer x is kept when two Sturm counts (backward stable: exact for
+ * a T moved by a few eps |T|) confirm it, an eigenvalue above x − margin and none above
+ * x + margin, margin = 2k eps |T|; otherwise bisection finds it in what the counts left of
+ * [lo, hi]. */
+static double largest_of_block(int k, const double *d, const double *e, double lo, double hi)
+{
+	if (k == 1)
+		return d[0];
+	double x = laguerre_from_above(k, d, e, lo, hi);
+	double scale = fmax(fabs(lo), fabs(hi)), margin = 2.0 * k * DBL_EPSILON * scale;
+	double tiny = DBL_MIN / DBL_EPSILON * fmax(1.0, scale);
+	int none_above = count_below(k, d, e, x + margin, tiny) == k;
+	int one_above = count_below(k, d, e, x - margin, tiny) < k;
+	if (none_above && one_above)
+		return x;
+	if (!none_above)
+		lo = fmax(lo, x + margin);
+	if (!one_above)
+		hi = fmin(hi, x - margin);
+	return bisect_largest(k, d, e, lo, hi);
+}
+
+/* The largest eigenvalue of the symmetric tridiagonal (d, e): the blocks between negligible
+ * off-diagonals (|e_i| <= eps |T|, which moves no eigenvalue by more than eps |T|, i.e. by
+ * eps relative for the largest of a semidefinite T), each by largest_of_block within its
+ * Gershgorin interval, narrowed below by its largest diagonal entry. */
+static double largest_eigenvalue(int k, const double *d, const double *e)
+{
+	double norm = 0.0;
+	for (int i = 0; i < k; i++)
+		norm = fmax(norm, fabs(d[i]) + (i > 0 ? e[i - 1] : 0.0) + (i + 1 < k ? e[i] : 0.0));
+	double best = -INFINITY;
+	for (int first = 0; first < k;) {
+		int last = first;
+		while (last + 1 < k && e[last] > DBL_EPSILON * norm)
+			last++;
+		double lo = -INFINITY, hi = -INFINITY;
+		for (int i = first; i <= last; i++) {
+			double left = i > first ? e[i - 1] : 0.0, right = i < last ? e[i] : 0.0;
+			lo = fmax(lo, d[i]);
+			hi = fmax(hi, d[i] + left + right);
+		}
+		if (hi > best)
+			best = fmax(best, largest_of_block(last - first + 1, d + first, e + first, lo, hi));
+		first = last + 1;
+	}
+	return best;
 }
 
 int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
@@ -235,17 +355,16 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	double complex *H = W + (size_t)r * k, *v = H + (size_t)k * k, *w = v + k;
 	double *d = (double *)(w + k), *e = d + k;
 	load_tall(ny, nu, G, W, &r, &k);
+	int exponent = scale_to_unit((size_t)r * (size_t)k, W);
 	double value;
 	if (k == 1) {
-		value = 0.0;
-		for (int i = 0; i < r; i++)
-			value = hypot(value, cabs(W[i]));
+		value = sqrt(sum_squares(r, W));
 	} else {
 		gram(r, k, W, H);
 		tridiagonalise(k, H, v, w, d, e);
 		value = sqrt(fmax(largest_eigenvalue(k, d, e), 0.0));
 	}
-	*smax = value;
+	*smax = ldexp(value, exponent);
 	if (!work)
 		free(W);
 	return PN_OK;

@@ -8,7 +8,9 @@
  * turn from a shared counter. Every point is computed by the same code from the same
  * balanced Hessenberg form whatever item and thread it falls to, so the results are
  * bitwise identical for any thread count. The workspaces (pn_fr_create: dgebal, dgehrd,
- * dorghr) are all made by the calling thread before any worker starts, and a worker calls
+ * dorghr, dgeev) are all made by the calling thread, in item order, while the other workers
+ * already evaluate the items whose workspace is made (the setup is a tenth of a
+ * 2000-frequency sweep: done first, it would cap two threads near 1.8x); a worker calls
  * no BLAS or LAPACK routine at all: the per-point code is pn_fr_eval (plain C, its condition
  * estimator included) and the plain-C singular values of sigma.c. The serial OpenBLAS Debian
  * ships (libopenblas0-serial, built without locking) is therefore safe, and so is a
@@ -102,6 +104,7 @@ static int point(pn_fr *fr, const pn_ss *sys, double omega, int what, PointBuffe
 typedef struct {
 	int model, first, last;    /* frequencies first .. last-1 */
 	pn_fr *fr;                 /* NULL on the dense path */
+	int unmade;                /* pn_fr_create failed: the item is not run */
 } Item;
 
 typedef struct {
@@ -111,7 +114,10 @@ typedef struct {
 	double *values, *rcond;
 	Item *items;
 	int n_items;
+	int dense;
 	pthread_mutex_t lock;
+	pthread_cond_t made_more;  /* signalled when made grows */
+	int made;                  /* items 0 .. made-1 have their workspace (or failed) */
 	int next_item;
 	int bad_item, bad_freq, bad_status;   /* first failure: lowest item */
 } Sweep;
@@ -119,21 +125,49 @@ typedef struct {
 static int take_item(Sweep *s)
 {
 	pthread_mutex_lock(&s->lock);
+	while (s->next_item >= s->made && s->made < s->n_items)
+		pthread_cond_wait(&s->made_more, &s->lock);
 	int i = s->next_item < s->n_items ? s->next_item++ : -1;
-	int skip = i >= 0 && s->bad_item >= 0 && i > s->bad_item;
+	int skip = i >= 0 && ((s->bad_item >= 0 && i > s->bad_item) || s->items[i].unmade);
 	pthread_mutex_unlock(&s->lock);
 	return skip ? -2 : i;
 }
 
-static void record_failure(Sweep *s, int item, int freq, int status)
+/* With the lock held. */
+static void note_failure(Sweep *s, int item, int freq, int status)
 {
-	pthread_mutex_lock(&s->lock);
 	if (s->bad_item < 0 || item < s->bad_item) {
 		s->bad_item = item;
 		s->bad_freq = freq;
 		s->bad_status = status;
 	}
+}
+
+static void record_failure(Sweep *s, int item, int freq, int status)
+{
+	pthread_mutex_lock(&s->lock);
+	note_failure(s, item, freq, status);
 	pthread_mutex_unlock(&s->lock);
+}
+
+/* On the calling thread: each item's workspace in turn, published as it is made. After a
+ * failure the later items are not made (nor run: they come after the first failure). */
+static void make_workspaces(Sweep *s)
+{
+	for (int i = 0; i < s->n_items; i++) {
+		Item *it = &s->items[i];
+		int status = s->dense ? PN_OK : pn_fr_create(&it->fr, &s->models[it->model]);
+		pthread_mutex_lock(&s->lock);
+		if (status) {
+			it->unmade = 1;
+			note_failure(s, i, it->first, status);
+		}
+		s->made = status ? s->n_items : i + 1;
+		pthread_cond_broadcast(&s->made_more);
+		pthread_mutex_unlock(&s->lock);
+		if (status)
+			return;
+	}
 }
 
 static void run_item(Sweep *s, int index, PointBuffers *b)
@@ -170,13 +204,15 @@ static void *worker(void *arg)
 	return NULL;
 }
 
-/* Runs the workers; falls back to the calling thread when no thread can be started. */
+/* Runs the workers while the calling thread makes the workspaces, then joins them; falls
+ * back to the calling thread alone when no thread can be started. */
 static void run_workers(Sweep *s, int threads)
 {
 	pthread_t *ids = malloc(sizeof *ids * (size_t)threads);
 	int started = 0;
 	for (int t = 1; ids && t < threads; t++)
 		started += pthread_create(&ids[started], NULL, worker, s) == 0;
+	make_workspaces(s);
 	worker(s);
 	for (int t = 0; t < started; t++)
 		pthread_join(ids[t], NULL);
@@ -187,6 +223,7 @@ static void run_workers(Sweep *s, int threads)
  * each model's frequencies cut into equal blocks (at least two items per thread). */
 static int make_items(Sweep *s, int n_models, int threads, int dense)
 {
+	s->dense = dense;
 	int blocks = dense || n_models >= 2 * threads ? 1 : (2 * threads + n_models - 1) / n_models;
 	if (blocks > s->n_freq)
 		blocks = s->n_freq > 0 ? s->n_freq : 1;
@@ -200,12 +237,6 @@ static int make_items(Sweep *s, int n_models, int threads, int dense)
 			it->model = m;
 			it->first = (int)((long long)s->n_freq * c / blocks);
 			it->last = (int)((long long)s->n_freq * (c + 1) / blocks);
-			int status = dense ? PN_OK : pn_fr_create(&it->fr, &s->models[m]);
-			if (status) {
-				s->bad_item = i;
-				s->bad_freq = it->first;
-				return status;
-			}
 		}
 	return PN_OK;
 }
@@ -255,7 +286,9 @@ int pn_sweep(int n_models, const pn_ss *models, int n_freq, const double *omega,
 	int status = make_items(&s, n_models, threads, opts->dense);
 	if (status == PN_OK) {
 		pthread_mutex_init(&s.lock, NULL);
+		pthread_cond_init(&s.made_more, NULL);
 		run_workers(&s, threads < s.n_items ? threads : s.n_items);
+		pthread_cond_destroy(&s.made_more);
 		pthread_mutex_destroy(&s.lock);
 		status = s.bad_item >= 0 ? s.bad_status : PN_OK;
 	}

@@ -23,6 +23,7 @@
 #include "compile.h"
 #include "portnet.h"
 
+#include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -142,7 +143,8 @@ static void test_threads_give_identical_results(void **state)
 
 /* x'' + w² x = u (undamped): grid points on its pole fail. Model 0 has no pole on the grid,
  * model 1 has one at grid point 4 and model 2 at grid point 2: the report is (model 1,
- * point 4) for every thread count (the first in model, then frequency, order). */
+ * point 4) for every thread count (the first in model, then frequency, order), and a model
+ * whose workspace cannot be made is reported in the same order. */
 static void test_pole_reported_first_in_order(void **state)
 {
 	(void)state;
@@ -166,6 +168,20 @@ static void test_pole_reported_first_in_order(void **state)
 		assert_int_equal(pn_sweep(3, models, 8, omega, &o, values, NULL, &bm, &bf), PN_EPOLE);
 		assert_int_equal(bm, 1);
 		assert_int_equal(bf, 4);
+	}
+	/* A workspace that cannot be made (a NaN in model 2's A: PN_EARG from pn_fr_create, made
+	 * while the other threads already run) comes after model 1's pole: still (1, 4). With
+	 * model 1 undamped no more, it is the first failure: (2, 0). */
+	AT(models[2].A, 2, 1, 1) = NAN;
+	for (int pass = 0; pass < 2; pass++) {
+		for (int threads = 1; threads <= 4; threads++) {
+			pn_sweep_opts o = {PN_SWEEP_SIGMA_MAX, 0, threads};
+			int bm = 7, bf = 7;
+			assert_int_equal(pn_sweep(3, models, 8, omega, &o, values, NULL, &bm, &bf), pass ? PN_EARG : PN_EPOLE);
+			assert_int_equal(bm, pass ? 2 : 1);
+			assert_int_equal(bf, pass ? 0 : 4);
+		}
+		AT(models[1].A, 2, 1, 1) = -0.1;   /* damped: no pole on the grid */
 	}
 	for (int m = 0; m < 3; m++)
 		pn_ss_destroy(&models[m]);
@@ -228,9 +244,10 @@ static void random_unitary(int n, double *Q, unsigned long long *seed)
 	}
 }
 
-/* G = U Σ Vᴴ with U, V unitary (Householder products) and Σ chosen, graded down to 1e-9:
- * pn_sigma_small must return Σ, and pn_sigma_max its first entry, to the rounding of the
- * construction (a few eps σ̄). zgesvd is not the reference here: OpenBLAS's zgemv kernels,
+/* G = U Σ Vᴴ with U, V unitary (Householder products) and Σ chosen, graded down to 1e-9,
+ * with σ̄ single, double, triple or in a cluster 1e-15 .. 1e-4 wide (where root-finding on a
+ * characteristic polynomial loses digits): pn_sigma_small must return Σ, and pn_sigma_max
+ * its first entry, to the rounding of the construction (a few eps σ̄). zgesvd is not the reference here: OpenBLAS's zgemv kernels,
  * which it calls, read past their arrays under valgrind. */
 static void test_small_svd_of_known_matrices(void **state)
 {
@@ -238,13 +255,16 @@ static void test_small_svd_of_known_matrices(void **state)
 	unsigned long long seed = 4;
 	double work[256];
 	assert_true(pn_sigma_work_size(7, 6) <= 256);
-	for (int trial = 0; trial < 500; trial++) {
+	for (int trial = 0; trial < 3000; trial++) {
 		int ny = 1 + trial % 7, nu = 1 + (trial / 7) % 6, k = ny < nu ? ny : nu;
 		double U[2 * 49], V[2 * 36], sigma[6], G[2 * 42], sv[6], smax;
 		random_unitary(ny, U, &seed);
 		random_unitary(nu, V, &seed);
 		for (int i = 0; i < k; i++)
 			sigma[i] = (trial % 3 == 0 && i == k - 1 && k > 1) ? 1e-9 : 3.0 - i * (2.5 / k);
+		static const double cluster[] = {0.0, 0.0, 1e-15, 1e-12, 1e-8, 1e-4};
+		for (int i = 1; i < k && i <= (trial / 2) % 3; i++)   /* σ̄ double or triple, or a close pair */
+			sigma[i] = sigma[0] * (1.0 - cluster[(trial / 6) % 6] * i);
 		for (int c = 0; c < nu; c++)
 			for (int r = 0; r < ny; r++) {   /* G(r, c) = Σ_i U(r, i) σ_i conj(V(c, i)) */
 				double gr = 0.0, gi = 0.0;
@@ -267,6 +287,50 @@ static void test_small_svd_of_known_matrices(void **state)
 	assert_int_equal(pn_sigma_max(2, 2, zero, &s, NULL), PN_OK);
 	assert_true(s == 0.0);
 	assert_int_equal(pn_sigma_small(-1, 2, zero, zero, NULL), PN_EARG);
+}
+
+/* σ̄ of G = R, R the Cholesky factor of H = T + sI, T symmetric tridiagonal made of two
+ * equal random blocks joined by a coupling c = 0, 1e-15 .. 1e-4: GᴴG = H is (to rounding)
+ * tridiagonal already, so pn_sigma_max meets T's close eigenvalue pairs, where Laguerre's
+ * step on det(xI − T) can stop short or jump past the pair (found so, 0.4 relative, before
+ * the Sturm counts that confirm it). Reference: λ_max(H) by LAPACK's dsterf (QL, an
+ * independent algorithm), and σ̄ of R by one-sided Jacobi; 1e-14 of σ̄. */
+static void test_sigma_max_with_close_pairs(void **state)
+{
+	(void)state;
+	enum { MAXK = 24 };
+	static const double coupling[] = {0.0, 1e-300, 1e-17, 1e-15, 1e-13, 1e-8, 1e-4};
+	unsigned long long seed = 11;
+	double work[2 * (MAXK * MAXK + MAXK * MAXK + 4 * MAXK)];
+	assert_true(pn_sigma_work_size(MAXK, MAXK) <= sizeof work / sizeof work[0]);
+	for (int trial = 0; trial < 2000; trial++) {
+		int half = 1 + trial % (MAXK / 2), k = 2 * half;
+		double d[MAXK], e[MAXK], H[MAXK * MAXK] = {0}, G[2 * MAXK * MAXK] = {0};
+		for (int i = 0; i < half; i++)
+			d[i] = d[i + half] = fabs(rnd(&seed));
+		for (int i = 0; i + 1 < half; i++)
+			e[i] = e[i + half] = fabs(rnd(&seed));
+		e[half - 1] = coupling[(trial / (MAXK / 2)) % 7];
+		double ev[MAXK], off[MAXK];
+		memcpy(ev, d, sizeof(double) * k);
+		memcpy(off, e, sizeof(double) * (k - 1));
+		assert_int_equal(LAPACKE_dsterf(k, ev, off), 0);   /* ascending */
+		double shift = 0.1 - ev[0];                          /* H = T + sI, λ_min(H) = 0.1 */
+		for (int i = 0; i < k; i++) {
+			AT(H, k, i, i) = d[i] + shift;
+			if (i + 1 < k)
+				AT(H, k, i, i + 1) = AT(H, k, i + 1, i) = e[i];
+		}
+		assert_int_equal(LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', k, H, k), 0);
+		for (int j = 0; j < k; j++)
+			for (int i = 0; i <= j; i++)
+				G[2 * (i + k * j)] = AT(H, k, i, j);
+		double smax, sv[MAXK];
+		assert_int_equal(pn_sigma_max(k, k, G, &smax, work), PN_OK);
+		assert_int_equal(pn_sigma_small(k, k, G, sv, work), PN_OK);
+		assert_close(smax, sqrt(ev[k - 1] + shift), 1e-14, 0.0);
+		assert_close(smax, sv[0], 1e-14, 0.0);
+	}
 }
 
 /* m x'' + c x' + k x = u, y = x: 1/|k − mω² + jcω| peaks at ωn sqrt(1 − 2ζ²). */
@@ -326,6 +390,7 @@ int main(void)
 		cmocka_unit_test(test_pole_reported_first_in_order),
 		cmocka_unit_test(test_sigma_of_diagonal_system),
 		cmocka_unit_test(test_small_svd_of_known_matrices),
+		cmocka_unit_test(test_sigma_max_with_close_pairs),
 		cmocka_unit_test(test_peak_of_mass_spring_damper),
 		cmocka_unit_test(test_mag_phase),
 	};
