@@ -47,30 +47,78 @@ static int finite_all(const double *a, size_t n)
 	return 1;
 }
 
-/* Rotates columns p, q of W (length r) to orthogonality; returns 1 if they were not. */
+static double sum_squares(int n, const double complex *x)
+{
+	double s = 0.0;
+	for (int i = 0; i < n; i++)
+		s += creal(x[i]) * creal(x[i]) + cimag(x[i]) * cimag(x[i]);
+	return s;
+}
+
+static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
+
+/* Scales W (n entries) by the power of two that brings its largest component into
+ * [0.5, 1): exact, and it keeps sums of squares from overflowing or losing σ̄ to underflow.
+ * Returns the exponent that undoes it (0 for a zero W). */
+static int scale_to_unit(size_t n, double complex *W)
+{
+	double top = 0.0;
+	for (size_t i = 0; i < n; i++)
+		top = fmax(top, fmax(fabs(creal(W[i])), fabs(cimag(W[i]))));
+	if (top == 0.0)
+		return 0;
+	int exponent;
+	frexp(top, &exponent);
+	for (size_t i = 0; i < n; i++)
+		W[i] = ldexp(creal(W[i]), -exponent) + ldexp(cimag(W[i]), -exponent) * I;
+	return exponent;
+}
+
+/* ‖x‖₂ with x scaled by its own largest component first, so that a column far below the
+ * largest (a small singular value) loses nothing to underflow. */
+static double column_norm(int n, const double complex *x)
+{
+	double top = 0.0, s = 0.0;
+	for (int i = 0; i < n; i++)
+		top = fmax(top, fmax(fabs(creal(x[i])), fabs(cimag(x[i]))));
+	if (top == 0.0)
+		return 0.0;
+	for (int i = 0; i < n; i++) {
+		double re = creal(x[i]) / top, im = cimag(x[i]) / top;
+		s += re * re + im * im;
+	}
+	return top * sqrt(s);
+}
+
+/* Rotates columns p, q of W (length r) to orthogonality; returns 1 if they were not.
+ * Real arithmetic throughout: C's complex multiply guards against inf and NaN (a library
+ * call per product) that cannot occur on the scaled, finite W. */
 static int rotate_pair(int r, double complex *p, double complex *q)
 {
-	double alpha = 0.0, beta = 0.0;
-	double complex gamma = 0.0;
+	double alpha = 0.0, beta = 0.0, gr = 0.0, gi = 0.0;   /* |p|², |q|², pᴴq */
 	for (int i = 0; i < r; i++) {
-		alpha += creal(p[i]) * creal(p[i]) + cimag(p[i]) * cimag(p[i]);
-		beta += creal(q[i]) * creal(q[i]) + cimag(q[i]) * cimag(q[i]);
-		gamma += conj(p[i]) * q[i];
+		double pr = creal(p[i]), pi = cimag(p[i]), qr = creal(q[i]), qi = cimag(q[i]);
+		alpha += pr * pr + pi * pi;
+		beta += qr * qr + qi * qi;
+		gr += pr * qr + pi * qi;
+		gi += pr * qi - pi * qr;
 	}
 	/* Orthogonal to the rounding of pᴴq itself (dgesvj's tolerance, sqrt(r) eps): a
 	 * tighter test can keep rotating on that noise for ever. */
-	double g = cabs(gamma);
+	double g = sqrt(gr * gr + gi * gi);
 	if (!(g > sqrt((double)r) * DBL_EPSILON * sqrt(alpha) * sqrt(beta)))
 		return 0;
-	/* q e^{-iφ} makes pᴴq real and positive; then a real Jacobi rotation zeroes it. */
-	double complex phase = conj(gamma) / g;
+	/* q e^{-iφ}, e^{-iφ} = conj(pᴴq)/g, makes pᴴq real and positive; then a real Jacobi
+	 * rotation zeroes it. */
+	double cr = gr / g, ci = -gi / g;
 	double zeta = (beta - alpha) / (2.0 * g);
 	double t = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
 	double c = 1.0 / sqrt(1.0 + t * t), s = c * t;
 	for (int i = 0; i < r; i++) {
-		double complex a = p[i], b = q[i] * phase;
-		p[i] = c * a - s * b;
-		q[i] = s * a + c * b;
+		double ar = creal(p[i]), ai = cimag(p[i]);
+		double br = creal(q[i]) * cr - cimag(q[i]) * ci, bi = creal(q[i]) * ci + cimag(q[i]) * cr;
+		p[i] = (c * ar - s * br) + (c * ai - s * bi) * I;
+		q[i] = (s * ar + c * br) + (s * ai + c * bi) * I;
 	}
 	return 1;
 }
@@ -102,18 +150,15 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 		return PN_ENOMEM;
 	int r, k, rotated = 1;
 	load_tall(ny, nu, G, W, &r, &k);
+	int exponent = scale_to_unit((size_t)r * (size_t)k, W);
 	for (int sweep = 0; rotated && sweep < JACOBI_MAX_SWEEPS; sweep++) {
 		rotated = 0;
 		for (int p = 0; p < k - 1; p++)
 			for (int q = p + 1; q < k; q++)
 				rotated |= rotate_pair(r, W + (size_t)r * (size_t)p, W + (size_t)r * (size_t)q);
 	}
-	for (int j = 0; j < k; j++) {
-		double s = 0.0;
-		for (int i = 0; i < r; i++)
-			s = hypot(s, cabs(W[(size_t)r * (size_t)j + (size_t)i]));
-		sv[j] = s;
-	}
+	for (int j = 0; j < k; j++)
+		sv[j] = ldexp(column_norm(r, W + (size_t)r * (size_t)j), exponent);
 	sort_descending(sv, k);
 	if (!work)
 		free(W);
@@ -121,33 +166,6 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 }
 
 /* ---- σ̄ only ------------------------------------------------------------------------ */
-
-static double sum_squares(int n, const double complex *x)
-{
-	double s = 0.0;
-	for (int i = 0; i < n; i++)
-		s += creal(x[i]) * creal(x[i]) + cimag(x[i]) * cimag(x[i]);
-	return s;
-}
-
-static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
-
-/* Scales W (n entries) by the power of two that brings its largest component into
- * [0.5, 1): exact, and it keeps sums of squares from overflowing or losing σ̄ to underflow.
- * Returns the exponent that undoes it (0 for a zero W). */
-static int scale_to_unit(size_t n, double complex *W)
-{
-	double top = 0.0;
-	for (size_t i = 0; i < n; i++)
-		top = fmax(top, fmax(fabs(creal(W[i])), fabs(cimag(W[i]))));
-	if (top == 0.0)
-		return 0;
-	int exponent;
-	frexp(top, &exponent);
-	for (size_t i = 0; i < n; i++)
-		W[i] = ldexp(creal(W[i]), -exponent) + ldexp(cimag(W[i]), -exponent) * I;
-	return exponent;
-}
 
 /* H = WᴴW (k x k, full Hermitian, column-major). */
 static void gram(int r, int k, const double complex *W, double complex *H)
