@@ -1,9 +1,10 @@
 #!/bin/sh
 # Frequency-sweep benchmark (issue 4): sigma_max(d -> acc) of the isolated RWA on the flexible
 # spacecraft, 2000 log-spaced frequencies from 1 Hz to 1 kHz x 41 wheel speeds (10 .. 50 Hz).
-# Prints wall time and microseconds per point of the Hessenberg path on 1 and on 2 threads,
-# and, in the same run, the ratio against the dense-LU path and the largest relative
-# difference between the two (goal 1e-9). When octave-cli with the control package is
+# Prints wall time and microseconds per point of pn_fr (the modal path when the eigenvector
+# basis is well conditioned, as here, else the balanced Hessenberg path) on 1 and on 2
+# threads, of the Hessenberg path alone, and, in the same run, the ratios against the
+# dense-LU path and the largest relative difference from it (goal 1e-9). When octave-cli with the control package is
 # installed, the same sweep by Octave's sigma() on the exported models gives the ratio the
 # issue asks for (goal: at least 20x faster single-threaded); otherwise that part is skipped.
 BUILD=${1:-build}

@@ -3,6 +3,7 @@
  * frequencies from 1 Hz to 1 kHz for each wheel speed Omega = 10, 11, ..., 50 Hz, by
  *   - pn_fr (the modal path when the eigenvector basis is well conditioned, else the balanced
  *     Hessenberg path; pn_sweep, PN_SWEEP_SIGMA_MAX) on 1 thread and on T,
+ *   - the Hessenberg path alone (pn_fr_use_hessenberg), on 1 thread,
  *   - the dense-LU oracle in the same run (pn_fr_dense, then the same σ̄),
  * printing wall times, microseconds per point, the ratios, and the largest relative
  * difference of each path from the dense one. Models are compiled once, outside the timings.
@@ -62,6 +63,30 @@ static double timed_sweep(int n_models, const pn_ss *models, int nf, const doubl
 	return t;
 }
 
+/* The Hessenberg path alone (pn_fr_use_hessenberg), one thread: what a model without a
+ * well-conditioned eigenvector basis costs. Returns seconds; the values go to out. */
+static double timed_hessenberg(int n_models, const pn_ss *models, int nf, const double *omega, double *out)
+{
+	int ny = models[0].ny, nu = models[0].nu;
+	double *G = malloc(sizeof(double) * 2 * (size_t)ny * (size_t)nu);
+	double *work = malloc(sizeof(double) * pn_sigma_work_size(ny, nu));
+	double t = now();
+	for (int m = 0; m < n_models; m++) {
+		pn_fr *fr;
+		if (pn_fr_create(&fr, &models[m]))
+			exit(1);
+		pn_fr_use_hessenberg(fr);
+		for (int k = 0; k < nf; k++)
+			if (pn_fr_eval(fr, omega[k], G, NULL) || pn_sigma_max(ny, nu, G, &out[(size_t)m * nf + k], work))
+				exit(1);
+		pn_fr_destroy(fr);
+	}
+	t = now() - t;
+	free(G);
+	free(work);
+	return t;
+}
+
 static double worst_difference(size_t n, const double *a, const double *ref)
 {
 	double worst = 0.0;
@@ -89,10 +114,11 @@ int main(int argc, char **argv)
 	for (int k = 0; k < nf; k++)
 		omega[k] = 6.283185307179586 * hz[k];
 	size_t points = (size_t)N_SPEEDS * (size_t)nf, size = sizeof(double) * points;
-	double *hess = malloc(size), *hess_t = malloc(size), *dense = malloc(size);
+	double *hess = malloc(size), *hess_t = malloc(size), *dense = malloc(size), *hess_only = malloc(size);
 	timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);   /* warm-up: page faults, caches */
 	double th = timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);
 	double tht = timed_sweep(N_SPEEDS, models, nf, omega, 0, threads, hess_t);
+	double ho = timed_hessenberg(N_SPEEDS, models, nf, omega, hess_only);
 	double td = timed_sweep(N_SPEEDS, models, nf, omega, 1, 1, dense);
 	char extra[160], what[64];
 	printf("model: %s, %d states; %d log frequencies 1 Hz .. 1 kHz x %d speeds = %zu points, sigma_max\n", file,
@@ -102,10 +128,12 @@ int main(int argc, char **argv)
 	snprintf(what, sizeof what, "pn_fr, %d threads", threads);
 	snprintf(extra, sizeof extra, "  (%.2fx the 1-thread run)", th / tht);
 	line(what, tht, points, extra);
+	snprintf(extra, sizeof extra, "  (%.1fx faster than dense LU)", td / ho);
+	line("Hessenberg path only, 1 thread", ho, points, extra);
 	line("dense LU (oracle), 1 thread", td, points, "");
-	double wh = worst_difference(points, hess, dense);
+	double wh = fmax(worst_difference(points, hess, dense), worst_difference(points, hess_only, dense));
 	int identical = !memcmp(hess, hess_t, size);
-	printf("largest |pn_fr - dense| / dense: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n", wh,
+	printf("largest |pn_fr - dense| / dense, both paths: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n", wh,
 	       threads, identical ? "bitwise identical to" : "DIFFERS from");
 	for (int k = 0; k < N_SPEEDS; k++)
 		pn_ss_destroy(&models[k]);
@@ -114,5 +142,6 @@ int main(int argc, char **argv)
 	free(hess);
 	free(hess_t);
 	free(dense);
+	free(hess_only);
 	return !(wh <= 1e-9 && identical);
 }

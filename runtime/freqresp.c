@@ -7,6 +7,8 @@
  * A 1-norm condition estimate (Hager/Higham, the steps of zlacn2) of jωI − H is computed at
  * every point:
  * a point on or numerically at a pole is refused with PN_EPOLE instead of producing inf/NaN.
+ * When the eigenvector basis of H is well conditioned, pn_fr_eval sums the modes instead
+ * (fr_modal.c), except at ω = 0.
  * pn_fr_dense is the dense-LU oracle (zgetrf/zgecon/zgetrs of jωI − A) for the tests. */
 #include "portnet.h"
 
