@@ -15,6 +15,7 @@
 #include "fr_modal.h"
 
 #include "portnet.h"
+#include "storage.h"
 
 #include <complex.h>
 #include <lapacke.h>
@@ -32,18 +33,6 @@ struct FrModal {
 	double *re, *im;      /* entries: this point's sum */
 	double kappa, hnorm;  /* |V|_1 |W|_1, |H|_1 */
 };
-
-static size_t count(int rows, int cols) { return (size_t)rows * (size_t)cols; }
-
-/* Zeroed storage that does not count an empty request (NULL) as a failure. */
-static void *take(size_t n, size_t size, int *failed)
-{
-	if (n == 0)
-		return NULL;
-	void *p = calloc(n, size);
-	*failed |= p == NULL;
-	return p;
-}
 
 void fr_modal_destroy(FrModal *m)
 {

@@ -13,6 +13,7 @@
 #include "portnet.h"
 
 #include "fr_modal.h"
+#include "storage.h"
 
 #include <complex.h>
 #include <float.h>
@@ -49,8 +50,6 @@ static int from_lapack(lapack_int info)
  * infinite or NaN, and every value that reaches here is finite (inputs are checked). */
 static double complex make_complex(double re, double im) { return re + im * I; }
 
-static size_t count(int rows, int cols) { return (size_t)rows * (size_t)cols; }
-
 static int ld(int rows) { return rows > 0 ? rows : 1; }
 
 static int matrix_ok(const double *m, int rows, int cols)
@@ -74,16 +73,6 @@ static int ss_ok(const pn_ss *s)
 	       && matrix_ok(s->C, s->ny, s->nx) && matrix_ok(s->D, s->ny, s->nu)
 	       && all_finite(s->A, count(s->nx, s->nx)) && all_finite(s->B, count(s->nx, s->nu))
 	       && all_finite(s->C, count(s->ny, s->nx)) && all_finite(s->D, count(s->ny, s->nu));
-}
-
-/* Zeroed storage that does not count an empty request (NULL) as a failure. */
-static void *take(size_t n, size_t size, int *failed)
-{
-	if (n == 0)
-		return NULL;
-	void *p = calloc(n, size);
-	*failed |= p == NULL;
-	return p;
 }
 
 static int response_to_user(int ny, int nu, const double complex *G, double *out)

@@ -3,6 +3,7 @@
  * diagram (MODEL.md §5). Dense products are small loops (cblas is not guaranteed);
  * factorisations and condition numbers are LAPACKE (dgetrf, dgecon, dgetrs). */
 #include "portnet.h"
+#include "storage.h"
 
 #include <lapacke.h>
 #include <stdlib.h>
@@ -18,8 +19,6 @@ static int from_lapack(lapack_int info)
 }
 
 static int ld(int rows) { return rows > 0 ? rows : 1; }
-
-static size_t count(int rows, int cols) { return (size_t)rows * (size_t)cols; }
 
 /* A matrix of positive size must exist; an empty one may be NULL. */
 static int matrix_ok(const double *m, int rows, int cols)
