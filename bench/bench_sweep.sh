@@ -24,11 +24,16 @@ while [ $speed -le 50 ]; do
 	"$BUILD/portnet" export "$net" --format m --from d --to acc --param Omega=$speed -o "$dir/model_$speed.m"
 	speed=$((speed + 1))
 done
-us=$(awk '/^pn_fr.*, 1 thread/ { for (i = 2; i <= NF; i++) if ($i == "us/point") print $(i - 1) }' "$dir/sweep_bench.txt")
+per_point() {
+	awk -v line="$1" '$0 ~ line { for (i = 2; i <= NF; i++) if ($i == "us/point") print $(i - 1) }' "$dir/sweep_bench.txt"
+}
+us=$(per_point '^pn_fr .*, 1 thread')
+us_all=$(per_point '^all .*, 1 thread')
 octave-cli --no-gui --eval "
   pkg load control; w = 2 * pi * logspace(0, 3, 2000); t = 0;
   for s = 10:50
     run(sprintf('$dir/model_%d.m', s)); sys = ss(A, B, C, D);
     tic; sv = sigma(sys, w); t = t + toc;
   end
-  printf('octave sigma()       : %8.3f s  %7.2f us/point  (portnet 1 thread is %.1fx faster)\n', t, 1e6 * t / (41 * 2000), 1e6 * t / (41 * 2000) / $us);"
+  per = 1e6 * t / (41 * 2000);
+  printf('octave sigma()       : %8.3f s  %7.2f us/point  (portnet 1 thread is %.1fx faster on sigma_max, %.1fx on all singular values)\n', t, per, per / $us, per / $us_all);"

@@ -5,6 +5,8 @@
  *     Hessenberg path; pn_sweep, PN_SWEEP_SIGMA_MAX) on 1 thread and on T,
  *   - the Hessenberg path alone (pn_fr_use_hessenberg), on 1 thread,
  *   - the dense-LU oracle in the same run (pn_fr_dense, then the same σ̄),
+ *   - all the singular values (PN_SWEEP_SIGMA, one-sided Jacobi), which Octave's sigma()
+ *     computes, on 1 thread,
  * printing wall times, microseconds per point, the ratios, and the largest relative
  * difference of each path from the dense one. Models are compiled once, outside the timings.
  * Usage: sweep_bench [NETLIST [N [THREADS]]] */
@@ -50,9 +52,9 @@ static int compile_speeds(const char *file, int n_speeds, pn_ss *models)
 }
 
 static double timed_sweep(int n_models, const pn_ss *models, int nf, const double *omega,
-                          int dense, int threads, double *out)
+                          int what, int dense, int threads, double *out)
 {
-	pn_sweep_opts o = {PN_SWEEP_SIGMA_MAX, dense, threads};
+	pn_sweep_opts o = {what, dense, threads};
 	double t = now();
 	int status = pn_sweep(n_models, models, nf, omega, &o, out, NULL, NULL, NULL);
 	t = now() - t;
@@ -115,11 +117,15 @@ int main(int argc, char **argv)
 		omega[k] = 6.283185307179586 * hz[k];
 	size_t points = (size_t)N_SPEEDS * (size_t)nf, size = sizeof(double) * points;
 	double *hess = malloc(size), *hess_t = malloc(size), *dense = malloc(size), *hess_only = malloc(size);
-	timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);   /* warm-up: page faults, caches */
-	double th = timed_sweep(N_SPEEDS, models, nf, omega, 0, 1, hess);
-	double tht = timed_sweep(N_SPEEDS, models, nf, omega, 0, threads, hess_t);
+	const int smax = PN_SWEEP_SIGMA_MAX;
+	timed_sweep(N_SPEEDS, models, nf, omega, smax, 0, 1, hess);   /* warm-up: page faults, caches */
+	double th = timed_sweep(N_SPEEDS, models, nf, omega, smax, 0, 1, hess);
+	double tht = timed_sweep(N_SPEEDS, models, nf, omega, smax, 0, threads, hess_t);
 	double ho = timed_hessenberg(N_SPEEDS, models, nf, omega, hess_only);
-	double td = timed_sweep(N_SPEEDS, models, nf, omega, 1, 1, dense);
+	double td = timed_sweep(N_SPEEDS, models, nf, omega, smax, 1, 1, dense);
+	int width = pn_sweep_width(PN_SWEEP_SIGMA, models[0].ny, models[0].nu);
+	double *all = malloc(size * (size_t)width);
+	double ta = timed_sweep(N_SPEEDS, models, nf, omega, PN_SWEEP_SIGMA, 0, 1, all);
 	char extra[160], what[64];
 	printf("model: %s, %d states; %d log frequencies 1 Hz .. 1 kHz x %d speeds = %zu points, sigma_max\n", file,
 	       models[0].nx, nf, N_SPEEDS, points);
@@ -131,6 +137,8 @@ int main(int argc, char **argv)
 	snprintf(extra, sizeof extra, "  (%.1fx faster than dense LU)", td / ho);
 	line("Hessenberg path only, 1 thread", ho, points, extra);
 	line("dense LU (oracle), 1 thread", td, points, "");
+	snprintf(what, sizeof what, "all %d singular values (Jacobi), pn_fr, 1 thread", width);
+	line(what, ta, points, "");
 	double wh = fmax(worst_difference(points, hess, dense), worst_difference(points, hess_only, dense));
 	int identical = !memcmp(hess, hess_t, size);
 	printf("largest |pn_fr - dense| / dense, both paths: %.2e (goal 1e-9); %d-thread result %s the 1-thread one\n", wh,
@@ -143,5 +151,6 @@ int main(int argc, char **argv)
 	free(hess_t);
 	free(dense);
 	free(hess_only);
+	free(all);
 	return !(wh <= 1e-9 && identical);
 }
