@@ -20,6 +20,7 @@
 
 #include <complex.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,19 +59,25 @@ static double sum_squares(int n, const double complex *x)
 static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
 
 /* Scales W (n entries) by the power of two that brings its largest component into
- * [0.5, 1): exact, and it keeps sums of squares from overflowing or losing σ̄ to underflow.
- * Returns the exponent that undoes it (0 for a zero W). */
-static int scale_to_unit(size_t n, double complex *W)
+ * [0.5, 1), when that component is below 2^max_exponent: exact, and it keeps sums of
+ * squares from overflowing or losing σ̄ to underflow. Returns the exponent that undoes it
+ * (0 when W is zero or left as it is). */
+static int scale_to_unit(size_t n, double complex *W, int max_exponent)
 {
 	double top = 0.0;
-	for (size_t i = 0; i < n; i++)
-		top = fmax(top, fmax(fabs(creal(W[i])), fabs(cimag(W[i]))));
-	if (top == 0.0)
-		return 0;
+	for (size_t i = 0; i < n; i++) {
+		double a = fabs(creal(W[i])), b = fabs(cimag(W[i]));
+		top = a > top ? a : top;
+		top = b > top ? b : top;
+	}
 	int exponent;
 	frexp(top, &exponent);
+	if (top == 0.0 || exponent > max_exponent)
+		return 0;
+	/* by 2^-exponent in two halves, each representable even for a subnormal top */
+	double half = ldexp(1.0, -exponent / 2), rest = ldexp(1.0, -exponent - (-exponent / 2));
 	for (size_t i = 0; i < n; i++)
-		W[i] = ldexp(creal(W[i]), -exponent) + ldexp(cimag(W[i]), -exponent) * I;
+		W[i] = (creal(W[i]) * half) * rest + ((cimag(W[i]) * half) * rest) * I;
 	return exponent;
 }
 
@@ -90,9 +97,31 @@ static double column_norm(int n, const double complex *x)
 	return top * sqrt(s);
 }
 
+/* Squared norms inside which rotate_pair's plain sums of products can neither overflow nor
+ * underflow (cos >= sqrt(r) eps keeps the squared dot product above 1e-232). */
+#define PLAIN_LO 1e-100
+#define PLAIN_HI 1e100
+
+/* cos = pᴴq / (|p| |q|) (re, im) from p / |p| and q / |q|: for columns whose squared norms
+ * would leave the range of doubles. */
+static void cosine_scaled(int r, const double complex *p, const double complex *q, double np,
+                          double nq, double *cr, double *ci)
+{
+	double re = 0.0, im = 0.0;
+	for (int i = 0; i < r; i++) {
+		double pr = creal(p[i]) / np, pi = cimag(p[i]) / np, qr = creal(q[i]) / nq, qi = cimag(q[i]) / nq;
+		re += pr * qr + pi * qi;
+		im += pr * qi - pi * qr;
+	}
+	*cr = re;
+	*ci = im;
+}
+
 /* Rotates columns p, q of W (length r) to orthogonality; returns 1 if they were not.
  * Real arithmetic throughout: C's complex multiply guards against inf and NaN (a library
- * call per product) that cannot occur on the scaled, finite W. */
+ * call per product) that cannot occur here. The rotation is computed from the norms and the
+ * cosine of the angle between the columns, as dgesvj does, so that columns of any scale
+ * (a singular value 1e-200 below σ̄) are rotated exactly as unit ones would be. */
 static int rotate_pair(int r, double complex *p, double complex *q)
 {
 	double alpha = 0.0, beta = 0.0, gr = 0.0, gi = 0.0;   /* |p|², |q|², pᴴq */
@@ -103,20 +132,36 @@ static int rotate_pair(int r, double complex *p, double complex *q)
 		gr += pr * qr + pi * qi;
 		gi += pr * qi - pi * qr;
 	}
-	/* Orthogonal to the rounding of pᴴq itself (dgesvj's tolerance, sqrt(r) eps): a
+	double np, nq, cr, ci;
+	if (alpha >= PLAIN_LO && alpha <= PLAIN_HI && beta >= PLAIN_LO && beta <= PLAIN_HI) {
+		np = sqrt(alpha);
+		nq = sqrt(beta);
+		cr = gr / (np * nq);
+		ci = gi / (np * nq);
+	} else {
+		np = column_norm(r, p);
+		nq = column_norm(r, q);
+		if (np == 0.0 || nq == 0.0)
+			return 0;
+		cosine_scaled(r, p, q, np, nq, &cr, &ci);
+	}
+	/* Orthogonal to the rounding of the cosine itself (dgesvj's tolerance, sqrt(r) eps): a
 	 * tighter test can keep rotating on that noise for ever. */
-	double g = sqrt(gr * gr + gi * gi);
-	if (!(g > sqrt((double)r) * DBL_EPSILON * sqrt(alpha) * sqrt(beta)))
+	double cosine = sqrt(cr * cr + ci * ci);
+	if (!(cosine > sqrt((double)r) * DBL_EPSILON))
 		return 0;
-	/* q e^{-iφ}, e^{-iφ} = conj(pᴴq)/g, makes pᴴq real and positive; then a real Jacobi
-	 * rotation zeroes it. */
-	double cr = gr / g, ci = -gi / g;
-	double zeta = (beta - alpha) / (2.0 * g);
-	double t = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
+	/* q e^{-iφ}, e^{-iφ} = conj(pᴴq) / |pᴴq|, makes pᴴq real and positive; then a real
+	 * Jacobi rotation zeroes it: tan θ = t, t² + 2ζt − 1 = 0, ζ = (|q|² − |p|²) / (2|pᴴq|). */
+	double er = cr / cosine, ei = -ci / cosine;
+	double zeta = (nq / np - np / nq) / (2.0 * cosine);
+	double t = fabs(zeta) < 1e150 ? (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta))
+	                              : 0.5 / zeta;
+	if (t == 0.0)
+		return 0;   /* norms 1e300 apart: no rotation is representable */
 	double c = 1.0 / sqrt(1.0 + t * t), s = c * t;
 	for (int i = 0; i < r; i++) {
 		double ar = creal(p[i]), ai = cimag(p[i]);
-		double br = creal(q[i]) * cr - cimag(q[i]) * ci, bi = creal(q[i]) * ci + cimag(q[i]) * cr;
+		double br = creal(q[i]) * er - cimag(q[i]) * ei, bi = creal(q[i]) * ei + cimag(q[i]) * er;
 		p[i] = (c * ar - s * br) + (c * ai - s * bi) * I;
 		q[i] = (s * ar + c * br) + (s * ai + c * bi) * I;
 	}
@@ -150,7 +195,10 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 		return PN_ENOMEM;
 	int r, k, rotated = 1;
 	load_tall(ny, nu, G, W, &r, &k);
-	int exponent = scale_to_unit((size_t)r * (size_t)k, W);
+	/* Rotations of subnormal columns would round at their own scale and never settle: a
+	 * W whose largest entry is that small is scaled up first. Larger ones stay as they are
+	 * (scaling them down would push a singular value 1e300 below σ̄ into the subnormals). */
+	int exponent = scale_to_unit((size_t)r * (size_t)k, W, -400);
 	for (int sweep = 0; rotated && sweep < JACOBI_MAX_SWEEPS; sweep++) {
 		rotated = 0;
 		for (int p = 0; p < k - 1; p++)
@@ -260,7 +308,8 @@ static double bisect_largest(int k, const double *d, const double *e, double lo,
 
 /* q(x) = det(xI − T) and its first two derivatives by the three-term recurrence (Wilkinson:
  * backward stable for a symmetric tridiagonal). A common scale factor, which Laguerre's step
- * does not see, keeps them in range for any k. */
+ * does not see, keeps them in range for any k, above and below (a long block in a tight
+ * cluster would otherwise underflow to q = q' = 0 and stop the iteration early). */
 static void characteristic(int k, const double *d, const double *e, double x, double q[3])
 {
 	double p0 = 1.0, p1 = 0.0, p2 = 0.0;          /* q_i, q_i', q_i'' */
@@ -270,9 +319,15 @@ static void characteristic(int k, const double *d, const double *e, double x, do
 		double n0 = t * p0 - e2 * m0, n1 = p0 + t * p1 - e2 * m1, n2 = 2.0 * p1 + t * p2 - e2 * m2;
 		m0 = p0, m1 = p1, m2 = p2;
 		p0 = n0, p1 = n1, p2 = n2;
-		if (fabs(p0) > 1e150 || fabs(p1) > 1e150 || fabs(p2) > 1e150) {
-			p0 *= 1e-150, p1 *= 1e-150, p2 *= 1e-150;
-			m0 *= 1e-150, m1 *= 1e-150, m2 *= 1e-150;
+		double a0 = fabs(p0), a1 = fabs(p1), a2 = fabs(p2);
+		double f = 1.0;
+		if (a0 > 1e150 || a1 > 1e150 || a2 > 1e150)
+			f = 1e-150;
+		else if (a0 < 1e-150 && a1 < 1e-150 && a2 < 1e-150 && (a0 > 0.0 || a1 > 0.0 || a2 > 0.0))
+			f = 1e150;
+		if (f != 1.0) {
+			p0 *= f, p1 *= f, p2 *= f;
+			m0 *= f, m1 *= f, m2 *= f;
 		}
 	}
 	q[0] = p0, q[1] = p1, q[2] = p2;
@@ -373,7 +428,7 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	double complex *H = W + (size_t)r * k, *v = H + (size_t)k * k, *w = v + k;
 	double *d = (double *)(w + k), *e = d + k;
 	load_tall(ny, nu, G, W, &r, &k);
-	int exponent = scale_to_unit((size_t)r * (size_t)k, W);
+	int exponent = scale_to_unit((size_t)r * (size_t)k, W, INT_MAX);
 	double value;
 	if (k == 1) {
 		value = sqrt(sum_squares(r, W));

@@ -289,47 +289,119 @@ static void test_small_svd_of_known_matrices(void **state)
 	assert_int_equal(pn_sigma_small(-1, 2, zero, zero, NULL), PN_EARG);
 }
 
-/* σ̄ of G = R, R the Cholesky factor of H = T + sI, T symmetric tridiagonal made of two
- * equal random blocks joined by a coupling c = 0, 1e-15 .. 1e-4: GᴴG = H is (to rounding)
- * tridiagonal already, so pn_sigma_max meets T's close eigenvalue pairs, where Laguerre's
- * step on det(xI − T) can stop short or jump past the pair (found so, 0.4 relative, before
- * the Sturm counts that confirm it). Reference: λ_max(H) by LAPACK's dsterf (QL, an
- * independent algorithm), and σ̄ of R by one-sided Jacobi; 1e-14 of σ̄. */
+enum { GRAM_MAXK = 50 };
+
+/* σ̄ of G = R, R the Cholesky factor of H = T + sI (s puts λ_min(H) at 0.1), T the symmetric
+ * tridiagonal (d, e) of k rows: GᴴG = H is (to rounding) tridiagonal already, so
+ * pn_sigma_max meets T's eigenvalue structure itself. Reference: λ_max(H) by LAPACK's dsterf
+ * (QL, an independent algorithm), and σ̄ of R by one-sided Jacobi; 1e-14 of σ̄. */
+static void check_gram_of_tridiagonal(int k, const double *d, const double *e)
+{
+	static double work[2 * (2 * GRAM_MAXK * GRAM_MAXK + 4 * GRAM_MAXK)];
+	double H[GRAM_MAXK * GRAM_MAXK] = {0}, G[2 * GRAM_MAXK * GRAM_MAXK] = {0};
+	double ev[GRAM_MAXK], off[GRAM_MAXK];
+	assert_true(k <= GRAM_MAXK && pn_sigma_work_size(k, k) <= sizeof work / sizeof work[0]);
+	memcpy(ev, d, sizeof(double) * k);
+	memcpy(off, e, sizeof(double) * (k - 1));
+	assert_int_equal(LAPACKE_dsterf(k, ev, off), 0);   /* ascending */
+	double shift = 0.1 - ev[0];
+	for (int i = 0; i < k; i++) {
+		AT(H, k, i, i) = d[i] + shift;
+		if (i + 1 < k)
+			AT(H, k, i, i + 1) = AT(H, k, i + 1, i) = e[i];
+	}
+	assert_int_equal(LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', k, H, k), 0);
+	for (int j = 0; j < k; j++)
+		for (int i = 0; i <= j; i++)
+			G[2 * (i + k * j)] = AT(H, k, i, j);
+	double smax, sv[GRAM_MAXK];
+	assert_int_equal(pn_sigma_max(k, k, G, &smax, work), PN_OK);
+	assert_int_equal(pn_sigma_small(k, k, G, sv, work), PN_OK);
+	assert_close(smax, sqrt(ev[k - 1] + shift), 1e-14, 0.0);
+	assert_close(smax, sv[0], 1e-14, 0.0);
+}
+
+/* Where Laguerre's step on det(xI − T) goes wrong in floating point:
+ *  - two equal random blocks joined by a coupling c = 0, 1e-15 .. 1e-4 (close eigenvalue
+ *    pairs: a step can stop short or jump past the pair, found so, 0.4 relative, before the
+ *    Sturm counts that confirm it);
+ *  - long blocks (k = 10 .. 50) of d ≈ 1 and e = 1e-14 .. 1e-10 (a tight cluster, where q
+ *    and q' underflowed to zero and stopped the iteration 90 eps short before the
+ *    recurrence rescaled upwards too). */
 static void test_sigma_max_with_close_pairs(void **state)
 {
 	(void)state;
-	enum { MAXK = 24 };
 	static const double coupling[] = {0.0, 1e-300, 1e-17, 1e-15, 1e-13, 1e-8, 1e-4};
 	unsigned long long seed = 11;
-	double work[2 * (MAXK * MAXK + MAXK * MAXK + 4 * MAXK)];
-	assert_true(pn_sigma_work_size(MAXK, MAXK) <= sizeof work / sizeof work[0]);
+	double d[GRAM_MAXK], e[GRAM_MAXK];
 	for (int trial = 0; trial < 2000; trial++) {
-		int half = 1 + trial % (MAXK / 2), k = 2 * half;
-		double d[MAXK], e[MAXK], H[MAXK * MAXK] = {0}, G[2 * MAXK * MAXK] = {0};
+		int half = 1 + trial % 12, k = 2 * half;
 		for (int i = 0; i < half; i++)
 			d[i] = d[i + half] = fabs(rnd(&seed));
 		for (int i = 0; i + 1 < half; i++)
 			e[i] = e[i + half] = fabs(rnd(&seed));
-		e[half - 1] = coupling[(trial / (MAXK / 2)) % 7];
-		double ev[MAXK], off[MAXK];
-		memcpy(ev, d, sizeof(double) * k);
-		memcpy(off, e, sizeof(double) * (k - 1));
-		assert_int_equal(LAPACKE_dsterf(k, ev, off), 0);   /* ascending */
-		double shift = 0.1 - ev[0];                          /* H = T + sI, λ_min(H) = 0.1 */
+		e[half - 1] = coupling[(trial / 12) % 7];
+		check_gram_of_tridiagonal(k, d, e);
+	}
+	static double G[2 * GRAM_MAXK * GRAM_MAXK], work[2 * (2 * GRAM_MAXK * GRAM_MAXK + 4 * GRAM_MAXK)];
+	for (int trial = 0; trial < 4000; trial++) {
+		/* G upper bidiagonal, diagonal 1 + 1e-13 r, superdiagonal 1e-14 .. 1e-10: GᴴG is the
+		 * tight tridiagonal itself. Reference: Jacobi on G, 4e-15 (18 eps; the cases the
+		 * underflow spoiled were off by 40 eps in σ̄, about one in a thousand). */
+		int k = 10 + trial % 41;
+		memset(G, 0, sizeof(double) * 2 * k * k);
 		for (int i = 0; i < k; i++) {
-			AT(H, k, i, i) = d[i] + shift;
+			G[2 * (i + k * i)] = 1.0 + 1e-13 * fabs(rnd(&seed));
 			if (i + 1 < k)
-				AT(H, k, i, i + 1) = AT(H, k, i + 1, i) = e[i];
+				G[2 * (i + k * (i + 1))] = pow(10.0, -12.0 + 2.0 * rnd(&seed));
 		}
-		assert_int_equal(LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', k, H, k), 0);
-		for (int j = 0; j < k; j++)
-			for (int i = 0; i <= j; i++)
-				G[2 * (i + k * j)] = AT(H, k, i, j);
-		double smax, sv[MAXK];
+		double smax, sv[GRAM_MAXK];
 		assert_int_equal(pn_sigma_max(k, k, G, &smax, work), PN_OK);
 		assert_int_equal(pn_sigma_small(k, k, G, sv, work), PN_OK);
-		assert_close(smax, sqrt(ev[k - 1] + shift), 1e-14, 0.0);
-		assert_close(smax, sv[0], 1e-14, 0.0);
+		assert_close(smax, sv[0], 4e-15, 0.0);
+	}
+}
+
+/* Scale. G = [1 e; 0 e]: σ₁σ₂ = |det G| = e and σ₁² + σ₂² = 1 + 2e², so σ₂ = e / σ₁ to the
+ * last bit for e = 1e-100 .. 1e-200 (the squared norms leave the range of doubles: the
+ * rotation must come from norms and cosines). diag(1e300, 1e-20) exactly. A matrix of
+ * subnormal entries against the same one times 2^1100 (exact, so σ scales exactly), and σ̄
+ * of a random matrix times 2^±990. All 1e-14 relative. */
+static void test_sigma_at_extreme_scales(void **state)
+{
+	(void)state;
+	double sv[4], smax;
+	for (double e = 1e-100; e > 1e-201; e *= 1e-10) {
+		double G[8] = {1, 0, 0, 0, e, 0, e, 0};
+		assert_int_equal(pn_sigma_small(2, 2, G, sv, NULL), PN_OK);
+		double s1 = sqrt(0.5 * (1 + 2 * e * e + sqrt((1 + 2 * e * e) * (1 + 2 * e * e) - 4 * e * e)));
+		assert_close(sv[0], s1, 1e-14, 0.0);
+		assert_close(sv[1], e / s1, 1e-14, 0.0);
+		assert_int_equal(pn_sigma_max(2, 2, G, &smax, NULL), PN_OK);
+		assert_close(smax, s1, 1e-14, 0.0);
+	}
+	double D[8] = {1e300, 0, 0, 0, 0, 0, 1e-20, 0};
+	assert_int_equal(pn_sigma_small(2, 2, D, sv, NULL), PN_OK);
+	assert_close(sv[0], 1e300, 1e-15, 0.0);
+	assert_close(sv[1], 1e-20, 1e-15, 0.0);
+	unsigned long long seed = 99;
+	double T[12], big[12], ref[3], tv[3];
+	for (int i = 0; i < 12; i++) {
+		T[i] = rnd(&seed) * 1e-309;            /* subnormal */
+		big[i] = ldexp(T[i], 1100);
+	}
+	assert_int_equal(pn_sigma_small(3, 2, T, tv, NULL), PN_OK);
+	assert_int_equal(pn_sigma_small(3, 2, big, ref, NULL), PN_OK);
+	for (int i = 0; i < 2; i++)
+		assert_close(ldexp(tv[i], 1100), ref[i], 1e-14, 0.0);
+	for (int i = 0; i < 12; i++)
+		T[i] = rnd(&seed);
+	assert_int_equal(pn_sigma_max(3, 2, T, &ref[0], NULL), PN_OK);
+	for (int x = -990; x <= 990; x += 1980) {
+		for (int i = 0; i < 12; i++)
+			big[i] = ldexp(T[i], x);
+		assert_int_equal(pn_sigma_max(3, 2, big, &smax, NULL), PN_OK);
+		assert_close(ldexp(smax, -x), ref[0], 1e-14, 0.0);
 	}
 }
 
@@ -391,6 +463,7 @@ int main(void)
 		cmocka_unit_test(test_sigma_of_diagonal_system),
 		cmocka_unit_test(test_small_svd_of_known_matrices),
 		cmocka_unit_test(test_sigma_max_with_close_pairs),
+		cmocka_unit_test(test_sigma_at_extreme_scales),
 		cmocka_unit_test(test_peak_of_mass_spring_damper),
 		cmocka_unit_test(test_mag_phase),
 	};
