@@ -180,27 +180,66 @@ int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const
 	return status;
 }
 
-/* The multipliers of term t at jω, and the squared distance from jω to its nearer pole.
- * Real λ: a R, so Re += ar Rr − ai Ri, Im += ai Rr + ar Ri. A pair: a R + conj(b R), so
- * Re += (ar + br) Rr − (ai + bi) Ri, Im += (ai − bi) Rr + (ar − br) Ri. */
-static double multipliers(double lr, double li, double omega, double *coef)
+/* Squared distances inside which x / (x² + y²) is computed as written; outside (|ω| or |λ|
+ * beyond 1e145, or both below 1e-145) reciprocal() scales. */
+#define PLAIN_LO 1e-290
+#define PLAIN_HI 1e290
+
+/* 1 / (x + jy) by Smith's scaled division, and |x + jy|: no overflow or underflow on the way. */
+static double reciprocal(double x, double y, double *re, double *im)
 {
-	double x = -lr, y1 = omega - li, m1 = x * x + y1 * y1;   /* jω − λ = x + j y1 */
-	double ar = x / m1, ai = -y1 / m1;
+	if (fabs(x) >= fabs(y)) {
+		double r = y / x, den = x + y * r;
+		*re = 1.0 / den;
+		*im = -r / den;
+	} else {
+		double r = x / y, den = y + x * r;
+		*re = r / den;
+		*im = -1.0 / den;
+	}
+	return hypot(x, y);
+}
+
+/* 1 / (x + jy) into (re, im); returns the distance |x + jy|, squared when *squared is set
+ * (the common case: no square root per term). */
+static double inverse(double x, double y, double *re, double *im, int *squared)
+{
+	double m = x * x + y * y;
+	*squared = m >= PLAIN_LO && m <= PLAIN_HI;
+	if (!*squared)
+		return reciprocal(x, y, re, im);
+	*re = x / m;
+	*im = -y / m;
+	return m;
+}
+
+/* The multipliers of term t at jω, and the distance from jω to its nearer pole, squared
+ * when *squared is set. Real λ: a R, so Re += ar Rr − ai Ri, Im += ai Rr + ar Ri. A pair:
+ * a R + conj(b R), so Re += (ar + br) Rr − (ai + bi) Ri, Im += (ai − bi) Rr + (ar − br) Ri. */
+static double multipliers(double lr, double li, double omega, double *coef, int *squared)
+{
+	double ar, ai;
+	double d1 = inverse(-lr, omega - li, &ar, &ai, squared);   /* jω − λ */
 	if (li == 0.0) {
 		coef[0] = ar;
 		coef[1] = -ai;
 		coef[2] = ai;
 		coef[3] = ar;
-		return m1;
+		return d1;
 	}
-	double y2 = -omega - li, m2 = x * x + y2 * y2;           /* −jω − λ = x + j y2 */
-	double br = x / m2, bi = -y2 / m2;
+	double br, bi;
+	int squared2;
+	double d2 = inverse(-lr, -omega - li, &br, &bi, &squared2);   /* −jω − λ */
 	coef[0] = ar + br;
 	coef[1] = -(ai + bi);
 	coef[2] = ai - bi;
 	coef[3] = ar - br;
-	return m1 < m2 ? m1 : m2;
+	if (*squared != squared2) {   /* compare distances, not a distance with a square */
+		d1 = *squared ? sqrt(d1) : d1;
+		d2 = squared2 ? sqrt(d2) : d2;
+		*squared = 0;
+	}
+	return d1 < d2 ? d1 : d2;
 }
 
 static void accumulate(int entries, const double *coef, const double *restrict rr,
@@ -215,12 +254,16 @@ static void accumulate(int entries, const double *coef, const double *restrict r
 
 int fr_modal_eval(FrModal *m, double omega, double *G, double *rcond)
 {
-	double nearest = INFINITY;
+	double near2 = INFINITY, near = INFINITY;   /* squared distances, and plain ones */
 	for (int t = 0; t < m->terms; t++) {
-		double d2 = multipliers(m->lr[t], m->li[t], omega, m->coef + 4 * t);
-		nearest = d2 < nearest ? d2 : nearest;
+		int squared;
+		double d = multipliers(m->lr[t], m->li[t], omega, m->coef + 4 * t, &squared);
+		if (squared)
+			near2 = d < near2 ? d : near2;
+		else
+			near = d < near ? d : near;
 	}
-	*rcond = sqrt(nearest) / (m->kappa * (fabs(omega) + m->hnorm));
+	*rcond = fmin(sqrt(near2), near) / (m->kappa * (fabs(omega) + m->hnorm));
 	if (!(*rcond >= PN_FR_RCOND_TOL))
 		return PN_EPOLE;
 	int entries = m->entries;

@@ -166,7 +166,8 @@ static void test_both_paths_match_dense(void **state)
 /* The modal path's real terms beside its pairs: three lightly damped oscillators, an
  * overdamped one (ζ = 3: two real poles), two first-order lags and a pole at −40 Hz, in a
  * random basis. Modal against dense at each resonance, between, on the real poles' corner
- * frequencies and at negative frequencies (1e-10 of max |G|, as the other comparisons). */
+ * frequencies, at negative frequencies and at scales where |jω − λ|² over- or underflows
+ * (1e-10 of max |G|, as the other comparisons). */
 static void test_modal_with_real_poles(void **state)
 {
 	(void)state;
@@ -201,6 +202,18 @@ static void test_modal_with_real_poles(void **state)
 	static const double corner_hz[] = {0.3, 12.0, 40.0, 0.686291501015239, 23.31370849898476, -0.3, 1e-3, 1e3};
 	for (size_t i = 0; i < sizeof corner_hz / sizeof corner_hz[0]; i++)
 		assert_paths_agree(&sys, fr, two_pi * corner_hz[i]);
+	/* where |jω − λ|² leaves the doubles: ω = ±1e200, and the whole system slowed down by
+	 * 1e-200 (poles and frequencies near 1e-199, G 1e200 times larger) */
+	assert_paths_agree(&sys, fr, 1e200);
+	assert_paths_agree(&sys, fr, -1e200);
+	pn_fr_destroy(fr);
+	for (int i = 0; i < n * n; i++)
+		sys.A[i] *= 1e-200;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	assert_int_equal(pn_fr_is_modal(fr), 1);
+	for (int k = 0; k < 3; k++)
+		assert_paths_agree(&sys, fr, 1e-200 * two_pi * hz[k] * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
+	assert_paths_agree(&sys, fr, 1e-200 * two_pi * 0.3);
 	pn_fr_destroy(fr);
 	pn_ss_destroy(&sys);
 }
