@@ -103,8 +103,7 @@ static int point(pn_fr *fr, const pn_ss *sys, double omega, int what, PointBuffe
 
 typedef struct {
 	int model, first, last;    /* frequencies first .. last-1 */
-	pn_fr *fr;                 /* NULL on the dense path */
-	int unmade;                /* pn_fr_create failed: the item is not run */
+	pn_fr *fr;                 /* NULL on the dense path, or when pn_fr_create failed */
 } Item;
 
 typedef struct {
@@ -128,7 +127,9 @@ static int take_item(Sweep *s)
 	while (s->next_item >= s->made && s->made < s->n_items)
 		pthread_cond_wait(&s->made_more, &s->lock);
 	int i = s->next_item < s->n_items ? s->next_item++ : -1;
-	int skip = i >= 0 && ((s->bad_item >= 0 && i > s->bad_item) || s->items[i].unmade);
+	/* an item without its workspace must not run: it would take the dense path, LAPACK
+	 * on a worker thread */
+	int skip = i >= 0 && ((s->bad_item >= 0 && i > s->bad_item) || (!s->dense && !s->items[i].fr));
 	pthread_mutex_unlock(&s->lock);
 	return skip ? -2 : i;
 }
@@ -151,21 +152,23 @@ static void record_failure(Sweep *s, int item, int freq, int status)
 }
 
 /* On the calling thread: each item's workspace in turn, published as it is made. After a
- * failure the later items are not made (nor run: they come after the first failure). */
+ * failure, the workers' or its own, the later items are not made (nor run: they come after
+ * the first failure). */
 static void make_workspaces(Sweep *s)
 {
 	for (int i = 0; i < s->n_items; i++) {
 		Item *it = &s->items[i];
-		int status = s->dense ? PN_OK : pn_fr_create(&it->fr, &s->models[it->model]);
 		pthread_mutex_lock(&s->lock);
-		if (status) {
-			it->unmade = 1;
+		int stop = s->bad_item >= 0 && s->bad_item < i;
+		pthread_mutex_unlock(&s->lock);
+		int status = s->dense || stop ? PN_OK : pn_fr_create(&it->fr, &s->models[it->model]);
+		pthread_mutex_lock(&s->lock);
+		if (status)
 			note_failure(s, i, it->first, status);
-		}
-		s->made = status ? s->n_items : i + 1;
+		s->made = status || stop ? s->n_items : i + 1;
 		pthread_cond_broadcast(&s->made_more);
 		pthread_mutex_unlock(&s->lock);
-		if (status)
+		if (status || stop)
 			return;
 	}
 }
@@ -357,12 +360,14 @@ static int refine(Gain *g, double lo, double mid, double g_mid, double hi, doubl
 			status = gain_at(g, logs ? exp(d) : d, &fd);
 		}
 	}
+	if (status)
+		return status;
 	double x = fc > fd ? c : d, f = fc > fd ? fc : fd;
-	if (!status && f > *g_best) {
+	if (f > *g_best) {
 		*w_best = logs ? exp(x) : x;
 		*g_best = f;
 	}
-	return status;
+	return PN_OK;
 }
 
 static int by_value(const void *pa, const void *pb)
