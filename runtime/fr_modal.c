@@ -180,6 +180,35 @@ int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const
 	return status;
 }
 
+static void copy_doubles(double *dst, const double *src, size_t n)
+{
+	if (n > 0)
+		memcpy(dst, src, sizeof(double) * n);
+}
+
+int fr_modal_copy(FrModal **out, const FrModal *src)
+{
+	*out = NULL;
+	if (src == NULL)
+		return PN_OK;
+	FrModal *m = calloc(1, sizeof *m);
+	int status = m ? allocate(m, src->terms, src->entries) : PN_ENOMEM;
+	if (status != PN_OK) {
+		fr_modal_destroy(m);
+		return status;
+	}
+	m->terms = src->terms;
+	m->kappa = src->kappa;
+	m->hnorm = src->hnorm;
+	copy_doubles(m->lr, src->lr, (size_t)src->terms);
+	copy_doubles(m->li, src->li, (size_t)src->terms);
+	copy_doubles(m->Rr, src->Rr, count(src->terms, src->entries));
+	copy_doubles(m->Ri, src->Ri, count(src->terms, src->entries));
+	copy_doubles(m->D, src->D, (size_t)src->entries);
+	*out = m;
+	return PN_OK;
+}
+
 /* Squared distances inside which x / (x² + y²) is computed as written; outside (|ω| or |λ|
  * beyond 1e145, or both below 1e-145) reciprocal() scales. */
 #define PLAIN_LO 1e-290

@@ -439,6 +439,37 @@ static int allocate(struct pn_fr *fr)
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
+int pn_fr_copy(pn_fr **out, const pn_fr *src)
+{
+	if (out == NULL)
+		return PN_EARG;
+	*out = NULL;
+	if (src == NULL)
+		return PN_EARG;
+	struct pn_fr *fr = calloc(1, sizeof *fr);
+	if (fr == NULL)
+		return PN_ENOMEM;
+	fr->nx = src->nx;
+	fr->nu = src->nu;
+	fr->ny = src->ny;
+	int n = fr->nx, status = allocate(fr);
+	if (status == PN_OK) {
+		const struct { double *dst; const double *src; size_t n; } parts[4] = {
+			{fr->H, src->H, count(n, n)}, {fr->B, src->B, count(n, fr->nu)},
+			{fr->C, src->C, count(fr->ny, n)}, {fr->D, src->D, count(fr->ny, fr->nu)}};
+		for (int i = 0; i < 4; i++)
+			if (parts[i].n > 0)
+				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
+		status = fr_modal_copy(&fr->modal, src->modal);
+	}
+	if (status != PN_OK) {
+		pn_fr_destroy(fr);
+		return status;
+	}
+	*out = fr;
+	return PN_OK;
+}
+
 void pn_fr_use_hessenberg(pn_fr *fr)
 {
 	if (fr) {

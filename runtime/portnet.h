@@ -191,6 +191,10 @@ typedef struct pn_fr pn_fr;
 int pn_fr_create(pn_fr **fr, const pn_ss *sys);
 /* Frees a workspace; NULL is allowed. */
 void pn_fr_destroy(pn_fr *fr);
+/* *fr = a second workspace for the same model (another thread's), without redoing the
+ * balancing, Hessenberg reduction and eigen-decomposition: it gives bitwise the same
+ * results. Reads only what pn_fr_eval never writes, so src may be in use meanwhile. */
+int pn_fr_copy(pn_fr **fr, const pn_fr *src);
 
 /* pn_fr_create also diagonalises the balanced A; when the eigenvector basis V is well
  * conditioned (|V|_1 |V^-1|_1 <= PN_FR_MODAL_KAPPA) pn_fr_eval sums the modes, O(nx nu ny)

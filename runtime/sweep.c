@@ -151,9 +151,10 @@ static void record_failure(Sweep *s, int item, int freq, int status)
 	pthread_mutex_unlock(&s->lock);
 }
 
-/* On the calling thread: each item's workspace in turn, published as it is made. After a
- * failure, the workers' or its own, the later items are not made (nor run: they come after
- * the first failure). */
+/* On the calling thread: each item's workspace in turn, published as it is made; the later
+ * blocks of one model get copies of its first (pn_fr_copy: the same bits, without the
+ * decompositions). After a failure, the workers' or its own, the later items are not made
+ * (nor run: they come after the first failure). */
 static void make_workspaces(Sweep *s)
 {
 	for (int i = 0; i < s->n_items; i++) {
@@ -161,7 +162,10 @@ static void make_workspaces(Sweep *s)
 		pthread_mutex_lock(&s->lock);
 		int stop = s->bad_item >= 0 && s->bad_item < i;
 		pthread_mutex_unlock(&s->lock);
-		int status = s->dense || stop ? PN_OK : pn_fr_create(&it->fr, &s->models[it->model]);
+		const Item *before = i > 0 ? &s->items[i - 1] : NULL;   /* the same model's last block? */
+		int status = s->dense || stop ? PN_OK
+		             : before && before->model == it->model && before->fr ? pn_fr_copy(&it->fr, before->fr)
+		                                                                 : pn_fr_create(&it->fr, &s->models[it->model]);
 		pthread_mutex_lock(&s->lock);
 		if (status)
 			note_failure(s, i, it->first, status);

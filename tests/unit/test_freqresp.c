@@ -202,19 +202,54 @@ static void test_modal_with_real_poles(void **state)
 	static const double corner_hz[] = {0.3, 12.0, 40.0, 0.686291501015239, 23.31370849898476, -0.3, 1e-3, 1e3};
 	for (size_t i = 0; i < sizeof corner_hz / sizeof corner_hz[0]; i++)
 		assert_paths_agree(&sys, fr, two_pi * corner_hz[i]);
-	/* where |jω − λ|² leaves the doubles: ω = ±1e200, and the whole system slowed down by
-	 * 1e-200 (poles and frequencies near 1e-199, G 1e200 times larger) */
+	/* where |jω − λ|² leaves the doubles: ω = ±1e200; and the whole system slowed down by
+	 * 1e-150 (poles and frequencies near 1e-149, |jω − λ|² below the plain range 1e-290,
+	 * G 1e150 times larger; at 1e-200 dgeev and zgetrf themselves disagree under valgrind) */
 	assert_paths_agree(&sys, fr, 1e200);
 	assert_paths_agree(&sys, fr, -1e200);
 	pn_fr_destroy(fr);
 	for (int i = 0; i < n * n; i++)
-		sys.A[i] *= 1e-200;
+		sys.A[i] *= 1e-150;
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
 	assert_int_equal(pn_fr_is_modal(fr), 1);
 	for (int k = 0; k < 3; k++)
-		assert_paths_agree(&sys, fr, 1e-200 * two_pi * hz[k] * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
-	assert_paths_agree(&sys, fr, 1e-200 * two_pi * 0.3);
+		assert_paths_agree(&sys, fr, 1e-150 * two_pi * hz[k] * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
+	assert_paths_agree(&sys, fr, 1e-150 * two_pi * 0.3);
 	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
+/* pn_fr_copy: on both paths the copy gives the source's bits at every frequency, and keeps
+ * them after the source is gone (it owns all it uses). */
+static void test_copy_gives_the_same_bits(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	lightly_damped_system(&sys);
+	for (int path = 0; path < 2; path++) {
+		pn_fr *fr, *copy;
+		assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+		if (path)
+			pn_fr_use_hessenberg(fr);
+		assert_int_equal(pn_fr_copy(&copy, fr), PN_OK);
+		assert_int_equal(pn_fr_is_modal(copy), pn_fr_is_modal(fr));
+		double Ga[2 * 6], Gb[2 * 6], ra, rb;
+		double omega[4] = {0.0, 3.1, two_pi * osc_hz[4], -40.0};
+		for (int k = 0; k < 4; k++) {
+			assert_int_equal(pn_fr_eval(fr, omega[k], Ga, &ra), PN_OK);
+			assert_int_equal(pn_fr_eval(copy, omega[k], Gb, &rb), PN_OK);
+			assert_memory_equal(Ga, Gb, sizeof Ga);
+			assert_true(ra == rb);
+		}
+		pn_fr_destroy(fr);   /* Ga holds its last point, omega[3] */
+		memset(Gb, 0, sizeof Gb);
+		assert_int_equal(pn_fr_eval(copy, omega[3], Gb, &rb), PN_OK);
+		assert_memory_equal(Ga, Gb, sizeof Ga);
+		pn_fr_destroy(copy);
+	}
+	pn_fr *none;
+	assert_int_equal(pn_fr_copy(&none, NULL), PN_EARG);
+	assert_null(none);
 	pn_ss_destroy(&sys);
 }
 
@@ -515,6 +550,7 @@ int main(void)
 		cmocka_unit_test(test_hessenberg_matches_dense_near_resonance),
 		cmocka_unit_test(test_both_paths_match_dense),
 		cmocka_unit_test(test_modal_with_real_poles),
+		cmocka_unit_test(test_copy_gives_the_same_bits),
 		cmocka_unit_test(test_defective_takes_hessenberg),
 		cmocka_unit_test(test_balancing_permutation_matches_dense),
 		cmocka_unit_test(test_mass_spring_damper_closed_form),
