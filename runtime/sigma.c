@@ -2,10 +2,13 @@
  * (ny x nu, a few rows and columns), in plain C: no BLAS or LAPACK call, no allocation when
  * the caller gives the workspace, so any number of threads may call them at once.
  *
- * pn_sigma_small: one-sided Jacobi (Hestenes 1958; Demmel and Veselić 1992): the columns
- * of W (G, or Gᵀ when G is wide) are rotated pairwise until they are mutually orthogonal;
- * the singular values are then the column norms. It is as accurate as zgesvd on the large
- * singular values and more accurate on the small ones (high relative accuracy).
+ * pn_sigma_small: one-sided Jacobi (Hestenes 1958; Demmel and Veselić 1992) preconditioned
+ * by QR (Drmač and Veselić 2008): W (G, or Gᵀ when G is wide) = QR by Householder with
+ * column pivoting, then the columns of Rᴴ are rotated pairwise until they are mutually
+ * orthogonal; the singular values are their norms. Rᴴ is nearly orthogonal already, so
+ * about three sweeps do instead of six. It is as accurate as zgesvd on the large singular
+ * values and more accurate on the small ones (high relative accuracy, which column-wise
+ * backward-stable QR keeps).
  *
  * pn_sigma_max: only σ̄, by the cheaper exact route: σ̄² is the largest eigenvalue of the
  * k x k Gram matrix H = WᴴW (k = min(ny, nu)), Householder-reduced to a real tridiagonal T
@@ -56,7 +59,19 @@ static double sum_squares(int n, const double complex *x)
 	return s;
 }
 
-static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
+/* |z| without overflow or underflow (a phase z / |z| built from an underflowed square is
+ * not unit, and a reflector built on it not unitary): plain where the squares are safe. */
+static double modulus(double complex z)
+{
+	double a = fabs(creal(z)), b = fabs(cimag(z)), m = a > b ? a : b;
+	if (m > 1e-150 && m < 1e150)
+		return sqrt(a * a + b * b);
+	if (m == 0.0)
+		return 0.0;
+	a /= m;
+	b /= m;
+	return m * sqrt(a * a + b * b);
+}
 
 /* Scales W (n entries) by the power of two that brings its largest component into
  * [0.5, 1), when that component is below 2^max_exponent: exact, and it keeps sums of
@@ -132,28 +147,31 @@ static int rotate_pair(int r, double complex *p, double complex *q)
 		gr += pr * qr + pi * qi;
 		gi += pr * qi - pi * qr;
 	}
-	double np, nq, cr, ci;
+	/* Orthogonal to the rounding of the cosine |pᴴq| / (|p| |q|) itself (dgesvj's tolerance,
+	 * sqrt(r) eps): a tighter test can keep rotating on that noise for ever. */
+	double er, ei, zeta;   /* e^{-iφ} = conj(pᴴq) / |pᴴq|; ζ = (|q|² − |p|²) / (2|pᴴq|) */
 	if (alpha >= PLAIN_LO && alpha <= PLAIN_HI && beta >= PLAIN_LO && beta <= PLAIN_HI) {
-		np = sqrt(alpha);
-		nq = sqrt(beta);
-		cr = gr / (np * nq);
-		ci = gi / (np * nq);
+		double g2 = gr * gr + gi * gi;
+		if (!(g2 > r * DBL_EPSILON * DBL_EPSILON * alpha * beta))
+			return 0;
+		double g = sqrt(g2);
+		er = gr / g;
+		ei = -gi / g;
+		zeta = (beta - alpha) / (2.0 * g);
 	} else {
-		np = column_norm(r, p);
-		nq = column_norm(r, q);
+		double np = column_norm(r, p), nq = column_norm(r, q), cr, ci;
 		if (np == 0.0 || nq == 0.0)
 			return 0;
 		cosine_scaled(r, p, q, np, nq, &cr, &ci);
+		double cosine = sqrt(cr * cr + ci * ci);
+		if (!(cosine > sqrt((double)r) * DBL_EPSILON))
+			return 0;
+		er = cr / cosine;
+		ei = -ci / cosine;
+		zeta = (nq / np - np / nq) / (2.0 * cosine);
 	}
-	/* Orthogonal to the rounding of the cosine itself (dgesvj's tolerance, sqrt(r) eps): a
-	 * tighter test can keep rotating on that noise for ever. */
-	double cosine = sqrt(cr * cr + ci * ci);
-	if (!(cosine > sqrt((double)r) * DBL_EPSILON))
-		return 0;
-	/* q e^{-iφ}, e^{-iφ} = conj(pᴴq) / |pᴴq|, makes pᴴq real and positive; then a real
-	 * Jacobi rotation zeroes it: tan θ = t, t² + 2ζt − 1 = 0, ζ = (|q|² − |p|²) / (2|pᴴq|). */
-	double er = cr / cosine, ei = -ci / cosine;
-	double zeta = (nq / np - np / nq) / (2.0 * cosine);
+	/* q e^{-iφ} makes pᴴq real and positive; then a real Jacobi rotation zeroes it:
+	 * tan θ = t, t² + 2ζt − 1 = 0. */
 	double t = fabs(zeta) < 1e150 ? (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta))
 	                              : 0.5 / zeta;
 	if (t == 0.0)
@@ -182,6 +200,65 @@ static void sort_descending(double *v, int n)
 		}
 }
 
+/* ‖x‖₂: the plain sum of squares when it is safely inside the doubles, else column_norm. */
+static double norm_of(int n, const double complex *x)
+{
+	double s = sum_squares(n, x);
+	return s >= PLAIN_LO && s <= PLAIN_HI ? sqrt(s) : column_norm(n, x);
+}
+
+/* Householder QR with column pivoting of W (r x k, r >= k, overwritten), and R's conjugate
+ * transpose into L (k x k, lower triangular). Reflector I − τ u uᴴ with u0 = 1 and the phase
+ * of x0, so that |u_i| <= 1 and τ = (|x| + |x0|) / |x| <= 2: no product can overflow. */
+static void qr_to_lower(int r, int k, double complex *W, double complex *L)
+{
+	for (int j = 0; j < k; j++) {
+		int m = r - j, best = j;
+		double best_norm = -1.0;
+		for (int c = j; c < k; c++) {
+			double nc = norm_of(m, W + (size_t)r * c + j);
+			if (nc > best_norm)
+				best_norm = nc, best = c;
+		}
+		if (best != j)
+			for (int i = 0; i < r; i++) {
+				double complex t = W[(size_t)r * j + i];
+				W[(size_t)r * j + i] = W[(size_t)r * best + i];
+				W[(size_t)r * best + i] = t;
+			}
+		double complex *x = W + (size_t)r * j + j;
+		double norm = best_norm;
+		if (norm == 0.0)
+			continue;
+		double a0 = modulus(x[0]);
+		double er = a0 > 0.0 ? creal(x[0]) / a0 : 1.0, ei = a0 > 0.0 ? cimag(x[0]) / a0 : 0.0;
+		double scale = 1.0 / (a0 + norm), tau = (norm + a0) / norm;
+		for (int i = 1; i < m; i++) {   /* u_i = x_i conj(e) / (|x0| + |x|), stored over x */
+			double xr = creal(x[i]), xi = cimag(x[i]);
+			x[i] = ((xr * er + xi * ei) + (xi * er - xr * ei) * I) * scale;
+		}
+		for (int c = j + 1; c < k; c++) {
+			double complex *y = W + (size_t)r * c + j;
+			double sr = creal(y[0]), si = cimag(y[0]);   /* s = uᴴ y */
+			for (int i = 1; i < m; i++) {
+				double ur = creal(x[i]), ui = cimag(x[i]), yr = creal(y[i]), yi = cimag(y[i]);
+				sr += ur * yr + ui * yi;
+				si += ur * yi - ui * yr;
+			}
+			sr *= tau, si *= tau;
+			y[0] -= sr + si * I;
+			for (int i = 1; i < m; i++) {
+				double ur = creal(x[i]), ui = cimag(x[i]);
+				y[i] -= (ur * sr - ui * si) + (ur * si + ui * sr) * I;
+			}
+		}
+		x[0] = -norm * (er + ei * I);
+	}
+	for (int i = 0; i < k; i++)         /* L(:, i) = conj(R(i, :)) */
+		for (int j = 0; j < k; j++)
+			L[(size_t)k * i + j] = j >= i ? conj(W[(size_t)r * j + i]) : 0.0;
+}
+
 int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 {
 	if (ny < 0 || nu < 0 || ((size_t)ny * (size_t)nu > 0 && (G == NULL || sv == NULL)))
@@ -190,7 +267,7 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 		return PN_OK;
 	if (!finite_all(G, 2 * (size_t)ny * (size_t)nu))
 		return PN_EARG;
-	double complex *W = work ? (double complex *)work : malloc(sizeof *W * (size_t)ny * (size_t)nu);
+	double complex *W = work ? (double complex *)work : malloc(sizeof *W * ((size_t)ny * (size_t)nu + (size_t)(ny < nu ? ny : nu) * (size_t)(ny < nu ? ny : nu)));
 	if (!W)
 		return PN_ENOMEM;
 	int r, k, rotated = 1;
@@ -199,15 +276,19 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 	 * W whose largest entry is that small is scaled up first. Larger ones stay as they are
 	 * (scaling them down would push a singular value 1e300 below σ̄ into the subnormals). */
 	int exponent = scale_to_unit((size_t)r * (size_t)k, W, -400);
+	double complex *L = W + (size_t)r * (size_t)k;
+	qr_to_lower(r, k, W, L);
 	for (int sweep = 0; rotated && sweep < JACOBI_MAX_SWEEPS; sweep++) {
 		rotated = 0;
 		for (int p = 0; p < k - 1; p++)
 			for (int q = p + 1; q < k; q++)
-				rotated |= rotate_pair(r, W + (size_t)r * (size_t)p, W + (size_t)r * (size_t)q);
+				rotated |= rotate_pair(k, L + (size_t)k * (size_t)p, L + (size_t)k * (size_t)q);
 	}
 	for (int j = 0; j < k; j++)
-		sv[j] = ldexp(column_norm(r, W + (size_t)r * (size_t)j), exponent);
+		sv[j] = ldexp(norm_of(k, L + (size_t)k * (size_t)j), exponent);
 	sort_descending(sv, k);
+	if (!finite_all(sv, (size_t)k))
+		rotated = 1;   /* never a silent inf: reported as a failure to converge */
 	if (!work)
 		free(W);
 	return rotated ? PN_ELAPACK : PN_OK;
@@ -239,8 +320,11 @@ static void tridiagonalise(int k, double complex *H, double complex *v, double c
 	for (int c = 0; c + 2 < k; c++) {
 		int m = k - c - 1;                 /* the reflector acts on rows c+1 .. k-1 */
 		double complex *x = H + (size_t)k * c + c + 1;
-		double norm = sqrt(sum_squares(m, x));   /* no overflow: pn_sigma_max scaled W */
-		if (norm == 0.0)
+		/* No overflow: pn_sigma_max scaled W, so |H| >= 0.25. A subcolumn below 1e-150 is left
+		 * as it is (a perturbation of 1e-150 |H| when it is ignored below): a reflector on it
+		 * would divide by a subnormal vᴴv, imprecise or zero (σ̄ = inf, found so). */
+		double norm = sqrt(sum_squares(m, x));
+		if (norm < 1e-150)
 			continue;
 		double complex alpha = x[0] != 0.0 ? -norm * x[0] / modulus(x[0]) : -norm;
 		for (int i = 0; i < m; i++)
@@ -440,7 +524,7 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	*smax = ldexp(value, exponent);
 	if (!work)
 		free(W);
-	return PN_OK;
+	return isfinite(*smax) ? PN_OK : PN_ELAPACK;   /* never a silent inf */
 }
 
 size_t pn_sigma_work_size(int ny, int nu)

@@ -364,7 +364,8 @@ static void test_sigma_max_with_close_pairs(void **state)
 
 /* Scale. G = [1 e; 0 e]: σ₁σ₂ = |det G| = e and σ₁² + σ₂² = 1 + 2e², so σ₂ = e / σ₁ to the
  * last bit for e = 1e-100 .. 1e-200 (the squared norms leave the range of doubles: the
- * rotation must come from norms and cosines). diag(1e300, 1e-20) exactly. A matrix of
+ * rotation must come from norms and cosines). Gram matrices with entries near 1e-160.
+ * diag(1e300, 1e-20) exactly. A matrix of
  * subnormal entries against the same one times 2^1100 (exact, so σ scales exactly), and σ̄
  * of a random matrix times 2^±990. All 1e-14 relative. */
 static void test_sigma_at_extreme_scales(void **state)
@@ -379,6 +380,14 @@ static void test_sigma_at_extreme_scales(void **state)
 		assert_close(sv[1], e / s1, 1e-14, 0.0);
 		assert_int_equal(pn_sigma_max(2, 2, G, &smax, NULL), PN_OK);
 		assert_close(smax, s1, 1e-14, 0.0);
+	}
+	/* Gram entries near 1e-160: the reflectors of the tridiagonal reduction must not be built
+	 * on them (a subnormal vᴴv gave σ̄ = inf). Against Jacobi. */
+	for (double e = 1e-150; e > 1e-170; e *= 0.7) {
+		double G[18] = {1, 0, 0, 0, 0, 0, e, 0, 0.9, 0, 0, 0, 0, 0, e, 0, 0.5, 0};
+		assert_int_equal(pn_sigma_max(3, 3, G, &smax, NULL), PN_OK);
+		assert_int_equal(pn_sigma_small(3, 3, G, sv, NULL), PN_OK);
+		assert_close(smax, sv[0], 1e-14, 0.0);
 	}
 	double D[8] = {1e300, 0, 0, 0, 0, 0, 1e-20, 0};
 	assert_int_equal(pn_sigma_small(2, 2, D, sv, NULL), PN_OK);
