@@ -439,6 +439,25 @@ static int allocate(struct pn_fr *fr)
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
+/* A workspace of these sizes, zeroed: *out, or NULL and PN_ENOMEM. */
+static int new_workspace(struct pn_fr **out, int nx, int nu, int ny)
+{
+	*out = NULL;
+	struct pn_fr *fr = calloc(1, sizeof *fr);
+	if (fr == NULL)
+		return PN_ENOMEM;
+	fr->nx = nx;
+	fr->nu = nu;
+	fr->ny = ny;
+	int status = allocate(fr);
+	if (status != PN_OK) {
+		pn_fr_destroy(fr);
+		return status;
+	}
+	*out = fr;
+	return PN_OK;
+}
+
 int pn_fr_copy(pn_fr **out, const pn_fr *src)
 {
 	if (out == NULL)
@@ -446,13 +465,8 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 	*out = NULL;
 	if (src == NULL)
 		return PN_EARG;
-	struct pn_fr *fr = calloc(1, sizeof *fr);
-	if (fr == NULL)
-		return PN_ENOMEM;
-	fr->nx = src->nx;
-	fr->nu = src->nu;
-	fr->ny = src->ny;
-	int n = fr->nx, status = allocate(fr);
+	struct pn_fr *fr;
+	int n = src->nx, status = new_workspace(&fr, src->nx, src->nu, src->ny);
 	if (status == PN_OK) {
 		const struct { double *dst; const double *src; size_t n; } parts[4] = {
 			{fr->H, src->H, count(n, n)}, {fr->B, src->B, count(n, fr->nu)},
@@ -461,13 +475,12 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 			if (parts[i].n > 0)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
 		status = fr_modal_copy(&fr->modal, src->modal);
+		if (status != PN_OK)
+			pn_fr_destroy(fr);
 	}
-	if (status != PN_OK) {
-		pn_fr_destroy(fr);
-		return status;
-	}
-	*out = fr;
-	return PN_OK;
+	if (status == PN_OK)
+		*out = fr;
+	return status;
 }
 
 void pn_fr_use_hessenberg(pn_fr *fr)
@@ -487,24 +500,19 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 	*out = NULL;
 	if (!ss_ok(sys))
 		return PN_EARG;
-	struct pn_fr *fr = calloc(1, sizeof *fr);
-	if (fr == NULL)
-		return PN_ENOMEM;
-	fr->nx = sys->nx;
-	fr->nu = sys->nu;
-	fr->ny = sys->ny;
-	int status = allocate(fr);
-	if (status == PN_OK) {
-		if (fr->nx > 0)
-			memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
-		if (fr->ny > 0 && fr->nu > 0)
-			memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
-		if (fr->nx > 0)
-			status = balance(fr, sys);
-		if (status == PN_OK && fr->nx > 0)
-			status = fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C,
-			                         fr->D, PN_FR_MODAL_KAPPA);
-	}
+	struct pn_fr *fr;
+	int status = new_workspace(&fr, sys->nx, sys->nu, sys->ny);
+	if (status != PN_OK)
+		return status;
+	if (fr->nx > 0)
+		memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
+	if (fr->ny > 0 && fr->nu > 0)
+		memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
+	if (fr->nx > 0)
+		status = balance(fr, sys);
+	if (status == PN_OK && fr->nx > 0)
+		status = fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->D,
+		                         PN_FR_MODAL_KAPPA);
 	if (status != PN_OK) {
 		pn_fr_destroy(fr);
 		return status;
