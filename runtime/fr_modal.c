@@ -86,7 +86,8 @@ static int eigen_decompose(Eigen *e, int n, const double *H)
 	e->wi = take((size_t)n, sizeof(double), &failed);
 	e->V = take(count(n, n), sizeof(double complex), &failed);
 	e->W = take(count(n, n), sizeof(double complex), &failed);
-	double *h = take(count(n, n), sizeof(double), &failed), *vr = take(count(n, n), sizeof(double), &failed);
+	double *h = take(count(n, n), sizeof(double), &failed);
+	double *vr = take(count(n, n), sizeof(double), &failed);
 	lapack_int *ipiv = take((size_t)n, sizeof(lapack_int), &failed);
 	int ok = !failed;
 	if (ok) {

@@ -221,15 +221,17 @@ int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond);
  * sv[0 .. min(ny, nu) - 1] (zgesvd, values only). */
 int pn_sigma(int ny, int nu, const double *G, double *sv);
 
-/* The same singular values by one-sided Jacobi in plain C (sigma.c): no BLAS or LAPACK, so
- * safe to call from any number of threads; accurate to a few ulps of σ̄ on every singular
- * value (better than zgesvd on the small ones). work holds pn_sigma_work_size(ny, nu)
- * doubles, or is NULL (then it is allocated and freed). */
+/* The same singular values by QR-preconditioned one-sided Jacobi in plain C (sigma.c): no
+ * BLAS or LAPACK, so safe to call from any number of threads. Every value is within about
+ * 10 eps σ̄ for the sizes of a sweep (measured up to 12 x 12; the rounding of the rotations
+ * grows like sqrt(k sweeps): 24 eps σ̄ at 40 x 40), and the small ones keep high relative
+ * accuracy when G is well conditioned after scaling its columns (or its rows). work holds
+ * pn_sigma_work_size(ny, nu) doubles, or is NULL (then it is allocated and freed). */
 int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work);
-/* σ̄ alone, the largest singular value, exactly (to a few ulps) and more cheaply: the largest
- * eigenvalue of the min(ny, nu)-square Gram matrix, by tridiagonal reduction and Laguerre's
- * iteration checked by Sturm counts (bisection where they disagree). Plain C, thread-safe;
- * work as for pn_sigma_small. */
+/* σ̄ alone, the largest singular value, exactly (within 3 eps, measured) and more cheaply:
+ * the largest eigenvalue of the min(ny, nu)-square Gram matrix, by tridiagonal reduction and
+ * Laguerre's iteration checked by Sturm counts (bisection where they disagree). Plain C,
+ * thread-safe; work as for pn_sigma_small. */
 int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work);
 size_t pn_sigma_work_size(int ny, int nu);
 

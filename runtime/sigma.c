@@ -6,9 +6,10 @@
  * by QR (Drmač and Veselić 2008): W (G, or Gᵀ when G is wide) = QR by Householder with
  * column pivoting, then the columns of Rᴴ are rotated pairwise until they are mutually
  * orthogonal; the singular values are their norms. Rᴴ is nearly orthogonal already, so
- * about three sweeps do instead of six. It is as accurate as zgesvd on the large singular
- * values and more accurate on the small ones (high relative accuracy, which column-wise
- * backward-stable QR keeps).
+ * about three sweeps do instead of six. Every value is within about 10 eps σ̄ (the
+ * rotations' rounding, growing like sqrt(k sweeps)); the small ones keep high relative
+ * accuracy where G is well conditioned after scaling its columns or rows, which the QR keeps
+ * as it is backward stable by columns, and by rows once they are sorted by size.
  *
  * pn_sigma_max: only σ̄, by the cheaper exact route: σ̄² is the largest eigenvalue of the
  * k x k Gram matrix H = WᴴW (k = min(ny, nu)), Householder-reduced to a real tridiagonal T
@@ -23,7 +24,6 @@
 
 #include <complex.h>
 #include <float.h>
-#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -73,11 +73,9 @@ static double modulus(double complex z)
 	return m * sqrt(a * a + b * b);
 }
 
-/* Scales W (n entries) by the power of two that brings its largest component into
- * [0.5, 1), when that component is below 2^max_exponent: exact, and it keeps sums of
- * squares from overflowing or losing σ̄ to underflow. Returns the exponent that undoes it
- * (0 when W is zero or left as it is). */
-static int scale_to_unit(size_t n, double complex *W, int max_exponent)
+/* The binary exponent of W's largest component (n entries; frexp's: the component is in
+ * [2^(e-1), 2^e)), and 0 when W is zero. */
+static int top_exponent(size_t n, const double complex *W, int *exponent)
 {
 	double top = 0.0;
 	for (size_t i = 0; i < n; i++) {
@@ -85,15 +83,33 @@ static int scale_to_unit(size_t n, double complex *W, int max_exponent)
 		top = a > top ? a : top;
 		top = b > top ? b : top;
 	}
-	int exponent;
-	frexp(top, &exponent);
-	if (top == 0.0 || exponent > max_exponent)
-		return 0;
-	/* by 2^-exponent in two halves, each representable even for a subnormal top */
-	double half = ldexp(1.0, -exponent / 2), rest = ldexp(1.0, -exponent - (-exponent / 2));
+	frexp(top, exponent);
+	return top > 0.0;
+}
+
+/* W ← W 2^shift, exactly (but for results in the subnormals), by two halves that are each
+ * representable even for a shift past ±1023. */
+static void scale_exact(size_t n, double complex *W, int shift)
+{
+	double half = ldexp(1.0, shift / 2), rest = ldexp(1.0, shift - shift / 2);
 	for (size_t i = 0; i < n; i++)
 		W[i] = (creal(W[i]) * half) * rest + ((cimag(W[i]) * half) * rest) * I;
-	return exponent;
+}
+
+/* The unit phase z / |z| of z != 0 (1 for z = 0), from its parts scaled by the larger: a
+ * phase from an underflowed square is not unit, and a reflector built on it not unitary
+ * (σ = 1.414 for 1, found so). */
+static void unit_phase(double complex z, double *er, double *ei)
+{
+	double a = fabs(creal(z)), b = fabs(cimag(z)), m = a > b ? a : b;
+	if (m == 0.0) {
+		*er = 1.0;
+		*ei = 0.0;
+		return;
+	}
+	double ar = creal(z) / m, ai = cimag(z) / m, h = sqrt(ar * ar + ai * ai);
+	*er = ar / h;
+	*ei = ai / h;
 }
 
 /* ‖x‖₂ with x scaled by its own largest component first, so that a column far below the
@@ -163,8 +179,10 @@ static int rotate_pair(int r, double complex *p, double complex *q)
 		if (np == 0.0 || nq == 0.0)
 			return 0;
 		cosine_scaled(r, p, q, np, nq, &cr, &ci);
-		double cosine = sqrt(cr * cr + ci * ci);
-		if (!(cosine > sqrt((double)r) * DBL_EPSILON))
+		/* a column in the subnormals is rounded at 5e-324 absolute: its cosine noise is that
+		 * over its norm, and above eps it would keep the pair rotating for ever */
+		double cosine = sqrt(cr * cr + ci * ci), floor = 8.0 * DBL_TRUE_MIN / fmin(np, nq);
+		if (!(cosine > sqrt((double)r) * fmax(DBL_EPSILON, floor)))
 			return 0;
 		er = cr / cosine;
 		ei = -ci / cosine;
@@ -207,9 +225,35 @@ static double norm_of(int n, const double complex *x)
 	return s >= PLAIN_LO && s <= PLAIN_HI ? sqrt(s) : column_norm(n, x);
 }
 
+/* W's rows by decreasing largest component (key: r doubles of workspace). With column
+ * pivoting this makes the QR row-wise backward stable too (Powell and Reid; Cox and
+ * Higham), which keeps the relative accuracy of a wide G graded by columns, whose Gᵀ is
+ * graded by rows: without it σ₂ of [-1e-9 -1e-3 -2; 3e-9 1e-3 2] came out 2e-7 wrong. */
+static void sort_rows(int r, int k, double complex *W, double *key)
+{
+	for (int i = 0; i < r; i++) {
+		key[i] = 0.0;
+		for (int c = 0; c < k; c++) {
+			double a = fabs(creal(W[(size_t)r * c + i])), b = fabs(cimag(W[(size_t)r * c + i]));
+			key[i] = fmax(key[i], fmax(a, b));
+		}
+	}
+	for (int i = 1; i < r; i++)
+		for (int j = i; j > 0 && key[j] > key[j - 1]; j--) {
+			double t = key[j];
+			key[j] = key[j - 1];
+			key[j - 1] = t;
+			for (int c = 0; c < k; c++) {
+				double complex w = W[(size_t)r * c + j];
+				W[(size_t)r * c + j] = W[(size_t)r * c + j - 1];
+				W[(size_t)r * c + j - 1] = w;
+			}
+		}
+}
+
 /* Householder QR with column pivoting of W (r x k, r >= k, overwritten), and R's conjugate
  * transpose into L (k x k, lower triangular). Reflector I − τ u uᴴ with u0 = 1 and the phase
- * of x0, so that |u_i| <= 1 and τ = (|x| + |x0|) / |x| <= 2: no product can overflow. */
+ * of x0, so that |u_i| <= 1 and τ = 2 / uᴴu is in [1, 2]: no product can overflow. */
 static void qr_to_lower(int r, int k, double complex *W, double complex *L)
 {
 	for (int j = 0; j < k; j++) {
@@ -230,13 +274,14 @@ static void qr_to_lower(int r, int k, double complex *W, double complex *L)
 		double norm = best_norm;
 		if (norm == 0.0)
 			continue;
-		double a0 = modulus(x[0]);
-		double er = a0 > 0.0 ? creal(x[0]) / a0 : 1.0, ei = a0 > 0.0 ? cimag(x[0]) / a0 : 0.0;
-		double scale = 1.0 / (a0 + norm), tau = (norm + a0) / norm;
+		double er, ei, a0 = modulus(x[0]), den = a0 + norm, uu = 1.0;
+		unit_phase(x[0], &er, &ei);
 		for (int i = 1; i < m; i++) {   /* u_i = x_i conj(e) / (|x0| + |x|), stored over x */
 			double xr = creal(x[i]), xi = cimag(x[i]);
-			x[i] = ((xr * er + xi * ei) + (xi * er - xr * ei) * I) * scale;
+			x[i] = (xr * er + xi * ei) / den + ((xi * er - xr * ei) / den) * I;
+			uu += creal(x[i]) * creal(x[i]) + cimag(x[i]) * cimag(x[i]);
 		}
+		double tau = 2.0 / uu;          /* unitary for the u actually stored */
 		for (int c = j + 1; c < k; c++) {
 			double complex *y = W + (size_t)r * c + j;
 			double sr = creal(y[0]), si = cimag(y[0]);   /* s = uᴴ y */
@@ -267,16 +312,25 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 		return PN_OK;
 	if (!finite_all(G, 2 * (size_t)ny * (size_t)nu))
 		return PN_EARG;
-	double complex *W = work ? (double complex *)work : malloc(sizeof *W * ((size_t)ny * (size_t)nu + (size_t)(ny < nu ? ny : nu) * (size_t)(ny < nu ? ny : nu)));
+	double complex *W = work ? (double complex *)work
+	                         : malloc(sizeof(double) * pn_sigma_work_size(ny, nu));
 	if (!W)
 		return PN_ENOMEM;
 	int r, k, rotated = 1;
 	load_tall(ny, nu, G, W, &r, &k);
-	/* Rotations of subnormal columns would round at their own scale and never settle: a
-	 * W whose largest entry is that small is scaled up first. Larger ones stay as they are
-	 * (scaling them down would push a singular value 1e300 below σ̄ into the subnormals). */
-	int exponent = scale_to_unit((size_t)r * (size_t)k, W, -400);
+	/* A W whose largest entry is below 2^-400 is scaled up to 1 (rotations of subnormal
+	 * columns round at their own scale), one above 2^1000 down to 2^1000 (the reflectors'
+	 * |x0| + |x| would overflow); others stay as they are, so that a singular value 1e300
+	 * below σ̄ does not land in the subnormals. */
+	int exponent = 0;
+	if (top_exponent((size_t)r * (size_t)k, W, &exponent) && (exponent < -400 || exponent > 1000)) {
+		exponent = exponent < -400 ? exponent : exponent - 1000;
+		scale_exact((size_t)r * (size_t)k, W, -exponent);
+	} else {
+		exponent = 0;
+	}
 	double complex *L = W + (size_t)r * (size_t)k;
+	sort_rows(r, k, W, (double *)(L + (size_t)k * (size_t)k));
 	qr_to_lower(r, k, W, L);
 	for (int sweep = 0; rotated && sweep < JACOBI_MAX_SWEEPS; sweep++) {
 		rotated = 0;
@@ -326,7 +380,9 @@ static void tridiagonalise(int k, double complex *H, double complex *v, double c
 		double norm = sqrt(sum_squares(m, x));
 		if (norm < 1e-150)
 			continue;
-		double complex alpha = x[0] != 0.0 ? -norm * x[0] / modulus(x[0]) : -norm;
+		double er, ei;
+		unit_phase(x[0], &er, &ei);
+		double complex alpha = -norm * er - norm * ei * I;
 		for (int i = 0; i < m; i++)
 			v[i] = x[i];
 		v[0] -= alpha;                     /* v = x − αe1, P = I − 2vvᴴ/vᴴv maps x to αe1 */
@@ -505,14 +561,18 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	if (!finite_all(G, 2 * (size_t)ny * (size_t)nu))
 		return PN_EARG;
 	int k = ny < nu ? ny : nu, r = ny < nu ? nu : ny;
-	size_t need = (size_t)r * k + (size_t)k * k + 2 * (size_t)k + 2 * (size_t)k;
-	double complex *W = work ? (double complex *)work : malloc(sizeof *W * need);
+	double complex *W = work ? (double complex *)work
+	                         : malloc(sizeof(double) * pn_sigma_work_size(ny, nu));
 	if (!W)
 		return PN_ENOMEM;
 	double complex *H = W + (size_t)r * k, *v = H + (size_t)k * k, *w = v + k;
 	double *d = (double *)(w + k), *e = d + k;
 	load_tall(ny, nu, G, W, &r, &k);
-	int exponent = scale_to_unit((size_t)r * (size_t)k, W, INT_MAX);
+	int exponent = 0;
+	if (top_exponent((size_t)r * (size_t)k, W, &exponent))
+		scale_exact((size_t)r * (size_t)k, W, -exponent);   /* largest component in [0.5, 1) */
+	else
+		exponent = 0;
 	double value;
 	if (k == 1) {
 		value = sqrt(sum_squares(r, W));
@@ -530,5 +590,5 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 size_t pn_sigma_work_size(int ny, int nu)
 {
 	size_t k = (size_t)(ny < nu ? ny : nu), r = (size_t)(ny < nu ? nu : ny);
-	return 2 * (r * k + k * k + 4 * k);   /* doubles: enough for both functions */
+	return 2 * (r * k + k * k + 4 * k) + r;   /* doubles: enough for both functions */
 }

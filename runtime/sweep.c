@@ -163,9 +163,10 @@ static void make_workspaces(Sweep *s)
 		int stop = s->bad_item >= 0 && s->bad_item < i;
 		pthread_mutex_unlock(&s->lock);
 		const Item *before = i > 0 ? &s->items[i - 1] : NULL;   /* the same model's last block? */
+		int copy = before && before->model == it->model && before->fr;
 		int status = s->dense || stop ? PN_OK
-		             : before && before->model == it->model && before->fr ? pn_fr_copy(&it->fr, before->fr)
-		                                                                 : pn_fr_create(&it->fr, &s->models[it->model]);
+		             : copy ? pn_fr_copy(&it->fr, before->fr)
+		                    : pn_fr_create(&it->fr, &s->models[it->model]);
 		pthread_mutex_lock(&s->lock);
 		if (status)
 			note_failure(s, i, it->first, status);

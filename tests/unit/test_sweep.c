@@ -389,6 +389,47 @@ static void test_sigma_at_extreme_scales(void **state)
 		assert_int_equal(pn_sigma_small(3, 3, G, sv, NULL), PN_OK);
 		assert_close(smax, sv[0], 1e-14, 0.0);
 	}
+	/* The review's cases (expected values from a long-double Jacobi, checked with mpmath):
+	 * a subnormal pivot, whose phase from an underflowed square was not unit (1.414 for 1,
+	 * 1.414 for the golden ratio); a pivot column of norm 1e-310, whose reflector's scale
+	 * overflowed (NaN); a wide G graded by columns, whose transpose the QR must take by
+	 * rows sorted by size (σ₂ 2e-7 wrong); a subnormal singular value, whose cosine noise
+	 * kept Jacobi rotating (PN_ELAPACK); entries near 1e308 (|x0| + |x| overflowed). */
+	double tiny_pivot[4] = {5e-324, 5e-324, 1, 0};
+	assert_int_equal(pn_sigma_small(2, 1, tiny_pivot, sv, NULL), PN_OK);
+	assert_close(sv[0], 1.0, 1e-15, 0.0);
+	const double t = 2e-323;
+	double golden[18] = {1, 0, 0, 0, 0, 0, t, t, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+	assert_int_equal(pn_sigma_max(3, 3, golden, &smax, NULL), PN_OK);
+	assert_close(smax, 1.6180339887498949, 1e-15, 0.0);
+	assert_int_equal(pn_sigma_small(3, 3, golden, sv, NULL), PN_OK);
+	assert_close(sv[0], 1.6180339887498949, 1e-15, 0.0);
+	assert_close(sv[2], 0.6180339887498949, 1e-15, 0.0);
+	double small_column[18] = {1, 0, 0, 0, 0, 0, 0, 0, 1e-310, 0, 1e-310, 0, 0, 0, 0, 0, 0, 0};
+	assert_int_equal(pn_sigma_small(3, 3, small_column, sv, NULL), PN_OK);
+	assert_close(sv[0], 1.0, 1e-15, 0.0);
+	assert_close(sv[1], 1.4142135623730951e-310, 1e-12, 0.0);   /* subnormal: 1e-13 digits */
+	assert_true(sv[2] == 0.0);
+	double wide[12] = {-1e-9, 0, 3e-9, 0, -1e-3, 0, 1e-3, 0, -2, 0, 2, 0};
+	assert_int_equal(pn_sigma_small(2, 3, wide, sv, NULL), PN_OK);
+	assert_close(sv[0], 2.8284274782995586, 1e-15, 0.0);
+	assert_close(sv[1], 1.4142135623730950e-09, 1e-14, 0.0);
+	double sub[18] = {0x1.00e4687a9998dp+1, -0x1.c6f47ffa260f4p-1, 0x1.75254ece78ad7p+0,
+	                  0x1.412e0e00d8177p-6, 0x1.2de563ee19b15p+0, 0x1.bf97bbe70aaf2p-1,
+	                  0x1.7b8ccd0586aa9p-1020, -0x1.859b0c96bbd23p-1020, -0x1.e6e880aae68b2p-1021,
+	                  0x1.e40bdd3687085p-1021, -0x1.cea70e9e12802p-1020, -0x1.b2a666db300b2p-1021,
+	                  -0x0.000000001a459p-1022, -0x0.000000002a04fp-1022, -0x0.000000000e1e3p-1022,
+	                  0x0.000000000d199p-1022, 0x0.00000000129cp-1022, -0x0.0000000013426p-1022};
+	assert_int_equal(pn_sigma_small(3, 3, sub, sv, NULL), PN_OK);
+	assert_close(sv[0], 3.0161953005108098, 1e-14, 0.0);
+	assert_close(sv[1], 2.8553441932978815e-307, 1e-14, 0.0);
+	assert_close(sv[2], 7.2386384079307059e-319, 0.0, 1e-323);
+	double huge[8] = {1e308, 0, 1e308, 0, 1e308, 0, -1e308, 0};
+	assert_int_equal(pn_sigma_small(2, 2, huge, sv, NULL), PN_OK);
+	assert_close(sv[0], 1.4142135623730951e308, 1e-15, 0.0);
+	assert_close(sv[1], 1.4142135623730951e308, 1e-15, 0.0);
+	assert_int_equal(pn_sigma_max(2, 2, huge, &smax, NULL), PN_OK);
+	assert_close(smax, 1.4142135623730951e308, 1e-15, 0.0);
 	double D[8] = {1e300, 0, 0, 0, 0, 0, 1e-20, 0};
 	assert_int_equal(pn_sigma_small(2, 2, D, sv, NULL), PN_OK);
 	assert_close(sv[0], 1e300, 1e-15, 0.0);
