@@ -221,7 +221,7 @@ int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond);
  * sv[0 .. min(ny, nu) - 1] (zgesvd, values only). */
 int pn_sigma(int ny, int nu, const double *G, double *sv);
 
-/* The same singular values by QR-preconditioned one-sided Jacobi in plain C (sigma.c): no
+/* The same singular values by QR-preconditioned one-sided Jacobi in plain C (sigma_jacobi.c): no
  * BLAS or LAPACK, so safe to call from any number of threads. Every value is within about
  * 10 eps σ̄ for the sizes of a sweep (measured up to 12 x 12; the rounding of the rotations
  * grows like sqrt(k sweeps): 24 eps σ̄ at 40 x 40), and the small ones keep high relative

@@ -12,10 +12,11 @@
  * already evaluate the items whose workspace is made (the setup is a tenth of a
  * 2000-frequency sweep: done first, it would cap two threads near 1.8x); a worker calls
  * no BLAS or LAPACK routine at all: the per-point code is pn_fr_eval (plain C, its condition
- * estimator included) and the plain-C singular values of sigma.c. The serial OpenBLAS Debian
- * ships (libopenblas0-serial, built without locking) is therefore safe, and so is a
- * threaded OpenBLAS, which never runs inside the threads. The dense-LU oracle (zgetrf, which OpenBLAS
- * reimplements with its own buffers) always runs on the calling thread alone.
+ * estimator included) and the plain-C singular values of sigma_jacobi.c and sigma_max.c.
+ * The serial OpenBLAS Debian ships (libopenblas0-serial, built without locking) is therefore
+ * safe, and so is a threaded OpenBLAS, which never runs inside the threads. The dense-LU
+ * oracle (zgetrf, which OpenBLAS reimplements with its own buffers) always runs on the
+ * calling thread alone.
  *
  * Failures. The first failing point in (model, frequency) order is reported. A worker skips
  * an item only when an earlier item has already failed, so the item holding the first

@@ -1,4 +1,4 @@
-/* test_sweep.c — the sweep engine (sweep.c, sigma.c) and the Hessenberg path on a paper
+/* test_sweep.c — the sweep engine (sweep.c, sigma_jacobi.c, sigma_max.c) and the Hessenberg path on a paper
  * netlist:
  *  - balanced Hessenberg against dense LU on netlists/rwa_on_spacecraft.pn (Omega = 30 Hz) at
  *    every lightly damped mode (the spacecraft's at ζ = 1e-3, the bearings' at 1.6e-3 ..
