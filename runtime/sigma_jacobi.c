@@ -194,6 +194,21 @@ static void qr_to_lower(int r, int k, double complex *W, double complex *L)
 			L[(size_t)k * i + j] = j >= i ? conj(W[(size_t)r * j + i]) : 0.0;
 }
 
+/* A W whose largest entry is below 2^-400 is scaled up to about 1 (rotations of subnormal
+ * columns round at their own scale), one above 2^1000 down to 2^1000 (the reflectors'
+ * |x0| + |x| would overflow); others stay as they are, so that a singular value 1e300 below
+ * σ̄ does not land in the subnormals. Returns the exponent that undoes the scaling. */
+static int scale_into_range(size_t n, double complex *W)
+{
+	int top;
+	if (!top_exponent(n, W, &top))
+		return 0;
+	int shift = top < -400 ? -top : top > 1000 ? 1000 - top : 0;
+	if (shift != 0)
+		scale_exact(n, W, shift);
+	return -shift;
+}
+
 int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 {
 	if (ny < 0 || nu < 0 || ((size_t)ny * (size_t)nu > 0 && (G == NULL || sv == NULL)))
@@ -208,17 +223,7 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 		return PN_ENOMEM;
 	int r, k, rotated = 1;
 	load_tall(ny, nu, G, W, &r, &k);
-	/* A W whose largest entry is below 2^-400 is scaled up to 1 (rotations of subnormal
-	 * columns round at their own scale), one above 2^1000 down to 2^1000 (the reflectors'
-	 * |x0| + |x| would overflow); others stay as they are, so that a singular value 1e300
-	 * below σ̄ does not land in the subnormals. */
-	int exponent = 0;
-	if (top_exponent((size_t)r * (size_t)k, W, &exponent) && (exponent < -400 || exponent > 1000)) {
-		exponent = exponent < -400 ? exponent : exponent - 1000;
-		scale_exact((size_t)r * (size_t)k, W, -exponent);
-	} else {
-		exponent = 0;
-	}
+	int exponent = scale_into_range((size_t)r * (size_t)k, W);
 	double complex *L = W + (size_t)r * (size_t)k;
 	sort_rows(r, k, W, (double *)(L + (size_t)k * (size_t)k));
 	qr_to_lower(r, k, W, L);

@@ -237,9 +237,9 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	double complex *H = W + (size_t)r * k, *v = H + (size_t)k * k, *w = v + k;
 	double *d = (double *)(w + k), *e = d + k;
 	load_tall(ny, nu, G, W, &r, &k);
-	int exponent = 0;
+	int exponent;   /* the largest component scaled into [0.5, 1) */
 	if (top_exponent((size_t)r * (size_t)k, W, &exponent))
-		scale_exact((size_t)r * (size_t)k, W, -exponent);   /* largest component in [0.5, 1) */
+		scale_exact((size_t)r * (size_t)k, W, -exponent);
 	else
 		exponent = 0;
 	double value;
