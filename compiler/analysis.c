@@ -239,6 +239,14 @@ int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k
 	return opt->n_overrides;
 }
 
+int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Options *opt,
+                          const Vary *vary, int k, Netlist *net, Model *model)
+{
+	ParamOverride *ov;
+	int n_ov = analysis_overrides(arena, opt, vary, k, &ov);
+	return analysis_compile(arena, diag, file, ov, n_ov, net, model);
+}
+
 const char *analysis_step_text(Arena *arena, const Vary *vary, int k)
 {
 	if (!vary)

@@ -84,6 +84,10 @@ const char *analysis_group_units(Arena *arena, const Netlist *net, const char *n
 /* Resolves and compiles file with overrides into *net and *model (EXIT_MODEL on error). */
 int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOverride *ov,
                      int n_ov, Netlist *net, Model *model);
+/* analysis_compile at parameter step k: opt's overrides with vary's value k (vary may be
+ * NULL: step 0 of no variation). */
+int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Options *opt,
+                          const Vary *vary, int k, Netlist *net, Model *model);
 /* Overrides for parameter step k (vary may be NULL: just the options' overrides). */
 int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k,
                        ParamOverride **out);

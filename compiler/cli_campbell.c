@@ -52,11 +52,9 @@ static int whirl_axes(Arena *arena, const Netlist *net, const Model *m, pn_whirl
 static int step_model(const CampbellJob *job, Arena *arena, Diag *diag, int k, pn_campbell **cb,
                       Step *step)
 {
-	ParamOverride *ov;
-	int n_ov = analysis_overrides(arena, job->opt, job->vary, k, &ov);
 	Netlist net;
 	Model model;
-	if (analysis_compile(arena, diag, job->file, ov, n_ov, &net, &model))
+	if (analysis_compile_step(arena, diag, job->file, job->opt, job->vary, k, &net, &model))
 		return EXIT_MODEL;
 	if (!*cb && pn_campbell_create(cb, model.sys.nx))
 		die("out of memory");

@@ -407,12 +407,7 @@ typedef struct {
 
 static int compile_step(Run *run, const Vary *vary, int k, Netlist *net, Model *m)
 {
-	ParamOverride *ov;
-	int n_ov = analysis_overrides(run->arena, run->opt, vary, k, &ov);
-	if (resolve_file(run->arena, run->diag, run->opt->file, ov, n_ov, net) ||
-	    compile_netlist(run->arena, run->diag, net, m))
-		return -1;
-	return 0;
+	return analysis_compile_step(run->arena, run->diag, run->opt->file, run->opt, vary, k, net, m);
 }
 
 /* The CSV goes where -o or the block's `output` says; without either, only the report is

@@ -62,11 +62,9 @@ static int build_steps(const SweepJob *job, Arena *arena, Diag *diag, Steps *st)
 	if (!st->sys)
 		die("out of memory");
 	for (int k = 0; k < n; k++) {
-		ParamOverride *ov;
-		int n_ov = analysis_overrides(arena, job->opt, job->vary, k, &ov);
 		Netlist net;
 		Model model;
-		if (analysis_compile(arena, diag, job->file, ov, n_ov, &net, &model))
+		if (analysis_compile_step(arena, diag, job->file, job->opt, job->vary, k, &net, &model))
 			return EXIT_MODEL;
 		if (k == 0) {
 			st->net = net;
