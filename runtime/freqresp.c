@@ -12,6 +12,7 @@
  * pn_fr_dense is the dense-LU oracle (zgetrf/zgecon/zgetrs of jωI − A) for the tests. */
 #include "portnet.h"
 
+#include "fr_direct.h"
 #include "fr_modal.h"
 #include "storage.h"
 
@@ -35,6 +36,9 @@ struct pn_fr {
 	double complex *G;      /* ny*nu: the response before it is checked and copied out */
 	FrModal *modal;         /* the modal path, when the eigenvector basis of H is well
 	                           conditioned (fr_modal.c); NULL otherwise */
+	int direct;             /* 1: the direct path (fr_direct.c) on the model as given */
+	double *A0, *B0, *C0;   /* the model as given, for the direct path */
+	int *piv;               /* nx: the direct path's row interchanges */
 };
 
 static int from_lapack(lapack_int info)
@@ -356,8 +360,25 @@ static int largest(int n, const double complex *x)
 	return j;
 }
 
+/* x ← Z⁻¹ x and x ← Z⁻ᴴ x with the factors of this point's path. */
+static void solve_vector(struct pn_fr *fr, double complex *x)
+{
+	if (fr->direct)
+		direct_solve(fr->nx, fr->Z, fr->piv, x, 1);
+	else
+		hess_solve(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+}
+
+static void solve_vector_h(struct pn_fr *fr, double complex *x)
+{
+	if (fr->direct)
+		direct_solve_h(fr->nx, fr->Z, fr->piv, x);
+	else
+		hess_solve_h(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
+}
+
 /* A lower bound of ||Z^-1||_1, usually within a factor 3 of it, from a few solves with the
- * Hessenberg factors and their conjugate transpose. The same steps as zlacn2, written out
+ * factors (Hessenberg or direct) and their conjugate transpose. The same steps as zlacn2, written out
  * instead of by reverse communication, so that no LAPACK or BLAS routine runs per point. */
 static double inverse_norm_estimate(struct pn_fr *fr)
 {
@@ -365,23 +386,23 @@ static double inverse_norm_estimate(struct pn_fr *fr)
 	double complex *x = fr->w;
 	for (int i = 0; i < n; i++)
 		x[i] = 1.0 / n;
-	hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+	solve_vector(fr, x);
 	if (n == 1)
 		return modulus(x[0]);
 	double est = sum_moduli(n, x);
 	signs(n, x);
-	hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
+	solve_vector_h(fr, x);
 	int j = largest(n, x);
 	for (int iter = 2;; iter++) {   /* x = Z^-1 e_j: a column of the inverse */
 		for (int i = 0; i < n; i++)
 			x[i] = i == j ? 1.0 : 0.0;
-		hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+		solve_vector(fr, x);
 		double old = est;
 		est = sum_moduli(n, x);
 		if (est <= old)
 			break;
 		signs(n, x);
-		hess_solve_h(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
+		solve_vector_h(fr, x);
 		int last = j;
 		j = largest(n, x);
 		if (modulus(x[last]) == modulus(x[j]) || iter >= 5)
@@ -389,13 +410,13 @@ static double inverse_norm_estimate(struct pn_fr *fr)
 	}
 	for (int i = 0; i < n; i++)   /* a last, alternating-sign test vector guards the estimate */
 		x[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + (double)i / (n - 1));
-	hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
+	solve_vector(fr, x);
 	double alt = 2.0 * sum_moduli(n, x) / (3.0 * n);
 	return alt > est ? alt : est;
 }
 
-/* 1 / (||Z||_1 est(||Z^-1||_1)), the estimate zgecon would give, from the Hessenberg factors. */
-static double hess_rcond(struct pn_fr *fr, double anorm)
+/* 1 / (||Z||_1 est(||Z^-1||_1)), the estimate zgecon would give, from this point's factors. */
+static double factor_rcond(struct pn_fr *fr, double anorm)
 {
 	double est = inverse_norm_estimate(fr);
 	return est > 0.0 && anorm > 0.0 && isfinite(est) ? 1.0 / (anorm * est) : 0.0;
@@ -419,6 +440,10 @@ void pn_fr_destroy(pn_fr *fr)
 	free(fr->w);
 	free(fr->G);
 	fr_modal_destroy(fr->modal);
+	free(fr->A0);
+	free(fr->B0);
+	free(fr->C0);
+	free(fr->piv);
 	free(fr);
 }
 
@@ -436,6 +461,10 @@ static int allocate(struct pn_fr *fr)
 	fr->X = take(count(n, fr->nu), sizeof(double complex), &failed);
 	fr->w = take((size_t)n, sizeof(double complex), &failed);
 	fr->G = take(count(fr->ny, fr->nu), sizeof(double complex), &failed);
+	fr->A0 = take(count(n, n), sizeof(double), &failed);
+	fr->B0 = take(count(n, fr->nu), sizeof(double), &failed);
+	fr->C0 = take(count(fr->ny, n), sizeof(double), &failed);
+	fr->piv = take((size_t)n, sizeof(int), &failed);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -468,10 +497,13 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 	struct pn_fr *fr;
 	int n = src->nx, status = new_workspace(&fr, src->nx, src->nu, src->ny);
 	if (status == PN_OK) {
-		const struct { double *dst; const double *src; size_t n; } parts[4] = {
+		const struct { double *dst; const double *src; size_t n; } parts[7] = {
 			{fr->H, src->H, count(n, n)}, {fr->B, src->B, count(n, fr->nu)},
-			{fr->C, src->C, count(fr->ny, n)}, {fr->D, src->D, count(fr->ny, fr->nu)}};
-		for (int i = 0; i < 4; i++)
+			{fr->C, src->C, count(fr->ny, n)}, {fr->D, src->D, count(fr->ny, fr->nu)},
+			{fr->A0, src->A0, count(n, n)}, {fr->B0, src->B0, count(n, fr->nu)},
+			{fr->C0, src->C0, count(fr->ny, n)}};
+		fr->direct = src->direct;
+		for (int i = 0; i < 7; i++)
 			if (parts[i].n > 0)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
 		status = fr_modal_copy(&fr->modal, src->modal);
@@ -491,7 +523,13 @@ void pn_fr_use_hessenberg(pn_fr *fr)
 	}
 }
 
-int pn_fr_is_modal(const pn_fr *fr) { return fr && fr->modal != NULL; }
+int pn_fr_is_modal(const pn_fr *fr) { return fr && fr->modal != NULL && !fr->direct; }
+
+void pn_fr_use_direct(pn_fr *fr)
+{
+	if (fr)
+		fr->direct = 1;
+}
 
 int pn_fr_create(pn_fr **out, const pn_ss *sys)
 {
@@ -504,8 +542,14 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 	int status = new_workspace(&fr, sys->nx, sys->nu, sys->ny);
 	if (status != PN_OK)
 		return status;
-	if (fr->nx > 0)
+	if (fr->nx > 0) {
 		memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
+		memcpy(fr->A0, sys->A, sizeof(double) * count(fr->nx, fr->nx));
+		if (fr->nu > 0)
+			memcpy(fr->B0, sys->B, sizeof(double) * count(fr->nx, fr->nu));
+		if (fr->ny > 0)
+			memcpy(fr->C0, sys->C, sizeof(double) * count(fr->ny, fr->nx));
+	}
 	if (fr->ny > 0 && fr->nu > 0)
 		memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
 	if (fr->nx > 0)
@@ -521,6 +565,45 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 	return PN_OK;
 }
 
+/* Z = jωI − A0 (the model as given); returns its 1-norm. */
+static double shifted_model(struct pn_fr *fr, double omega)
+{
+	int n = fr->nx;
+	double norm = 0.0;
+	for (int j = 0; j < n; j++) {
+		const double *a = fr->A0 + count(n, j);
+		double complex *z = fr->Z + count(n, j);
+		double colsum = sqrt(a[j] * a[j] + omega * omega);   /* |jω − a_jj|, finite inputs */
+		for (int i = 0; i < n; i++) {
+			z[i] = -a[i];
+			colsum += i != j ? fabs(a[i]) : 0.0;
+		}
+		z[j] = make_complex(-a[j], omega);
+		norm = colsum > norm ? colsum : norm;
+	}
+	return norm;
+}
+
+/* The direct path: elimination on jωI − A in the model's own coordinates (fr_direct.c), the
+ * same condition estimate and refusal of a pole as the Hessenberg path. */
+static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
+{
+	int n = fr->nx;
+	double anorm = shifted_model(fr, omega);
+	int singular = direct_factor(n, fr->Z, fr->piv);
+	double rc = singular ? 0.0 : factor_rcond(fr, anorm);
+	if (rcond)
+		*rcond = rc;
+	if (!(rc >= PN_FR_RCOND_TOL))
+		return PN_EPOLE;
+	for (size_t i = 0; i < count(n, fr->nu); i++)
+		fr->X[i] = fr->B0[i];
+	if (fr->nu > 0)
+		direct_solve(n, fr->Z, fr->piv, fr->X, fr->nu);
+	output_map(n, fr->nu, fr->ny, fr->C0, fr->X, fr->D, fr->G);
+	return response_to_user(fr->ny, fr->nu, fr->G, G);
+}
+
 int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 {
 	if (rcond)
@@ -529,6 +612,8 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 		return PN_EARG;
 	int n = fr->nx;
 	double rc = 1.0;   /* no states: G = D, nothing to invert */
+	if (fr->direct && n > 0)
+		return direct_eval(fr, omega, G, rcond);
 	if (fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
 		int status = fr_modal_eval(fr->modal, omega, G, &rc);
 		if (rcond)
@@ -538,7 +623,7 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 	if (n > 0) {
 		double anorm = shifted_hessenberg(fr, omega);
 		int singular = hess_factor(n, fr->Z, fr->mult, fr->swapped, fr->rpiv);
-		rc = singular ? 0.0 : hess_rcond(fr, anorm);
+		rc = singular ? 0.0 : factor_rcond(fr, anorm);
 	}
 	if (rcond)
 		*rcond = rc;

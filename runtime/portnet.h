@@ -204,6 +204,15 @@ int pn_fr_copy(pn_fr **fr, const pn_fr *src);
 #define PN_FR_MODAL_KAPPA 1e4
 void pn_fr_use_hessenberg(pn_fr *fr);
 int pn_fr_is_modal(const pn_fr *fr);
+/* The direct path: complex LU with partial pivoting of j omega I - A in the model's own
+ * coordinates, O(nx^3) per point (as the dense oracle, but plain C and thread-safe). The
+ * Hessenberg and modal paths change coordinates first, which is stable only in norm: an
+ * entry of G far below the largest, or one that rolls off by cancellation (an angle driven
+ * by a force at high frequency), carries an error near eps kappa max|G|, up to 7e-2 of
+ * itself on the pointing netlists. The direct path keeps every entry to about 1e-9 of
+ * itself there; the sweeps take it whenever single entries are returned (PN_SWEEP_RESPONSE,
+ * a channel's peak), the fast paths for singular values, which are only defined in norm. */
+void pn_fr_use_direct(pn_fr *fr);
 
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
  * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of

@@ -168,6 +168,8 @@ static void make_workspaces(Sweep *s)
 		int status = s->dense || stop ? PN_OK
 		             : copy ? pn_fr_copy(&it->fr, before->fr)
 		                    : pn_fr_create(&it->fr, &s->models[it->model]);
+		if (status == PN_OK && it->fr && s->what == PN_SWEEP_RESPONSE)
+			pn_fr_use_direct(it->fr);   /* single entries: accurate each (portnet.h) */
 		pthread_mutex_lock(&s->lock);
 		if (status)
 			note_failure(s, i, it->first, status);
@@ -486,6 +488,8 @@ static int peak_job_init(PeakJob *j, const pn_ss *sys, int n, const double *omeg
 	int status = j->grid && j->gains ? buffers_init(&j->g.b, sys->ny, sys->nu) : PN_ENOMEM;
 	if (!status)
 		status = pn_fr_create(&j->g.fr, sys);
+	if (!status && out >= 0)
+		pn_fr_use_direct(j->g.fr);   /* one channel: accurate by itself (portnet.h) */
 	if (!status)
 		status = augmented_grid(sys, n, omega, j->grid, &j->n, &j->g.bad_omega);
 	return status;

@@ -1,0 +1,16 @@
+/* fr_direct.h — dense complex LU with partial pivoting for the direct path of the frequency
+ * response (fr_direct.c), internal to the runtime. */
+#ifndef PORTNET_FR_DIRECT_H
+#define PORTNET_FR_DIRECT_H
+
+#include <complex.h>
+
+/* P Z = L U in place (Z n x n, column-major; L unit lower below the diagonal, U on and above
+ * it); piv[k] is the row interchanged with row k at step k. Returns 1 when a pivot is zero. */
+int direct_factor(int n, double complex *Z, int *piv);
+/* X ← Z⁻¹ X for nrhs columns of X (n rows each), from direct_factor's factors. */
+void direct_solve(int n, const double complex *LU, const int *piv, double complex *X, int nrhs);
+/* x ← Z⁻ᴴ x. */
+void direct_solve_h(int n, const double complex *LU, const int *piv, double complex *x);
+
+#endif
