@@ -139,19 +139,21 @@ static void test_hessenberg_matches_dense_near_resonance(void **state)
 }
 
 /* The same comparison with each path in turn: the lightly damped system is well conditioned
- * in its modes, so pn_fr_create picks the modal path; forced, the Hessenberg path must agree
- * with the dense oracle too (1e-10 of max|G| both). */
+ * in its modes, so pn_fr_create picks the modal path; forced, the Hessenberg path and the
+ * direct path must agree with the dense oracle too (1e-10 of max|G| all). */
 static void test_both_paths_match_dense(void **state)
 {
 	(void)state;
 	pn_ss sys;
 	lightly_damped_system(&sys);
-	for (int path = 0; path < 2; path++) {
+	for (int path = 0; path < 3; path++) {
 		pn_fr *fr;
 		assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
-		if (path)
+		if (path == 1)
 			pn_fr_use_hessenberg(fr);
-		assert_int_equal(pn_fr_is_modal(fr), !path);
+		if (path == 2)
+			pn_fr_use_direct(fr);
+		assert_int_equal(pn_fr_is_modal(fr), path == 0);
 		for (int k = 0; k < NOSC; k++) {
 			double wn = two_pi * osc_hz[k];
 			assert_paths_agree(&sys, fr, wn * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
@@ -409,6 +411,18 @@ static void test_pole_hit_exactly(void **state)
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
 	assert_pole(fr, &sys, 2.0);
 	assert_pole(fr, &sys, -2.0);
+	pn_fr *direct;   /* the direct path refuses the pole too, and its copy stays direct */
+	assert_int_equal(pn_fr_create(&direct, &sys), PN_OK);
+	pn_fr_use_direct(direct);
+	assert_pole(direct, &sys, 2.0);
+	pn_fr *copy;
+	assert_int_equal(pn_fr_copy(&copy, direct), PN_OK);
+	assert_int_equal(pn_fr_is_modal(fr), 1);   /* distinct poles: modal, unless direct */
+	assert_int_equal(pn_fr_is_modal(direct), 0);
+	assert_int_equal(pn_fr_is_modal(copy), 0);
+	assert_pole(copy, &sys, -2.0);
+	pn_fr_destroy(copy);
+	pn_fr_destroy(direct);
 	double w = 2.0 * (1.0 + 1e-8), G[2], rcond;
 	assert_int_equal(pn_fr_eval(fr, w, G, &rcond), PN_OK);
 	assert_close(G[0], 1.0 / (4.0 - w * w), 1e-6, 0.0);

@@ -23,6 +23,7 @@
 #include "compile.h"
 #include "portnet.h"
 
+#include <complex.h>
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -105,6 +106,106 @@ static void test_hessenberg_matches_dense_on_paper_netlist(void **state)
 	free(Gh);
 	free(Gd);
 	pn_ss_destroy(&sys);
+}
+
+/* G(jω) in long double by Gaussian elimination with partial pivoting on jωI − A as given:
+ * 11 more bits than any double path, the reference for single entries below. */
+static void long_double_response(const pn_ss *s, double omega, long double *G)
+{
+	typedef long double complex lc;
+	int n = s->nx, nu = s->nu, ny = s->ny;
+	lc *M = malloc(sizeof(lc) * (size_t)(n * n)), *X = malloc(sizeof(lc) * (size_t)(n * nu));
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++)
+			M[i + n * j] = (i == j ? omega * I : 0) - (long double)s->A[i + n * j];
+	for (int i = 0; i < n * nu; i++)
+		X[i] = s->B[i];
+	for (int k = 0; k < n; k++) {
+		int p = k;
+		for (int i = k + 1; i < n; i++)
+			p = cabsl(M[i + n * k]) > cabsl(M[p + n * k]) ? i : p;
+		for (int j = 0; j < n && p != k; j++) {
+			lc t = M[k + n * j];
+			M[k + n * j] = M[p + n * j];
+			M[p + n * j] = t;
+		}
+		for (int j = 0; j < nu && p != k; j++) {
+			lc t = X[k + n * j];
+			X[k + n * j] = X[p + n * j];
+			X[p + n * j] = t;
+		}
+		for (int i = k + 1; i < n; i++) {
+			lc f = M[i + n * k] / M[k + n * k];
+			for (int j = k; j < n; j++)
+				M[i + n * j] -= f * M[k + n * j];
+			for (int j = 0; j < nu; j++)
+				X[i + n * j] -= f * X[k + n * j];
+		}
+	}
+	for (int c = 0; c < nu; c++)
+		for (int k = n - 1; k >= 0; k--) {
+			lc t = X[k + n * c];
+			for (int j = k + 1; j < n; j++)
+				t -= M[k + n * j] * X[j + n * c];
+			X[k + n * c] = t / M[k + n * k];
+		}
+	for (int c = 0; c < nu; c++)
+		for (int r = 0; r < ny; r++) {
+			lc t = s->D[r + ny * c];
+			for (int i = 0; i < n; i++)
+				t += (long double)s->C[r + ny * i] * X[i + n * c];
+			G[2 * (r + ny * c)] = creall(t);
+			G[2 * (r + ny * c) + 1] = cimagl(t);
+		}
+	free(M);
+	free(X);
+}
+
+/* Single entries on the pointing loop with the isolator (Omega = 25 Hz: θ of the 5 wheel
+ * disturbances, 36 states), 0.01 Hz .. 1 kHz: the direct path, through a response sweep,
+ * keeps every entry above 1e-6 of the largest to 1e-8 of itself against the long-double
+ * solve (measured 7e-10). The Hessenberg and modal paths, stable only in norm, were 7e-2 off
+ * on the cross-axis entries at 1 kHz, which roll off by cancellation. */
+static void test_single_entries_against_long_double(void **state)
+{
+	(void)state;
+	Arena arena;
+	Diag diag;
+	arena_init(&arena);
+	diag_init(&diag, stderr);
+	ParamOverride ov = {"Omega", "25 Hz"};
+	Model m;
+	assert_int_equal(compile_file(&arena, &diag, "netlists/pointing_isolator.pn", &ov, 1, &m), 0);
+	enum { NF = 41 };
+	double omega[NF];
+	for (int k = 0; k < NF; k++)
+		omega[k] = two_pi * pow(10.0, -2.0 + 5.0 * k / (NF - 1));
+	int n = m.sys.ny * m.sys.nu;
+	double *G = malloc(sizeof(double) * 2 * (size_t)(n * NF));
+	long double *ref = malloc(sizeof(long double) * 2 * (size_t)n);
+	pn_sweep_opts o = {PN_SWEEP_RESPONSE, 0, 2};
+	assert_int_equal(pn_sweep(1, &m.sys, NF, omega, &o, G, NULL, NULL, NULL), PN_OK);
+	int checked = 0;
+	for (int k = 0; k < NF; k++) {
+		long_double_response(&m.sys, omega[k], ref);
+		long double top = 0.0L;
+		for (int i = 0; i < n; i++)
+			top = fmaxl(top, hypotl(ref[2 * i], ref[2 * i + 1]));
+		for (int i = 0; i < n; i++) {
+			long double mag = hypotl(ref[2 * i], ref[2 * i + 1]);
+			const double *g = G + 2 * ((size_t)k * n + i);
+			if (mag < 1e-6L * top)
+				continue;
+			assert_close((double)(hypotl(g[0] - ref[2 * i], g[1] - ref[2 * i + 1]) / mag), 0.0, 0.0, 1e-8);
+			checked++;
+		}
+	}
+	assert_true(checked > NF * 5);
+	free(G);
+	free(ref);
+	model_free(&m);
+	diag_free(&diag);
+	arena_free(&arena);
 }
 
 /* Three speeds of the paper netlist, 300 log frequencies: every thread count gives the same
@@ -508,6 +609,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_hessenberg_matches_dense_on_paper_netlist),
+		cmocka_unit_test(test_single_entries_against_long_double),
 		cmocka_unit_test(test_threads_give_identical_results),
 		cmocka_unit_test(test_pole_reported_first_in_order),
 		cmocka_unit_test(test_sigma_of_diagonal_system),
