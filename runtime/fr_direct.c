@@ -16,6 +16,33 @@
 
 static double cabs1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
 
+/* y ← y + a x over m entries, in real arithmetic on the interleaved parts: C's complex
+ * multiply checks each product for inf and NaN, which cannot arise here. */
+static void axpy(int m, double complex a, const double complex *x, double complex *y)
+{
+	const double *restrict xs = (const double *)x;
+	double *restrict ys = (double *)y;
+	double ar = creal(a), ai = cimag(a);
+	for (int i = 0; i < m; i++) {
+		double xr = xs[2 * i], xi = xs[2 * i + 1];
+		ys[2 * i] += ar * xr - ai * xi;
+		ys[2 * i + 1] += ar * xi + ai * xr;
+	}
+}
+
+/* Σ conj(u_i) x_i over m entries, in real arithmetic as axpy. */
+static double complex dotc(int m, const double complex *u, const double complex *x)
+{
+	const double *us = (const double *)u, *xs = (const double *)x;
+	double sr = 0.0, si = 0.0;
+	for (int i = 0; i < m; i++) {
+		double ur = us[2 * i], ui = us[2 * i + 1], xr = xs[2 * i], xi = xs[2 * i + 1];
+		sr += ur * xr + ui * xi;
+		si += ur * xi - ui * xr;
+	}
+	return sr + si * I;
+}
+
 static void swap(double complex *a, double complex *b)
 {
 	double complex t = *a;
@@ -23,7 +50,7 @@ static void swap(double complex *a, double complex *b)
 	*b = t;
 }
 
-int direct_factor(int n, double complex *Z, int *piv)
+int direct_factor(int n, double complex *Z, int *piv, double complex *rpiv)
 {
 	int singular = 0;
 	for (int k = 0; k < n; k++) {
@@ -40,59 +67,44 @@ int direct_factor(int n, double complex *Z, int *piv)
 			continue;
 		}
 		double complex r = 1.0 / zk[k];
+		rpiv[k] = r;
 		for (int i = k + 1; i < n; i++)
 			zk[i] *= r;
 		for (int j = k + 1; j < n; j++) {
-			double complex *zj = Z + (size_t)n * j, u = zj[k];
-			if (u != 0.0)
-				for (int i = k + 1; i < n; i++)
-					zj[i] -= zk[i] * u;
+			double complex u = Z[(size_t)n * j + k];
+			if (u != 0.0)   /* A is sparse: most of U's rows stay short */
+				axpy(n - k - 1, -u, zk + k + 1, Z + (size_t)n * j + k + 1);
 		}
 	}
 	return singular;
 }
 
-void direct_solve(int n, const double complex *LU, const int *piv, double complex *X, int nrhs)
+void direct_solve(int n, const double complex *LU, const int *piv, const double complex *rpiv,
+                  double complex *X, int nrhs)
 {
 	for (int c = 0; c < nrhs; c++) {
 		double complex *x = X + (size_t)n * c;
 		for (int k = 0; k < n; k++)
 			if (piv[k] != k)
 				swap(&x[k], &x[piv[k]]);
-		for (int k = 0; k < n; k++) {   /* L y = P x, L unit lower */
-			const double complex *l = LU + (size_t)n * k;
-			double complex xk = x[k];
-			if (xk != 0.0)
-				for (int i = k + 1; i < n; i++)
-					x[i] -= l[i] * xk;
-		}
+		for (int k = 0; k < n; k++)   /* L y = P x, L unit lower */
+			if (x[k] != 0.0)
+				axpy(n - k - 1, -x[k], LU + (size_t)n * k + k + 1, x + k + 1);
 		for (int k = n - 1; k >= 0; k--) {   /* U x = y */
-			const double complex *u = LU + (size_t)n * k;
-			x[k] /= u[k];
-			double complex xk = x[k];
-			if (xk != 0.0)
-				for (int i = 0; i < k; i++)
-					x[i] -= u[i] * xk;
+			x[k] *= rpiv[k];
+			if (x[k] != 0.0)
+				axpy(k, -x[k], LU + (size_t)n * k, x);
 		}
 	}
 }
 
-void direct_solve_h(int n, const double complex *LU, const int *piv, double complex *x)
+void direct_solve_h(int n, const double complex *LU, const int *piv, const double complex *rpiv,
+                    double complex *x)
 {
-	for (int k = 0; k < n; k++) {   /* Uᴴ z = x: row k of Uᴴ is conj of column k of U */
-		const double complex *u = LU + (size_t)n * k;
-		double complex s = x[k];
-		for (int i = 0; i < k; i++)
-			s -= conj(u[i]) * x[i];
-		x[k] = s / conj(u[k]);
-	}
-	for (int k = n - 1; k >= 0; k--) {   /* Lᴴ w = z, L unit lower */
-		const double complex *l = LU + (size_t)n * k;
-		double complex s = x[k];
-		for (int i = k + 1; i < n; i++)
-			s -= conj(l[i]) * x[i];
-		x[k] = s;
-	}
+	for (int k = 0; k < n; k++)   /* Uᴴ z = x: row k of Uᴴ is conj of column k of U */
+		x[k] = (x[k] - dotc(k, LU + (size_t)n * k, x)) * conj(rpiv[k]);
+	for (int k = n - 1; k >= 0; k--)   /* Lᴴ w = z, L unit lower */
+		x[k] -= dotc(n - k - 1, LU + (size_t)n * k + k + 1, x + k + 1);
 	for (int k = n - 1; k >= 0; k--)   /* y = Pᵀ w */
 		if (piv[k] != k)
 			swap(&x[k], &x[piv[k]]);

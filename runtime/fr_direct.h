@@ -6,11 +6,14 @@
 #include <complex.h>
 
 /* P Z = L U in place (Z n x n, column-major; L unit lower below the diagonal, U on and above
- * it); piv[k] is the row interchanged with row k at step k. Returns 1 when a pivot is zero. */
-int direct_factor(int n, double complex *Z, int *piv);
+ * it); piv[k] is the row interchanged with row k at step k, rpiv[k] = 1 / U(k, k), so that
+ * the solves multiply instead of divide. Returns 1 when a pivot is zero. */
+int direct_factor(int n, double complex *Z, int *piv, double complex *rpiv);
 /* X ← Z⁻¹ X for nrhs columns of X (n rows each), from direct_factor's factors. */
-void direct_solve(int n, const double complex *LU, const int *piv, double complex *X, int nrhs);
+void direct_solve(int n, const double complex *LU, const int *piv, const double complex *rpiv,
+                  double complex *X, int nrhs);
 /* x ← Z⁻ᴴ x. */
-void direct_solve_h(int n, const double complex *LU, const int *piv, double complex *x);
+void direct_solve_h(int n, const double complex *LU, const int *piv, const double complex *rpiv,
+                    double complex *x);
 
 #endif

@@ -364,7 +364,7 @@ static int largest(int n, const double complex *x)
 static void solve_vector(struct pn_fr *fr, double complex *x)
 {
 	if (fr->direct)
-		direct_solve(fr->nx, fr->Z, fr->piv, x, 1);
+		direct_solve(fr->nx, fr->Z, fr->piv, fr->rpiv, x, 1);
 	else
 		hess_solve(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
 }
@@ -372,7 +372,7 @@ static void solve_vector(struct pn_fr *fr, double complex *x)
 static void solve_vector_h(struct pn_fr *fr, double complex *x)
 {
 	if (fr->direct)
-		direct_solve_h(fr->nx, fr->Z, fr->piv, x);
+		direct_solve_h(fr->nx, fr->Z, fr->piv, fr->rpiv, x);
 	else
 		hess_solve_h(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
 }
@@ -590,7 +590,7 @@ static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 {
 	int n = fr->nx;
 	double anorm = shifted_model(fr, omega);
-	int singular = direct_factor(n, fr->Z, fr->piv);
+	int singular = direct_factor(n, fr->Z, fr->piv, fr->rpiv);
 	double rc = singular ? 0.0 : factor_rcond(fr, anorm);
 	if (rcond)
 		*rcond = rc;
@@ -599,7 +599,7 @@ static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 	for (size_t i = 0; i < count(n, fr->nu); i++)
 		fr->X[i] = fr->B0[i];
 	if (fr->nu > 0)
-		direct_solve(n, fr->Z, fr->piv, fr->X, fr->nu);
+		direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->X, fr->nu);
 	output_map(n, fr->nu, fr->ny, fr->C0, fr->X, fr->D, fr->G);
 	return response_to_user(fr->ny, fr->nu, fr->G, G);
 }
