@@ -1,13 +1,15 @@
 /* sweep.c — frequency sweeps of many models (one per parameter value) on many threads,
  * the peak gain over a band, and magnitude/phase.
  *
- * Paths. Each point is computed by the balanced Hessenberg path (pn_fr_eval), or by the
- * dense-LU oracle (pn_fr_dense) for tests and benchmarks.
+ * Paths. Each point is computed by pn_fr_eval: the modal or balanced Hessenberg path for
+ * singular values (defined in norm, which those paths keep), the direct path for single
+ * entries (PN_SWEEP_RESPONSE, a channel's peak: each entry to about 1e-9 of itself); or by
+ * the dense-LU oracle (pn_fr_dense) for tests and benchmarks.
  *
  * Threads (pthreads). The work is cut into items, (model, block of frequencies), taken in
  * turn from a shared counter. Every point is computed by the same code from the same
- * balanced Hessenberg form whatever item and thread it falls to, so the results are
- * bitwise identical for any thread count. The workspaces (pn_fr_create: dgebal, dgehrd,
+ * workspace state whatever item and thread it falls to, so the results are bitwise
+ * identical for any thread count. The workspaces (pn_fr_create: dgebal, dgehrd,
  * dorghr, dgeev) are all made by the calling thread, in item order, while the other workers
  * already evaluate the items whose workspace is made (the setup is a tenth of a
  * 2000-frequency sweep: done first, it would cap two threads near 1.8x); a worker calls
