@@ -37,7 +37,8 @@ struct pn_fr {
 	FrModal *modal;         /* the modal path, when the eigenvector basis of H is well
 	                           conditioned (fr_modal.c); NULL otherwise */
 	int direct;             /* 1: the direct path (fr_direct.c) on the model as given */
-	double *A0, *B0, *C0;   /* the model as given, for the direct path */
+	double *A0, *B0, *C0;   /* the model balanced (permuted, scaled), for the direct path */
+	double complex *R;      /* nx*nu: the direct path's residual, then its correction */
 	int *piv;               /* nx: the direct path's row interchanges */
 };
 
@@ -106,6 +107,20 @@ static void output_map(int nx, int nu, int ny, const double *C, const double com
 }
 
 /* ---- balancing and Hessenberg reduction (once per model) ------------------------------ */
+
+/* The direct path's model: A, B, C after dgebal's permutation and power-of-two scaling, which
+ * change no entry's digits and keep every structural zero (an orthogonal reduction keeps
+ * neither), and make the condition of jωI − A that of the balanced matrix: unbalanced, it is
+ * up to 1e5 times worse on the netlists, and points far from any pole were refused. */
+static void keep_balanced(struct pn_fr *fr)
+{
+	int n = fr->nx;
+	memcpy(fr->A0, fr->H, sizeof(double) * count(n, n));
+	if (fr->nu > 0)
+		memcpy(fr->B0, fr->B, sizeof(double) * count(n, fr->nu));
+	if (fr->ny > 0)
+		memcpy(fr->C0, fr->C, sizeof(double) * count(fr->ny, n));
+}
 
 /* B ← Qᵀ B and C ← C Q, through tmp (nx * max(nu, ny)). */
 static void transform_inputs_outputs(struct pn_fr *fr, const double *Q, double *tmp)
@@ -187,6 +202,8 @@ static int balance(struct pn_fr *fr, const pn_ss *sys)
 	free(scale);
 	free(where);
 	if (status == PN_OK)
+		keep_balanced(fr);
+	if (status == PN_OK)
 		status = hessenberg(fr, ilo, ihi);
 	return status;
 }
@@ -207,7 +224,7 @@ static double shifted_hessenberg(struct pn_fr *fr, double omega)
 		const double *h = fr->H + count(n, j);
 		double complex *z = fr->Z + count(n, j);
 		int last = j + 1 < n ? j + 1 : n - 1;
-		double colsum = sqrt(h[j] * h[j] + omega * omega);   /* |jω − h_jj|, finite inputs */
+		double colsum = hypot(h[j], omega);   /* |jω − h_jj|, at any scale */
 		for (int i = 0; i <= last; i++) {
 			z[i] = -h[i];
 			colsum += i != j ? fabs(h[i]) : 0.0;
@@ -444,6 +461,7 @@ void pn_fr_destroy(pn_fr *fr)
 	free(fr->B0);
 	free(fr->C0);
 	free(fr->piv);
+	free(fr->R);
 	free(fr);
 }
 
@@ -465,6 +483,7 @@ static int allocate(struct pn_fr *fr)
 	fr->B0 = take(count(n, fr->nu), sizeof(double), &failed);
 	fr->C0 = take(count(fr->ny, n), sizeof(double), &failed);
 	fr->piv = take((size_t)n, sizeof(int), &failed);
+	fr->R = take(count(n, fr->nu), sizeof(double complex), &failed);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -520,6 +539,7 @@ void pn_fr_use_hessenberg(pn_fr *fr)
 	if (fr) {
 		fr_modal_destroy(fr->modal);
 		fr->modal = NULL;
+		fr->direct = 0;
 	}
 }
 
@@ -542,14 +562,8 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 	int status = new_workspace(&fr, sys->nx, sys->nu, sys->ny);
 	if (status != PN_OK)
 		return status;
-	if (fr->nx > 0) {
+	if (fr->nx > 0)
 		memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
-		memcpy(fr->A0, sys->A, sizeof(double) * count(fr->nx, fr->nx));
-		if (fr->nu > 0)
-			memcpy(fr->B0, sys->B, sizeof(double) * count(fr->nx, fr->nu));
-		if (fr->ny > 0)
-			memcpy(fr->C0, sys->C, sizeof(double) * count(fr->ny, fr->nx));
-	}
 	if (fr->ny > 0 && fr->nu > 0)
 		memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
 	if (fr->nx > 0)
@@ -573,7 +587,7 @@ static double shifted_model(struct pn_fr *fr, double omega)
 	for (int j = 0; j < n; j++) {
 		const double *a = fr->A0 + count(n, j);
 		double complex *z = fr->Z + count(n, j);
-		double colsum = sqrt(a[j] * a[j] + omega * omega);   /* |jω − a_jj|, finite inputs */
+		double colsum = hypot(a[j], omega);   /* |jω − a_jj|, at any scale */
 		for (int i = 0; i < n; i++) {
 			z[i] = -a[i];
 			colsum += i != j ? fabs(a[i]) : 0.0;
@@ -584,8 +598,36 @@ static double shifted_model(struct pn_fr *fr, double omega)
 	return norm;
 }
 
-/* The direct path: elimination on jωI − A in the model's own coordinates (fr_direct.c), the
- * same condition estimate and refusal of a pole as the Hessenberg path. */
+/* One step of iterative refinement of X = (jωI − A0)⁻¹ B0: R = B0 − (jωI − A0) X from the real,
+ * sparse A0, X += (jωI − A0)⁻¹ R. Fixed-precision refinement makes the solve backward stable
+ * entry by entry (Skeel 1980), which the elimination alone is not next to a lightly damped
+ * mode: 3e-6 of a small entry there, 7e-12 refined (against a long-double solve). */
+static void refine_once(struct pn_fr *fr, double omega)
+{
+	int n = fr->nx;
+	for (int c = 0; c < fr->nu; c++) {
+		const double complex *x = fr->X + count(n, c);
+		double complex *r = fr->R + count(n, c);
+		for (int i = 0; i < n; i++)
+			r[i] = fr->B0[i + count(n, c)] - make_complex(0.0, omega) * x[i];
+		for (int j = 0; j < n; j++) {
+			const double *a = fr->A0 + count(n, j);
+			double xr = creal(x[j]), xi = cimag(x[j]);
+			if (xr == 0.0 && xi == 0.0)
+				continue;
+			for (int i = 0; i < n; i++)
+				if (a[i] != 0.0)
+					r[i] += a[i] * xr + (a[i] * xi) * I;
+		}
+	}
+	direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->R, fr->nu);
+	for (size_t i = 0; i < count(n, fr->nu); i++)
+		fr->X[i] += fr->R[i];
+}
+
+/* The direct path: elimination on jωI − A in the balanced model's coordinates (fr_direct.c),
+ * refined once, with the same condition estimate and refusal of a pole as the Hessenberg
+ * path. */
 static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 {
 	int n = fr->nx;
@@ -598,8 +640,10 @@ static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 		return PN_EPOLE;
 	for (size_t i = 0; i < count(n, fr->nu); i++)
 		fr->X[i] = fr->B0[i];
-	if (fr->nu > 0)
+	if (fr->nu > 0) {
 		direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->X, fr->nu);
+		refine_once(fr, omega);
+	}
 	output_map(n, fr->nu, fr->ny, fr->C0, fr->X, fr->D, fr->G);
 	return response_to_user(fr->ny, fr->nu, fr->G, G);
 }

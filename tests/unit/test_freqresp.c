@@ -255,6 +255,35 @@ static void test_copy_gives_the_same_bits(void **state)
 	pn_ss_destroy(&sys);
 }
 
+/* x'' + 9x = u with the velocity state scaled by 1e10 (x = z1, x' = 1e10 z2): jωI − A as given
+ * has rcond 1e-20 at ω = 1, far from the poles ±3j, and the direct path refused the point
+ * before it took the balanced model; it must give 1/(9 − ω²) = 0.125 (1e-12) at the
+ * Hessenberg path's rcond. */
+static void test_direct_path_on_a_badly_scaled_model(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	assert_int_equal(pn_ss_create(&sys, 2, 1, 1), PN_OK);
+	AT(sys.A, 2, 0, 1) = 1e10;
+	AT(sys.A, 2, 1, 0) = -9.0 / 1e10;
+	sys.B[1] = 1.0 / 1e10;
+	sys.C[0] = 1.0;
+	pn_fr *direct, *hess;
+	assert_int_equal(pn_fr_create(&direct, &sys), PN_OK);
+	assert_int_equal(pn_fr_create(&hess, &sys), PN_OK);
+	pn_fr_use_direct(direct);
+	pn_fr_use_hessenberg(hess);
+	double G[2], H[2], rd, rh;
+	assert_int_equal(pn_fr_eval(direct, 1.0, G, &rd), PN_OK);
+	assert_int_equal(pn_fr_eval(hess, 1.0, H, &rh), PN_OK);
+	assert_close(G[0], 0.125, 1e-12, 0.0);
+	assert_close(G[1], 0.0, 0.0, 1e-15);
+	assert_true(rd > 0.1 && rh > 0.1);
+	pn_fr_destroy(direct);
+	pn_fr_destroy(hess);
+	pn_ss_destroy(&sys);
+}
+
 /* A Jordan block (a double integrator) has no eigenvector basis: the Hessenberg path runs. */
 static void test_defective_takes_hessenberg(void **state)
 {
@@ -565,6 +594,7 @@ int main(void)
 		cmocka_unit_test(test_both_paths_match_dense),
 		cmocka_unit_test(test_modal_with_real_poles),
 		cmocka_unit_test(test_copy_gives_the_same_bits),
+		cmocka_unit_test(test_direct_path_on_a_badly_scaled_model),
 		cmocka_unit_test(test_defective_takes_hessenberg),
 		cmocka_unit_test(test_balancing_permutation_matches_dense),
 		cmocka_unit_test(test_mass_spring_damper_closed_form),
