@@ -605,19 +605,20 @@ static double shifted_model(struct pn_fr *fr, double omega)
 static void refine_once(struct pn_fr *fr, double omega)
 {
 	int n = fr->nx;
-	for (int c = 0; c < fr->nu; c++) {
-		const double complex *x = fr->X + count(n, c);
-		double complex *r = fr->R + count(n, c);
-		for (int i = 0; i < n; i++)
-			r[i] = fr->B0[i + count(n, c)] - make_complex(0.0, omega) * x[i];
-		for (int j = 0; j < n; j++) {
-			const double *a = fr->A0 + count(n, j);
-			double xr = creal(x[j]), xi = cimag(x[j]);
-			if (xr == 0.0 && xi == 0.0)
-				continue;
-			for (int i = 0; i < n; i++)
-				if (a[i] != 0.0)
-					r[i] += a[i] * xr + (a[i] * xi) * I;
+	for (int c = 0; c < fr->nu; c++) {   /* real arithmetic on the interleaved parts */
+		const double *x = (const double *)(fr->X + count(n, c)), *b = fr->B0 + count(n, c);
+		double *restrict r = (double *)(fr->R + count(n, c));
+		for (int i = 0; i < n; i++) {   /* b − jω x */
+			r[2 * i] = b[i] + omega * x[2 * i + 1];
+			r[2 * i + 1] = -omega * x[2 * i];
+		}
+		for (int j = 0; j < n; j++) {   /* + A0 x, column by column */
+			const double *restrict a = fr->A0 + count(n, j);
+			double xr = x[2 * j], xi = x[2 * j + 1];
+			for (int i = 0; i < n; i++) {
+				r[2 * i] += a[i] * xr;
+				r[2 * i + 1] += a[i] * xi;
+			}
 		}
 	}
 	direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->R, fr->nu);
