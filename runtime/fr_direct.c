@@ -7,8 +7,8 @@
  * force: a high-frequency roll-off by cancellation), then carries an error of order
  * eps κ max|G|, which is large relative to the entry itself: 7e-2 at 1 kHz on
  * netlists/pointing_isolator.pn. Elimination on the sparse, physically scaled A keeps those
- * structural zeros and gets every such entry to about 1e-9 of itself (against a long-double
- * solve). Plain C, so that any number of threads may run it. */
+ * structural zeros and, refined once (freqresp.c), gets every such entry within 1e-8 of
+ * itself (against a long-double solve). Plain C, so that any number of threads may run it. */
 #include "fr_direct.h"
 
 #include <math.h>

@@ -205,18 +205,21 @@ int pn_fr_copy(pn_fr **fr, const pn_fr *src);
 void pn_fr_use_hessenberg(pn_fr *fr);
 int pn_fr_is_modal(const pn_fr *fr);
 /* The direct path: complex LU with partial pivoting of j omega I - A in the model's own
- * coordinates, O(nx^3) per point (as the dense oracle, but plain C and thread-safe). The
- * Hessenberg and modal paths change coordinates first, which is stable only in norm: an
- * entry of G far below the largest, or one that rolls off by cancellation (an angle driven
- * by a force at high frequency), carries an error near eps kappa max|G|, up to 7e-2 of
- * itself on the pointing netlists. The direct path keeps every entry to about 1e-9 of
- * itself there; the sweeps take it whenever single entries are returned (PN_SWEEP_RESPONSE,
- * a channel's peak), the fast paths for singular values, which are only defined in norm. */
+ * coordinates (permuted and scaled by powers of two only), refined once, O(nx^3) per point
+ * (as the dense oracle, but plain C and thread-safe). The Hessenberg and modal paths change
+ * coordinates first, which is stable only in norm: an entry of G far below the largest, or
+ * one that rolls off by cancellation (an angle driven by a force at high frequency), carries
+ * an error near eps kappa max|G|, more than the entry itself on the pointing netlists at
+ * 3 kHz. The direct path keeps every entry within 1e-8 of itself there; the sweeps take it
+ * whenever single entries are returned (PN_SWEEP_RESPONSE, a channel's peak), the fast
+ * paths for singular values, which are only defined in norm. */
 void pn_fr_use_direct(pn_fr *fr);
 
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
  * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of
- * j omega I - H (H the balanced Hessenberg form of A; 1 when nx = 0). When it is below
+ * j omega I - A in the path's coordinates: H, the balanced Hessenberg form, on the
+ * Hessenberg path; the balanced A on the direct path; a lower bound from the eigenvalues on
+ * the modal path (1 when nx = 0). When it is below
  * PN_FR_RCOND_TOL, or the result would not be finite, PN_EPOLE is returned and G is left
  * untouched: never an inf or NaN. */
 int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond);

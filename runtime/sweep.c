@@ -3,7 +3,7 @@
  *
  * Paths. Each point is computed by pn_fr_eval: the modal or balanced Hessenberg path for
  * singular values (defined in norm, which those paths keep), the direct path for single
- * entries (PN_SWEEP_RESPONSE, a channel's peak: each entry to about 1e-9 of itself); or by
+ * entries (PN_SWEEP_RESPONSE, a channel's peak: each entry within 1e-8 of itself); or by
  * the dense-LU oracle (pn_fr_dense) for tests and benchmarks.
  *
  * Threads (pthreads). The work is cut into items, (model, block of frequencies), taken in
