@@ -213,23 +213,22 @@ static int balance(struct pn_fr *fr, const pn_ss *sys)
 /* |re| + |im|: the pivot size zgetrf uses (izamax), cheaper than the modulus. */
 static double cabs1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
 
-/* Z = jωI − H, written on the Hessenberg band only (below it Z stays zero: hess_factor
- * never fills it in); returns its 1-norm. Only the diagonal is complex, so the modulus
- * (a hypot) is needed once per column. */
-static double shifted_hessenberg(struct pn_fr *fr, double omega)
+/* Z = jωI − M for the n x n real M; rows below the first subdiagonal are left alone when
+ * M is upper Hessenberg (hess_factor never fills them in). Returns the 1-norm of Z. Only the
+ * diagonal is complex, so the modulus (a hypot) is needed once per column. */
+static double shift_into(const double *M, int n, int hessenberg, double omega, double complex *Z)
 {
-	int n = fr->nx;
 	double norm = 0.0;
 	for (int j = 0; j < n; j++) {
-		const double *h = fr->H + count(n, j);
-		double complex *z = fr->Z + count(n, j);
-		int last = j + 1 < n ? j + 1 : n - 1;
-		double colsum = hypot(h[j], omega);   /* |jω − h_jj|, at any scale */
+		const double *m = M + count(n, j);
+		double complex *z = Z + count(n, j);
+		int last = hessenberg && j + 1 < n ? j + 1 : n - 1;
+		double colsum = hypot(m[j], omega);   /* |jω − m_jj|, at any scale */
 		for (int i = 0; i <= last; i++) {
-			z[i] = -h[i];
-			colsum += i != j ? fabs(h[i]) : 0.0;
+			z[i] = -m[i];
+			colsum += i != j ? fabs(m[i]) : 0.0;
 		}
-		z[j] = make_complex(-h[j], omega);
+		z[j] = make_complex(-m[j], omega);
 		norm = colsum > norm ? colsum : norm;
 	}
 	return norm;
@@ -539,6 +538,8 @@ void pn_fr_use_hessenberg(pn_fr *fr)
 	if (fr) {
 		fr_modal_destroy(fr->modal);
 		fr->modal = NULL;
+		if (fr->direct && fr->nx > 0)   /* the band solver expects zeros below its band */
+			memset(fr->Z, 0, sizeof(double complex) * count(fr->nx, fr->nx));
 		fr->direct = 0;
 	}
 }
@@ -579,25 +580,6 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 	return PN_OK;
 }
 
-/* Z = jωI − A0 (the model as given); returns its 1-norm. */
-static double shifted_model(struct pn_fr *fr, double omega)
-{
-	int n = fr->nx;
-	double norm = 0.0;
-	for (int j = 0; j < n; j++) {
-		const double *a = fr->A0 + count(n, j);
-		double complex *z = fr->Z + count(n, j);
-		double colsum = hypot(a[j], omega);   /* |jω − a_jj|, at any scale */
-		for (int i = 0; i < n; i++) {
-			z[i] = -a[i];
-			colsum += i != j ? fabs(a[i]) : 0.0;
-		}
-		z[j] = make_complex(-a[j], omega);
-		norm = colsum > norm ? colsum : norm;
-	}
-	return norm;
-}
-
 /* One step of iterative refinement of X = (jωI − A0)⁻¹ B0: R = B0 − (jωI − A0) X from the real,
  * sparse A0, X += (jωI − A0)⁻¹ R. Fixed-precision refinement makes the solve backward stable
  * entry by entry (Skeel 1980), which the elimination alone is not next to a lightly damped
@@ -632,7 +614,7 @@ static void refine_once(struct pn_fr *fr, double omega)
 static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 {
 	int n = fr->nx;
-	double anorm = shifted_model(fr, omega);
+	double anorm = shift_into(fr->A0, n, 0, omega, fr->Z);
 	int singular = direct_factor(n, fr->Z, fr->piv, fr->rpiv);
 	double rc = singular ? 0.0 : factor_rcond(fr, anorm);
 	if (rcond)
@@ -666,7 +648,7 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 		return status;
 	}
 	if (n > 0) {
-		double anorm = shifted_hessenberg(fr, omega);
+		double anorm = shift_into(fr->H, n, 1, omega, fr->Z);
 		int singular = hess_factor(n, fr->Z, fr->mult, fr->swapped, fr->rpiv);
 		rc = singular ? 0.0 : factor_rcond(fr, anorm);
 	}
