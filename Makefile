@@ -39,9 +39,13 @@ $(BUILD)/obj/%.o: %.c $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
 
+# Archives are made afresh: `ar r` into an old one keeps the members of removed or renamed
+# sources, and the linker may take a stale definition from them.
 $(BUILD)/libportnet.a: $(RUNTIME_OBJ)
+	rm -f $@
 	$(AR) rcs $@ $^
 $(BUILD)/libpncompiler.a: $(COMPILER_OBJ)
+	rm -f $@
 	$(AR) rcs $@ $^
 
 $(BUILD)/portnet: $(BUILD)/obj/compiler/main.o $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
