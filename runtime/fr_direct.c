@@ -10,11 +10,10 @@
  * structural zeros and, refined once (freqresp.c), gets every such entry within 1e-8 of
  * itself (against a long-double solve). Plain C, so that any number of threads may run it. */
 #include "fr_direct.h"
+#include "small_matrix.h"
 
 #include <math.h>
 #include <stddef.h>
-
-static double cabs1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
 
 /* y ← y + a x over m entries, in real arithmetic on the interleaved parts: C's complex
  * multiply checks each product for inf and NaN, which cannot arise here. */

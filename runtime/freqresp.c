@@ -14,6 +14,7 @@
 
 #include "fr_direct.h"
 #include "fr_modal.h"
+#include "small_matrix.h"
 #include "storage.h"
 
 #include <complex.h>
@@ -210,9 +211,6 @@ static int balance(struct pn_fr *fr, const pn_ss *sys)
 
 /* ---- pivoted complex Hessenberg LU (once per frequency) ------------------------------- */
 
-/* |re| + |im|: the pivot size zgetrf uses (izamax), cheaper than the modulus. */
-static double cabs1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
-
 /* Z = jωI − M for the n x n real M; rows below the first subdiagonal are left alone when
  * M is upper Hessenberg (hess_factor never fills them in). Returns the 1-norm of Z. Only the
  * diagonal is complex, so the modulus (a hypot) is needed once per column. */
@@ -348,8 +346,6 @@ static void hess_solve_h(int n, const double complex *U, const double complex *m
 }
 
 /* ---- the condition estimate (Hager 1984, Higham 1988: the algorithm of LAPACK's zlacn2) -- */
-
-static double modulus(double complex z) { return sqrt(creal(z) * creal(z) + cimag(z) * cimag(z)); }
 
 static double sum_moduli(int n, const double complex *x)
 {

@@ -1,13 +1,16 @@
-/* small_matrix.h — helpers for the small complex matrices (a sweep point's G, a few rows
- * and columns) of sigma_jacobi.c and sigma_max.c, internal to the runtime: loading G tall,
- * exact power-of-two scaling, and moduli, norms and phases that neither overflow nor lose
- * precision to underflow. */
+/* small_matrix.h — complex helpers of the runtime (internal): for the small matrices of
+ * sigma_jacobi.c and sigma_max.c (a sweep point's G) loading G tall and exact power-of-two
+ * scaling; for them and for the solves of freqresp.c and fr_direct.c the pivot size, and
+ * moduli, norms and phases that neither overflow nor lose precision to underflow. */
 #ifndef PORTNET_SMALL_MATRIX_H
 #define PORTNET_SMALL_MATRIX_H
 
 #include <complex.h>
 #include <math.h>
 #include <stddef.h>
+
+/* |re| + |im|: the pivot size zgetrf uses (izamax), cheaper than the modulus. */
+static inline double cabs1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
 
 /* W (r x k, column-major) from G (ny x nu, interleaved): G itself, or Gᵀ when nu > ny
  * (the transpose has the same singular values and fewer columns). */
