@@ -1,20 +1,33 @@
 # portnet — make | make demo | make test | make asan | make bench | make golden-update | make clean
-# Sources are found by wildcard: a new .c in runtime/ or compiler/ joins the build by itself.
+# Sources are found by wildcard: a new .c in runtime/, compiler/ or compiler/cli/ joins the
+# build by itself.
 CC      ?= cc
 BUILD   ?= build
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
-CPPFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L -Iruntime -Icompiler -I$(BUILD)/gen
+CPPFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L
 LDLIBS  := -llapacke -llapack -lblas -lm -pthread
 
+# Each layer compiles with only the include paths it may use, so an include against the
+# pipeline (the runtime reaching into the compiler, a pass into the tool) is a build error.
+INC_RUNTIME  := -Iruntime
+INC_COMPILER := -Iruntime -Icompiler -I$(BUILD)/gen
+INC_CLI      := -Iruntime -Icompiler -Icompiler/cli
+INC_TESTS    := $(INC_COMPILER) -Icompiler/cli
+
 RUNTIME_SRC  := $(wildcard runtime/*.c)
-COMPILER_SRC := $(filter-out compiler/main.c,$(wildcard compiler/*.c))
+COMPILER_SRC := $(wildcard compiler/*.c)
+CLI_SRC      := $(filter-out compiler/cli/main.c,$(wildcard compiler/cli/*.c))
 GEN_SRC      := $(BUILD)/gen/parser.c $(BUILD)/gen/lexer.c
+GEN_HDR      := $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
 UNIT_SRC     := $(wildcard tests/unit/test_*.c)
 
 RUNTIME_OBJ  := $(RUNTIME_SRC:%.c=$(BUILD)/obj/%.o)
 COMPILER_OBJ := $(COMPILER_SRC:%.c=$(BUILD)/obj/%.o) $(BUILD)/obj/gen/parser.o $(BUILD)/obj/gen/lexer.o
+CLI_OBJ      := $(CLI_SRC:%.c=$(BUILD)/obj/%.o)
 UNIT_BIN     := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+# What a test or a tool built on the passes links, in link order.
+LIBS         := $(BUILD)/libpncli.a $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
 
 .PHONY: all deps demo test asan fuzz valgrind bench install golden-update clean
 all: $(BUILD)/portnet
@@ -31,13 +44,22 @@ $(BUILD)/gen/lexer.c $(BUILD)/gen/lexer.h &: grammar/lexer.l
 	flex --header-file=$(BUILD)/gen/lexer.h -o $(BUILD)/gen/lexer.c $<
 
 # Generated code is not held to -Wshadow and friends, only to correctness.
-$(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
+$(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c | $(GEN_HDR)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -Wall -Wno-unused-function -Wno-sign-compare -c -o $@ $<
+	$(CC) $(CPPFLAGS) $(INC_COMPILER) $(CFLAGS) -Wall -Wno-unused-function -Wno-sign-compare -MMD -MP -c -o $@ $<
 
-$(BUILD)/obj/%.o: %.c $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
+# The generated headers are order-only: a first build needs them before parse.c compiles;
+# afterwards the dependency files say which objects really include them (only parse.c and
+# the generated code), so touching parser.y does not recompile the runtime.
+$(BUILD)/obj/runtime/%.o: runtime/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
+	$(CC) $(CPPFLAGS) $(INC_RUNTIME) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
+$(BUILD)/obj/compiler/cli/%.o: compiler/cli/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(INC_CLI) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
+$(BUILD)/obj/compiler/%.o: compiler/%.c | $(GEN_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(INC_COMPILER) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
 
 # Archives are made afresh: `ar r` into an old one keeps the members of removed or renamed
 # sources, and the linker may take a stale definition from them.
@@ -47,18 +69,22 @@ $(BUILD)/libportnet.a: $(RUNTIME_OBJ)
 $(BUILD)/libpncompiler.a: $(COMPILER_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
+$(BUILD)/libpncli.a: $(CLI_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
 
-$(BUILD)/portnet: $(BUILD)/obj/compiler/main.o $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+$(BUILD)/portnet: $(BUILD)/obj/compiler/cli/main.o $(LIBS)
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/assert_close.h $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+# Test binaries keep dependency files too, so editing a header a test includes rebuilds it.
+$(BUILD)/tests/%: tests/unit/%.c $(LIBS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -Itests/unit -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a -lcmocka $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(INC_TESTS) $(CFLAGS) $(WARN) -Itests/unit -MMD -MP -MF $@.d -o $@ $< $(LIBS) -lcmocka $(LDLIBS)
 
 # The oracle test links the independent second-order model and checks the compiler against it.
-$(BUILD)/tests/test_oracle: tests/unit/test_oracle.c tests/unit/oracle.c tests/unit/oracle.h tests/unit/assert_close.h $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+$(BUILD)/tests/test_oracle: tests/unit/test_oracle.c tests/unit/oracle.c $(LIBS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -DORACLE_WITH_COMPILER -Itests/unit -o $@ tests/unit/test_oracle.c tests/unit/oracle.c $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a -lcmocka $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(INC_TESTS) $(CFLAGS) $(WARN) -DORACLE_WITH_COMPILER -Itests/unit -MMD -MP -MF $@.d -o $@ tests/unit/test_oracle.c tests/unit/oracle.c $(LIBS) -lcmocka $(LDLIBS)
 
 demo: deps
 	@$(MAKE) --no-print-directory all
@@ -87,7 +113,7 @@ fuzz:
 		$(FUZZ_ARGS) build/fuzz/corpus build/fuzz/seeds
 
 $(BUILD)/fuzz_compile: fuzz/fuzz_compile.c $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
-	$(CC) $(CPPFLAGS) $(CFLAGS) $(WARN) -fsanitize=fuzzer -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(INC_COMPILER) $(CFLAGS) $(WARN) -fsanitize=fuzzer -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a $(LDLIBS)
 
 # tests/codegen/run.sh (which `make test` runs through tests/golden/codegen.sh) builds its
 # driver with the compiler, flags and libraries of the tree it links against.
@@ -127,4 +153,4 @@ golden-update: $(BUILD)/portnet
 clean:
 	rm -rf build
 
--include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
+-include $(shell find $(BUILD)/obj $(BUILD)/tests -name '*.d' 2>/dev/null)
