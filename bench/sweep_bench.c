@@ -119,7 +119,7 @@ int main(int argc, char **argv)
 		return 1;
 	double *omega = malloc(sizeof(double) * (size_t)nf), *hz = malloc(sizeof(double) * (size_t)nf);
 	FreqGrid grid = {1.0, 1000.0, nf, 1};
-	freq_grid_values(&grid, hz);
+	analysis_freq_grid_values(&grid, hz);
 	for (int k = 0; k < nf; k++)
 		omega[k] = 6.283185307179586 * hz[k];
 	size_t points = (size_t)N_SPEEDS * (size_t)nf, size = sizeof(double) * points;

@@ -16,8 +16,8 @@
 
 int assemble_model(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model);
 /* Channel names: "d.Fx", "Tm", "acc.rx", "F.Tz". */
-const char *asm_source_channel(Arena *arena, const char *group, const Source *src, int ch);
-const char *asm_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch);
+const char *assemble_source_channel(Arena *arena, const char *group, const Source *src, int ch);
+const char *assemble_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch);
 
 int assemble_model_lft(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model);
 

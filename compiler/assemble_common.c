@@ -10,24 +10,24 @@ static const char *const disturbance_names[5] = {"Fx", "Fy", "Fz", "Tx", "Ty"};
 
 static const char *port_label(const Element *e, int k) { return k < e->n_ports ? e->ports[k].name : "load"; }
 
-int asm_load_port(const AsmCommon *a, int e)
+int assemble_load_port(const AsmCommon *a, int e)
 {
 	return a->c->port_offset[e] + a->net->elements[e].n_ports;
 }
 
-void asm_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx)
+void assemble_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx)
 {
 	const Netlist *net = a->net;
 	double map[36];
 	for (int i = 0; i < net->n_inputs; i++) {
 		const Source *src = &net->sources[net->inputs[i].source];
 		for (int e = 0; e < net->n_elements; e++)
-			if (source_load_map(net, src, e, map))
-				visit(ctx, asm_load_port(a, e), a->input_offset[i], map, src->channels);
+			if (elements_source_load_map(net, src, e, map))
+				visit(ctx, assemble_load_port(a, e), a->input_offset[i], map, src->channels);
 	}
 }
 
-int asm_build_models(AsmCommon *a)
+int assemble_build_models(AsmCommon *a)
 {
 	const Netlist *net = a->net;
 	int n = net->n_elements;
@@ -41,7 +41,7 @@ int asm_build_models(AsmCommon *a)
 	a->nx = 0;
 	for (int e = 0; e < n; e++) {
 		const Element *el = &net->elements[e];
-		int status = element_model(el, a->roles + a->c->port_offset[e], &a->models[e], &a->forms[e]);
+		int status = elements_model(el, a->roles + a->c->port_offset[e], &a->models[e], &a->forms[e]);
 		if (status == PN_ESINGULAR) {
 			diag_error(a->diag, &el->loc, "channel inversion of %s '%s' at port %s is singular (rcond %.2e): its mass matrix there is not invertible",
 			           el->kind_name, el->path, port_label(el, a->forms[e].inverted_port < 0 ? 0 : a->forms[e].inverted_port),
@@ -59,7 +59,7 @@ int asm_build_models(AsmCommon *a)
 	return 0;
 }
 
-void asm_free_models(AsmCommon *a)
+void assemble_free_models(AsmCommon *a)
 {
 	if (!a->models)
 		return;
@@ -69,7 +69,7 @@ void asm_free_models(AsmCommon *a)
 	a->models = NULL;
 }
 
-void asm_count_signals(AsmCommon *a)
+void assemble_count_signals(AsmCommon *a)
 {
 	const Netlist *net = a->net;
 	a->input_offset = arena_alloc(a->arena, sizeof(int) * (size_t)(net->n_inputs + 1));
@@ -81,7 +81,7 @@ void asm_count_signals(AsmCommon *a)
 	a->nz = 6 * net->n_outputs;
 }
 
-int asm_check_sources(AsmCommon *a)
+int assemble_check_sources(AsmCommon *a)
 {
 	const Netlist *net = a->net;
 	double map[36];
@@ -89,7 +89,7 @@ int asm_check_sources(AsmCommon *a)
 	for (int i = 0; i < net->n_inputs; i++) {
 		const Source *src = &net->sources[net->inputs[i].source];
 		for (int e = 0; e < net->n_elements; e++)
-			if (source_load_map(net, src, e, map) && !element_has_load(&net->elements[e])) {
+			if (elements_source_load_map(net, src, e, map) && !element_has_load(&net->elements[e])) {
 				diag_error(a->diag, &net->inputs[i].loc, "input '%s': a load needs a body or flywheel, and '%s' is a %s",
 				           net->inputs[i].name, net->elements[e].path, net->elements[e].kind_name);
 				status = -1;
@@ -98,16 +98,16 @@ int asm_check_sources(AsmCommon *a)
 	return status;
 }
 
-const char *asm_source_channel(Arena *arena, const char *group, const Source *src, int ch)
+const char *assemble_source_channel(Arena *arena, const char *group, const Source *src, int ch)
 {
 	if (src->channels == 1)
 		return group;
 	return arena_printf(arena, "%s.%s", group, src->kind == SRC_DISTURBANCE ? disturbance_names[ch] : wrench_names[ch]);
 }
 
-const char *asm_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch)
+const char *assemble_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch)
 {
-	return arena_printf(arena, "%s.%s", group, pr->quantity == OUT_ACC ? element_dof_names[ch] : wrench_names[ch]);
+	return arena_printf(arena, "%s.%s", group, pr->quantity == OUT_ACC ? elements_dof_names[ch] : wrench_names[ch]);
 }
 
 static void name_signals(AsmCommon *a)
@@ -121,7 +121,7 @@ static void name_signals(AsmCommon *a)
 		const Source *src = &net->sources[net->inputs[i].source];
 		m->inputs[i] = (SignalGroup){net->inputs[i].name, a->input_offset[i], src->channels};
 		for (int ch = 0; ch < src->channels; ch++)
-			m->input_names[a->input_offset[i] + ch] = asm_source_channel(a->arena, net->inputs[i].name, src, ch);
+			m->input_names[a->input_offset[i] + ch] = assemble_source_channel(a->arena, net->inputs[i].name, src, ch);
 	}
 	m->output_names = arena_alloc(a->arena, sizeof(char *) * (size_t)(a->nz + 1));
 	m->outputs = arena_alloc(a->arena, sizeof(SignalGroup) * (size_t)(net->n_outputs + 1));
@@ -130,11 +130,11 @@ static void name_signals(AsmCommon *a)
 		const Probe *pr = &net->probes[net->outputs[o].probe];
 		m->outputs[o] = (SignalGroup){net->outputs[o].name, 6 * o, 6};
 		for (int i = 0; i < 6; i++)
-			m->output_names[6 * o + i] = asm_probe_channel(a->arena, net->outputs[o].name, pr, i);
+			m->output_names[6 * o + i] = assemble_probe_channel(a->arena, net->outputs[o].name, pr, i);
 	}
 }
 
-void asm_name_model(AsmCommon *a)
+void assemble_name_model(AsmCommon *a)
 {
 	const Netlist *net = a->net;
 	Model *m = a->model;
@@ -145,7 +145,7 @@ void asm_name_model(AsmCommon *a)
 	m->n_forms = net->n_elements;
 	for (int e = 0; e < net->n_elements; e++) {
 		const Element *el = &net->elements[e];
-		element_state_names(a->arena, el, &a->forms[e], m->state_names + a->state_offset[e]);
+		elements_state_names(a->arena, el, &a->forms[e], m->state_names + a->state_offset[e]);
 		if (el->kind != EL_SPRING)
 			continue;
 		for (int d = 0, s = 0; d < 6; d++) {
@@ -153,8 +153,8 @@ void asm_name_model(AsmCommon *a)
 				s++;
 				continue;
 			}
-			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dq.%s", el->path, element_dof_names[d]);
-			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dqdot.%s", el->path, element_dof_names[d]);
+			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dq.%s", el->path, elements_dof_names[d]);
+			m->removed[m->n_removed_states++] = arena_printf(a->arena, "%s.dqdot.%s", el->path, elements_dof_names[d]);
 		}
 	}
 }

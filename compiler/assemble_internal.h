@@ -13,7 +13,7 @@ typedef struct {
 	const Causality *c;
 	Model *model;
 	const unsigned char *roles;  /* per signal port: the roles the element models are built with */
-	pn_ss *models;               /* per element (malloc'ed, freed by asm_free_models) */
+	pn_ss *models;               /* per element (malloc'ed, freed by assemble_free_models) */
 	ElementForm *forms;          /* per element */
 	int *state_offset;           /* per element, and nx at [n_elements] */
 	int nx, nw, nz;
@@ -22,20 +22,20 @@ typedef struct {
 } AsmCommon;
 
 /* Builds every element's model with a->roles; reports failures. Returns 0 or -1. */
-int asm_build_models(AsmCommon *a);
-void asm_free_models(AsmCommon *a);
+int assemble_build_models(AsmCommon *a);
+void assemble_free_models(AsmCommon *a);
 /* Input offsets, nw and nz from the netlist's top-level inputs and outputs. */
-void asm_count_signals(AsmCommon *a);
+void assemble_count_signals(AsmCommon *a);
 /* Checks that every source acts on elements that can take a load. Returns 0 or -1. */
-int asm_check_sources(AsmCommon *a);
+int assemble_check_sources(AsmCommon *a);
 /* Calls visit once per (top-level input, element it loads): p the element's load port,
  * input the first model input of the source, map its 6 x channels wrench map (elements.h). */
 typedef void (*LoadVisit)(void *ctx, int p, int input, const double *map, int channels);
-void asm_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx);
+void assemble_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx);
 
 /* The load port's signal-port index of element e (bodies and flywheels). */
-int asm_load_port(const AsmCommon *a, int e);
+int assemble_load_port(const AsmCommon *a, int e);
 /* State, input and output names, element forms and removed states into the model. */
-void asm_name_model(AsmCommon *a);
+void assemble_name_model(AsmCommon *a);
 
 #endif

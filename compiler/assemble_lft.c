@@ -65,7 +65,7 @@ static void wire(Lft *l)
 		for (int i = 0; i < 6; i++)
 			l->M[(size_t)(6 * q + i) * ns + (size_t)(6 * p + i)] = gain;
 	}
-	asm_visit_loads(a, load_into_n, l);
+	assemble_visit_loads(a, load_into_n, l);
 }
 
 /* z rows of one probe: the port's output, or the wiring rows of M and N that feed it. */
@@ -119,19 +119,19 @@ int assemble_model_lft(Arena *arena, Diag *diag, const Netlist *net, const Causa
 	memset(model, 0, sizeof *model);
 	AsmCommon a = {arena, diag, net, c, model, c->role, NULL, NULL, NULL, 0, 0, 0, NULL, NULL};
 	Lft l = {&a, {0}, NULL, NULL, NULL, NULL, 6 * c->n_signal_ports};
-	asm_count_signals(&a);
-	int status = asm_check_sources(&a) || asm_build_models(&a) || close_loop(&l) ? -1 : 0;
+	assemble_count_signals(&a);
+	int status = assemble_check_sources(&a) || assemble_build_models(&a) || close_loop(&l) ? -1 : 0;
 	if (!status) {
 		a.descriptions = arena_alloc(arena, sizeof(char *) * (size_t)(net->n_elements + 1));
 		for (int e = 0; e < net->n_elements; e++)
 			a.descriptions[e] = net->elements[e].path;
-		asm_name_model(&a);
+		assemble_name_model(&a);
 	}
 	free(l.M);
 	free(l.N);
 	free(l.P);
 	free(l.Q);
 	pn_ss_destroy(&l.stacked);
-	asm_free_models(&a);
+	assemble_free_models(&a);
 	return status;
 }

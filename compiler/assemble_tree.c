@@ -168,7 +168,7 @@ static void known_wrenches(Tree *t)
 			t->known[p] = acc_take(&t->acc_scratch, a->arena);
 		}
 	}
-	asm_visit_loads(a, load_into_known, t);
+	assemble_visit_loads(a, load_into_known, t);
 }
 
 /* ---- orientation --------------------------------------------------------------------------- */
@@ -187,7 +187,7 @@ static void choose_parents(Tree *t)
 			if (c->role[p] == ROLE_ACC)
 				t->parent[e] = p;
 		if (t->parent[e] < 0) {
-			int p = element_has_load(&net->elements[e]) ? asm_load_port(a, e) : c->port_offset[e];
+			int p = element_has_load(&net->elements[e]) ? assemble_load_port(a, e) : c->port_offset[e];
 			t->parent[e] = p;
 			t->roles[p] = ROLE_ACC;
 			t->root[c->cluster[e]] = e;
@@ -447,7 +447,7 @@ static int run(Tree *t)
 	t->min_rcond = 1;
 	choose_parents(t);
 	a->roles = t->roles;
-	if (asm_build_models(a))
+	if (assemble_build_models(a))
 		return -1;
 	t->ncols = a->nx + a->nw;
 	if (acc_init(&t->acc_scratch, t->ncols)) {
@@ -467,7 +467,7 @@ static int run(Tree *t)
 	for (int e = 0; e < ne; e++)
 		a->descriptions[e] = describe(t, e);
 	describe_exports(t);
-	asm_name_model(a);
+	assemble_name_model(a);
 	return 0;
 }
 
@@ -477,10 +477,10 @@ int assemble_model(Arena *arena, Diag *diag, const Netlist *net, const Causality
 	AsmCommon a = {arena, diag, net, c, model, NULL, NULL, NULL, NULL, 0, 0, 0, NULL, NULL};
 	Tree t = {0};
 	t.a = &a;
-	asm_count_signals(&a);
-	int status = asm_check_sources(&a) || run(&t) ? -1 : 0;
+	assemble_count_signals(&a);
+	int status = assemble_check_sources(&a) || run(&t) ? -1 : 0;
 	acc_free(&t.acc_scratch);
-	asm_free_models(&a);
+	assemble_free_models(&a);
 	if (status)
 		model_free(model);
 	return status;

@@ -5,7 +5,7 @@
 
 #include "assemble.h"
 #include "causality.h"
-#include "loop.h"
+#include "assemble_signals.h"
 #include "resolve.h"
 
 int compile_netlist(Arena *arena, Diag *diag, const Netlist *net, Model *model)
@@ -14,7 +14,7 @@ int compile_netlist(Arena *arena, Diag *diag, const Netlist *net, Model *model)
 	if (causality_assign(arena, diag, net, &causality))
 		return -1;
 	if (net->n_blocks || net->n_wires)
-		return loop_close(arena, diag, net, &causality, model);
+		return assemble_signals_close(arena, diag, net, &causality, model);
 	return assemble_model(arena, diag, net, &causality, model);
 }
 

@@ -71,7 +71,7 @@ static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *
 	return 0;
 }
 
-int block_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
+int fields_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
 {
 	size_t n = (size_t)b->n_items + 1;
 	bv->fields = arena_alloc(r->arena, sizeof *bv->fields * n);
@@ -124,7 +124,7 @@ int block_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, Bl
 	return status;
 }
 
-const LocalField *block_field(const BlockValues *bv, const char *name)
+const LocalField *fields_get(const BlockValues *bv, const char *name)
 {
 	for (int i = 0; i < bv->n_fields; i++)
 		if (!strcmp(bv->fields[i].name, name))
@@ -178,11 +178,11 @@ static int check_participation(Resolver *r, const LocalField *f, const char *wha
 	return 0;
 }
 
-int block_check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv)
+int fields_check(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv)
 {
 	int status = 0;
 	for (const FieldSpec *s = specs; s->name; s++) {
-		const LocalField *f = block_field(bv, s->name);
+		const LocalField *f = fields_get(bv, s->name);
 		if (!f) {
 			if (s->required && !bv->read_failed) {   /* a misspelt field is not also missing */
 				diag_error(r->diag, loc, "%s needs a field '%s' (%s)", bv->what, s->name, s->unit ? s->unit : "see docs/LANGUAGE.md");
@@ -216,13 +216,13 @@ int block_check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, cons
 
 static double scalar(const BlockValues *bv, const char *name, double fallback)
 {
-	const LocalField *f = block_field(bv, name);
+	const LocalField *f = fields_get(bv, name);
 	return f ? f->value.v[0] : fallback;
 }
 
 static void vector3(const BlockValues *bv, const char *name, double out[3])
 {
-	const LocalField *f = block_field(bv, name);
+	const LocalField *f = fields_get(bv, name);
 	for (int i = 0; i < 3; i++)
 		out[i] = f ? f->value.v[i] : 0;
 }
@@ -253,7 +253,7 @@ static int check_mass(Resolver *r, const BlockValues *bv, const Loc *fallback, d
 {
 	if (mass > 0)
 		return 0;
-	const LocalField *f = block_field(bv, "mass");
+	const LocalField *f = fields_get(bv, "mass");
 	diag_error(r->diag, f ? &f->loc : fallback, "%s: mass must be positive, found %g kg", bv->what, mass);
 	return -1;
 }
@@ -320,12 +320,12 @@ int declare_frame(Resolver *r, Scope *s, const Block *b, Transform *out)
 {
 	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
 	bv->what = arena_printf(r->arena, "frame '%s'", b->name);
-	if (block_read(r, s, b, frame_fields, bv) || block_check_fields(r, &b->name_loc, frame_fields, bv))
+	if (fields_read(r, s, b, frame_fields, bv) || fields_check(r, &b->name_loc, frame_fields, bv))
 		return -1;
 	Transform local;
 	transform_identity(&local);
 	vector3(bv, "origin", local.origin);
-	const LocalField *rot = block_field(bv, "rotation");
+	const LocalField *rot = fields_get(bv, "rotation");
 	if (rot && declare_rotation(r, &rot->loc, &rot->value, local.R))
 		return -1;
 	transform_compose(&bv->frame, &local, out);
@@ -365,7 +365,7 @@ static void rigid_data(const BlockValues *bv, Element *e, const double J_local[9
 
 static int declare_body(Resolver *r, const BlockValues *bv, Element *e)
 {
-	const LocalField *J = block_field(bv, "inertia");
+	const LocalField *J = fields_get(bv, "inertia");
 	rigid_data(bv, e, J->value.v);
 	return check_mass(r, bv, &J->loc, e->mass) || check_inertia(r, &J->loc, bv->what, J->value.v) ? -1 : 0;
 }
@@ -377,7 +377,7 @@ static int declare_spring(Resolver *r, const BlockValues *bv, Element *e, const 
 		           bv->what, e->n_ports);
 		return -1;
 	}
-	const LocalField *K = block_field(bv, "stiffness"), *C = block_field(bv, "damping"), *axes = block_field(bv, "axes");
+	const LocalField *K = fields_get(bv, "stiffness"), *C = fields_get(bv, "damping"), *axes = fields_get(bv, "axes");
 	double local_at[3], R_local[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 	vector3(bv, "at", local_at);
 	transform_point(&bv->frame, local_at, e->at);
@@ -420,7 +420,7 @@ static void spin_frame(const double R[9], const double axis_local[3], Element *e
 static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, const Loc *loc)
 {
 	double axis[3] = {0, 0, 1};
-	const LocalField *a = block_field(bv, "axis");
+	const LocalField *a = fields_get(bv, "axis");
 	if (a) {
 		memcpy(axis, a->value.v, sizeof axis);
 		if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) {
@@ -487,7 +487,7 @@ static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const I
 		           owner->what, it->block->keyword);
 		return -1;
 	}
-	if (block_read(r, s, it->block, mode_fields, bv) || block_check_fields(r, &it->block->keyword_loc, mode_fields, bv))
+	if (fields_read(r, s, it->block, mode_fields, bv) || fields_check(r, &it->block->keyword_loc, mode_fields, bv))
 		return -1;
 	m->omega = scalar(bv, "freq", 0);
 	m->zeta = scalar(bv, "damping", 0);
@@ -497,7 +497,7 @@ static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const I
 		           bv->what);
 		return -1;
 	}
-	const double *l = block_field(bv, "participation")->value.v, *R = owner->frame.R;
+	const double *l = fields_get(bv, "participation")->value.v, *R = owner->frame.R;
 	for (int b = 0; b < 2; b++)   /* l_global = blkdiag(R, R) l_local */
 		for (int i = 0; i < 3; i++)
 			m->participation[3 * b + i] = R[i * 3] * l[3 * b] + R[i * 3 + 1] * l[3 * b + 1] + R[i * 3 + 2] * l[3 * b + 2];
@@ -510,7 +510,7 @@ static int declare_appendage(Resolver *r, Scope *s, const BlockValues *bv, Eleme
 		diag_error(r->diag, loc, "%s needs exactly one port (its root), found %d", bv->what, e->n_ports);
 		return -1;
 	}
-	const LocalField *J = block_field(bv, "inertia");
+	const LocalField *J = fields_get(bv, "inertia");
 	rigid_data(bv, e, J->value.v);
 	if (check_mass(r, bv, &J->loc, e->mass) || check_inertia(r, &J->loc, bv->what, J->value.v))
 		return -1;
@@ -554,7 +554,7 @@ static int find_kind(Resolver *r, const Block *b)
 static int declare_kind(Resolver *r, Scope *s, const Block *b, int kind, BlockValues *bv, Element *e)
 {
 	const FieldSpec *specs = element_kinds[kind].fields;
-	if (block_read(r, s, b, specs, bv) | block_check_fields(r, &b->name_loc, specs, bv) | add_ports(r, bv, e))
+	if (fields_read(r, s, b, specs, bv) | fields_check(r, &b->name_loc, specs, bv) | add_ports(r, bv, e))
 		return -1;
 	if (e->kind != EL_APPENDAGE && bv->n_blocks) {
 		diag_error(r->diag, &bv->blocks[0]->block->keyword_loc, "%s: unexpected block '%s'", bv->what,
@@ -577,7 +577,7 @@ static int declare_kind(Resolver *r, Scope *s, const Block *b, int kind, BlockVa
 int declare_element(Resolver *r, Scope *s, const Stmt *st)
 {
 	const Block *b = st->block;
-	int signal = declare_signal_block(r, s, st);
+	int signal = declare_signals_block(r, s, st);
 	if (signal <= 0)
 		return signal;
 	int kind = find_kind(r, b);

@@ -6,7 +6,7 @@
 
 #include "geom.h"
 
-const char *const element_dof_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+const char *const elements_dof_names[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 /* M (column-major, ld rows) [r0.., c0..] += scale * blk (6x6 row-major, rows x cols used). */
 static void add_block(double *M, int ld, int r0, int c0, const double *blk, int rows, int cols,
@@ -177,7 +177,7 @@ static int invert_port(pn_ss *sys, int port, ElementForm *form)
 	return 0;
 }
 
-int element_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form)
+int elements_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form)
 {
 	memset(form, 0, sizeof *form);
 	form->inverted_port = -1;
@@ -195,9 +195,9 @@ int element_model(const Element *e, const unsigned char *roles, pn_ss *sys, Elem
 	return invert_port(sys, direct_at, form);   /* free-free: no port takes an acceleration */
 }
 
-void element_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names)
+void elements_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names)
 {
-	const char *const *dof = element_dof_names;
+	const char *const *dof = elements_dof_names;
 	switch (e->kind) {
 	case EL_SPRING:
 		for (int s = 0; s < form->n_kept; s++) {
@@ -220,7 +220,7 @@ void element_state_names(Arena *arena, const Element *e, const ElementForm *form
 	}
 }
 
-int source_load_map(const Netlist *net, const Source *src, int target, double *map)
+int elements_source_load_map(const Netlist *net, const Source *src, int target, double *map)
 {
 	const Element *e = &net->elements[src->element];
 	memset(map, 0, sizeof(double) * 6 * (size_t)src->channels);

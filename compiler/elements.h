@@ -17,7 +17,7 @@
 enum { ROLE_WRENCH = 0, ROLE_ACC = 1 };
 
 /* Names of the 6 DOFs of a port, translations then rotations: x y z rx ry rz. */
-extern const char *const element_dof_names[6];
+extern const char *const elements_dof_names[6];
 
 typedef struct {
 	int kept_dof[6];      /* springs: local DOFs carried as states (K, C not all zero) */
@@ -29,14 +29,14 @@ typedef struct {
 /* Builds element e's model with the given port roles (roles[k] for each signal port).
  * Springs need ROLE_ACC on both ports; rigid elements at most one ROLE_ACC port.
  * *sys is created; returns a pn status (PN_ESINGULAR names a singular inversion). */
-int element_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form);
+int elements_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form);
 
-/* Names of an element's states (arena), in the order element_model puts them. */
-void element_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names);
+/* Names of an element's states (arena), in the order elements_model puts them. */
+void elements_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names);
 
 /* The 6 x channels map of a source onto element `target`'s load wrench (column-major,
  * 6 rows): the wrench at the target's CoM per unit of each channel. Returns 0 if the
  * source does not act on target. */
-int source_load_map(const Netlist *net, const Source *src, int target, double *map);
+int elements_source_load_map(const Netlist *net, const Source *src, int target, double *map);
 
 #endif

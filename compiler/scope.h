@@ -95,15 +95,15 @@ typedef struct {          /* the fields and ports of one block, evaluated in ord
 } BlockValues;
 
 /* declare.c: evaluates a block's fields and ports in order (each may use those before it),
- * checking names against specs; then block_check_fields checks presence, shapes and units. */
-int block_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv);
-int block_check_fields(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv);
-const LocalField *block_field(const BlockValues *bv, const char *name);
+ * checking names against specs; then fields_check checks presence, shapes and units. */
+int fields_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv);
+int fields_check(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv);
+const LocalField *fields_get(const BlockValues *bv, const char *name);
 
-/* signals.c: a control block declaration (gain, integrator, pd, ss, tf, rpe_filter, sum).
+/* declare_signals.c: a control block declaration (gain, integrator, pd, ss, tf, rpe_filter, sum).
  * Returns 1 if b's keyword is not a signal block kind (nothing done), 0 ok, -1 error. */
-int declare_signal_block(Resolver *r, Scope *s, const Stmt *st);
-/* signals.c: wire FROM -> TO; */
+int declare_signals_block(Resolver *r, Scope *s, const Stmt *st);
+/* resolve.c: wire FROM -> TO; */
 int resolve_wire(Resolver *r, Scope *s, const Stmt *st);
 
 /* declare.c: an element declaration in scope s, appended to r->net. Returns 0 if valid. */

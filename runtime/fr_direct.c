@@ -49,7 +49,7 @@ static void swap(double complex *a, double complex *b)
 	*b = t;
 }
 
-int direct_factor(int n, double complex *Z, int *piv, double complex *rpiv)
+int pni_fr_direct_factor(int n, double complex *Z, int *piv, double complex *rpiv)
 {
 	int singular = 0;
 	for (int k = 0; k < n; k++) {
@@ -78,7 +78,7 @@ int direct_factor(int n, double complex *Z, int *piv, double complex *rpiv)
 	return singular;
 }
 
-void direct_solve(int n, const double complex *LU, const int *piv, const double complex *rpiv,
+void pni_fr_direct_solve(int n, const double complex *LU, const int *piv, const double complex *rpiv,
                   double complex *X, int nrhs)
 {
 	for (int c = 0; c < nrhs; c++) {
@@ -97,7 +97,7 @@ void direct_solve(int n, const double complex *LU, const int *piv, const double 
 	}
 }
 
-void direct_solve_h(int n, const double complex *LU, const int *piv, const double complex *rpiv,
+void pni_fr_direct_solve_h(int n, const double complex *LU, const int *piv, const double complex *rpiv,
                     double complex *x)
 {
 	for (int k = 0; k < n; k++)   /* Uᴴ z = x: row k of Uᴴ is conj of column k of U */

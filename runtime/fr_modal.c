@@ -29,12 +29,12 @@ struct FrModal {
 	double *lr, *li;      /* terms: the eigenvalue (li > 0: a pair's upper member; 0: real) */
 	double *Rr, *Ri;      /* terms * entries: the residue, column-major ny x nu per term */
 	double *D;            /* entries */
-	double *coef;         /* 4 * terms: this point's multipliers of Rr, Ri (see fr_modal_eval) */
+	double *coef;         /* 4 * terms: this point's multipliers of Rr, Ri (see pni_fr_modal_eval) */
 	double *re, *im;      /* entries: this point's sum */
 	double kappa, hnorm;  /* |V|_1 |W|_1, |H|_1 */
 };
 
-void fr_modal_destroy(FrModal *m)
+void pni_fr_modal_destroy(FrModal *m)
 {
 	if (m == NULL)
 		return;
@@ -146,7 +146,7 @@ static int allocate(FrModal *m, int n, int entries)
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
-int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const double *B,
+int pni_fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const double *B,
                     const double *C, const double *D, double kappa_limit)
 {
 	*out = NULL;
@@ -175,7 +175,7 @@ int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const
 		m->hnorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', n, n, H, n);
 		*out = m;
 	} else {
-		fr_modal_destroy(m);
+		pni_fr_modal_destroy(m);
 	}
 	eigen_free(&e);
 	return status;
@@ -187,7 +187,7 @@ static void copy_doubles(double *dst, const double *src, size_t n)
 		memcpy(dst, src, sizeof(double) * n);
 }
 
-int fr_modal_copy(FrModal **out, const FrModal *src)
+int pni_fr_modal_copy(FrModal **out, const FrModal *src)
 {
 	*out = NULL;
 	if (src == NULL)
@@ -195,7 +195,7 @@ int fr_modal_copy(FrModal **out, const FrModal *src)
 	FrModal *m = calloc(1, sizeof *m);
 	int status = m ? allocate(m, src->terms, src->entries) : PN_ENOMEM;
 	if (status != PN_OK) {
-		fr_modal_destroy(m);
+		pni_fr_modal_destroy(m);
 		return status;
 	}
 	m->terms = src->terms;
@@ -282,7 +282,7 @@ static void accumulate(int entries, const double *coef, const double *restrict r
 	}
 }
 
-int fr_modal_eval(FrModal *m, double omega, double *G, double *rcond)
+int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond)
 {
 	double near2 = INFINITY, near = INFINITY;   /* squared distances, and plain ones */
 	for (int t = 0; t < m->terms; t++) {

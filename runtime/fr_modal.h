@@ -9,18 +9,18 @@ typedef struct FrModal FrModal;
  * matrix per real eigenvalue or conjugate pair. *out is NULL when the eigenvector basis is
  * not well conditioned (|V|_1 |V^-1|_1 > kappa_limit) or dgeev fails: the caller then has
  * no modal path. Returns PN_OK or PN_ENOMEM. */
-int fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const double *B,
+int pni_fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, const double *B,
                     const double *C, const double *D, double kappa_limit);
-void fr_modal_destroy(FrModal *m);
+void pni_fr_modal_destroy(FrModal *m);
 
 /* *out = a copy of src (NULL for NULL) with its own workspace. Reads only what
- * fr_modal_eval never writes, so src may be in use by another thread. PN_OK or PN_ENOMEM. */
-int fr_modal_copy(FrModal **out, const FrModal *src);
+ * pni_fr_modal_eval never writes, so src may be in use by another thread. PN_OK or PN_ENOMEM. */
+int pni_fr_modal_copy(FrModal **out, const FrModal *src);
 
 /* G(jω) (2 ny nu doubles, interleaved) for omega != 0. *rcond receives the bound
  * min|jω − λ| / (κ (|ω| + |H|_1)) on the reciprocal condition of jωI − H; below
  * PN_FR_RCOND_TOL, or when the sum is not finite, PN_EPOLE and G untouched. Writes the
  * workspace inside m: one thread at a time. */
-int fr_modal_eval(FrModal *m, double omega, double *G, double *rcond);
+int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond);
 
 #endif

@@ -376,7 +376,7 @@ static int largest(int n, const double complex *x)
 static void solve_vector(struct pn_fr *fr, double complex *x)
 {
 	if (fr->direct)
-		direct_solve(fr->nx, fr->Z, fr->piv, fr->rpiv, x, 1);
+		pni_fr_direct_solve(fr->nx, fr->Z, fr->piv, fr->rpiv, x, 1);
 	else
 		hess_solve(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
 }
@@ -384,7 +384,7 @@ static void solve_vector(struct pn_fr *fr, double complex *x)
 static void solve_vector_h(struct pn_fr *fr, double complex *x)
 {
 	if (fr->direct)
-		direct_solve_h(fr->nx, fr->Z, fr->piv, fr->rpiv, x);
+		pni_fr_direct_solve_h(fr->nx, fr->Z, fr->piv, fr->rpiv, x);
 	else
 		hess_solve_h(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
 }
@@ -451,7 +451,7 @@ void pn_fr_destroy(pn_fr *fr)
 	free(fr->X);
 	free(fr->w);
 	free(fr->G);
-	fr_modal_destroy(fr->modal);
+	pni_fr_modal_destroy(fr->modal);
 	free(fr->A0);
 	free(fr->B0);
 	free(fr->C0);
@@ -520,7 +520,7 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 		for (int i = 0; i < 7; i++)
 			if (parts[i].n > 0)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
-		status = fr_modal_copy(&fr->modal, src->modal);
+		status = pni_fr_modal_copy(&fr->modal, src->modal);
 		if (status != PN_OK)
 			pn_fr_destroy(fr);
 	}
@@ -532,7 +532,7 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 void pn_fr_use_hessenberg(pn_fr *fr)
 {
 	if (fr) {
-		fr_modal_destroy(fr->modal);
+		pni_fr_modal_destroy(fr->modal);
 		fr->modal = NULL;
 		if (fr->direct && fr->nx > 0)   /* the band solver expects zeros below its band */
 			memset(fr->Z, 0, sizeof(double complex) * count(fr->nx, fr->nx));
@@ -566,7 +566,7 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 	if (fr->nx > 0)
 		status = balance(fr, sys);
 	if (status == PN_OK && fr->nx > 0)
-		status = fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->D,
+		status = pni_fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->D,
 		                         PN_FR_MODAL_KAPPA);
 	if (status != PN_OK) {
 		pn_fr_destroy(fr);
@@ -599,7 +599,7 @@ static void refine_once(struct pn_fr *fr, double omega)
 			}
 		}
 	}
-	direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->R, fr->nu);
+	pni_fr_direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->R, fr->nu);
 	for (size_t i = 0; i < count(n, fr->nu); i++)
 		fr->X[i] += fr->R[i];
 }
@@ -611,7 +611,7 @@ static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 {
 	int n = fr->nx;
 	double anorm = shift_into(fr->A0, n, 0, omega, fr->Z);
-	int singular = direct_factor(n, fr->Z, fr->piv, fr->rpiv);
+	int singular = pni_fr_direct_factor(n, fr->Z, fr->piv, fr->rpiv);
 	double rc = singular ? 0.0 : factor_rcond(fr, anorm);
 	if (rcond)
 		*rcond = rc;
@@ -620,7 +620,7 @@ static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 	for (size_t i = 0; i < count(n, fr->nu); i++)
 		fr->X[i] = fr->B0[i];
 	if (fr->nu > 0) {
-		direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->X, fr->nu);
+		pni_fr_direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->X, fr->nu);
 		refine_once(fr, omega);
 	}
 	output_map(n, fr->nu, fr->ny, fr->C0, fr->X, fr->D, fr->G);
@@ -638,7 +638,7 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 	if (fr->direct && n > 0)
 		return direct_eval(fr, omega, G, rcond);
 	if (fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
-		int status = fr_modal_eval(fr->modal, omega, G, &rc);
+		int status = pni_fr_modal_eval(fr->modal, omega, G, &rc);
 		if (rcond)
 			*rcond = rc;
 		return status;

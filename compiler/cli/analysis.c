@@ -22,7 +22,7 @@ int analysis_threads(const Options *opt)
 
 /* ---- frequency grids ------------------------------------------------------------------- */
 
-void freq_grid_values(const FreqGrid *g, double *hz)
+void analysis_freq_grid_values(const FreqGrid *g, double *hz)
 {
 	for (int k = 0; k < g->n; k++) {
 		double t = g->n > 1 ? (double)k / (g->n - 1) : 0.0;
@@ -63,7 +63,7 @@ static int grid_usage(const char *text, const char *why)
 	return -1;
 }
 
-int freq_grid_parse(const char *text, FreqGrid *g)
+int analysis_freq_grid_parse(const char *text, FreqGrid *g)
 {
 	char buf[256], *part[4] = {0};
 	int n = 0;
@@ -113,7 +113,7 @@ int analysis_parse_band(const char *text, double *lo, double *hi)
 	return 0;
 }
 
-int freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *g)
+int analysis_freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *g)
 {
 	if (g->log && !(g->start > 0.0 && g->stop > 0.0)) {
 		diag_error(diag, loc, "a logarithmic frequency grid needs START > 0 and STOP > 0 (got %g Hz, %g Hz)", g->start, g->stop);

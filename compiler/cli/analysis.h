@@ -48,8 +48,8 @@ typedef struct {
 
 /* Run a job; its plot (when fig is not NULL) is added to *fig. Return an exit status
  * (0, EXIT_MODEL) after printing any diagnostic. */
-int sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig);
-int campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig);
+int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig);
+int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig);
 
 /* ---- helpers shared by the analysis commands (analysis.c) ----------------------------- */
 
@@ -57,14 +57,14 @@ int campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *f
 int analysis_threads(const Options *opt);
 
 /* Grid values in Hz into hz[0 .. n-1]; the ends are exactly start and stop. */
-void freq_grid_values(const FreqGrid *grid, double *hz);
+void analysis_freq_grid_values(const FreqGrid *grid, double *hz);
 /* "START:STOP:N[:log|:lin]" (START, STOP numbers in Hz, or with a frequency unit such as
  * 1kHz). Returns 0, or -1 after a usage message naming what is wrong. */
-int freq_grid_parse(const char *text, FreqGrid *grid);
+int analysis_freq_grid_parse(const char *text, FreqGrid *grid);
 /* "FMIN:FMAX" (Hz, or with units) for --band. Returns 0, or -1 after a usage message. */
 int analysis_parse_band(const char *text, double *lo, double *hi);
 /* Checks a grid; reports at loc (NULL: command line). Returns 0 if usable. */
-int freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *grid);
+int analysis_freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *grid);
 
 /* The group called name among groups (inputs or outputs of a model); reports "no input 'x'
  * in the netlist (it has ...)" at loc when there is none. kind is "input" or "output". */

@@ -53,7 +53,7 @@ int cli_check_size(const Options *opt, const Vary *vary, int n_freq);
 int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out);
 
 /* s as a JSON string literal, quotes and escapes included (cli_export.c). */
-void json_string(FILE *fp, const char *s);
+void cli_export_json_string(FILE *fp, const char *s);
 
 int cli_check(const Options *opt, Arena *arena, Diag *diag);
 int cli_info(const Options *opt, Arena *arena, Diag *diag);
@@ -66,10 +66,10 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
 /* Reads every analysis block of net without running any (for check); 0 if all are valid. */
-int analysis_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net);
+int cli_run_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net);
 /* Reads a pointing or harmonic analysis block without running it (for check); 0 if valid. */
-int pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b);
+int cli_pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b);
 /* |W_RPE(j w)| of MODEL eq. 21 (cli_pointing.c). */
-double pointing_rpe_gain(double t_delta, double w);
+double cli_pointing_rpe_gain(double t_delta, double w);
 
 #endif

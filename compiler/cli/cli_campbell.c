@@ -204,7 +204,7 @@ static void campbell_figure(const CampbellJob *job, Arena *arena, const Netlist 
 	fig->n_colors += n_ids;
 }
 
-int campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig)
+int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig)
 {
 	if (fig && fig->kind && strcmp(fig->kind, "campbell")) {
 		diag_error(diag, job->locs.block, "this analysis draws a Campbell diagram into a figure that already holds a %s plot", fig->kind);
@@ -258,7 +258,7 @@ int cli_campbell(const Options *opt, Arena *arena, Diag *diag)
 	if (cli_check_size(opt, &vary, 0))
 		return EXIT_USAGE;
 	Figure fig = {0};
-	int status = campbell_job_run(&job, arena, diag, opt->plot ? &fig : NULL);
+	int status = cli_campbell_job_run(&job, arena, diag, opt->plot ? &fig : NULL);
 	if (!status && opt->plot && plot_write_svg(&fig, opt->plot))
 		status = EXIT_MODEL;
 	return status;

@@ -91,7 +91,7 @@ static void write_m(FILE *fp, Arena *arena, const char *file, const Netlist *net
 	m_names(fp, "OutputName", out);
 }
 
-void json_string(FILE *fp, const char *s)
+void cli_export_json_string(FILE *fp, const char *s)
 {
 	fputc('"', fp);
 	for (; *s; s++) {
@@ -123,7 +123,7 @@ static void json_names(FILE *fp, const char *name, NameRange r)
 	fprintf(fp, "  \"%s\": [", name);
 	for (int i = 0; i < r.count; i++) {
 		fprintf(fp, "%s", i ? ", " : "");
-		json_string(fp, r.names[r.offset + i]);
+		cli_export_json_string(fp, r.names[r.offset + i]);
 	}
 	fprintf(fp, "],\n");
 }
@@ -137,7 +137,7 @@ static void json_groups(FILE *fp, const char *name, const SignalGroup *g, int n,
 		if (only && only != &g[i])
 			continue;
 		fprintf(fp, "%s{\"name\": ", first ? "" : ", ");
-		json_string(fp, g[i].name);
+		cli_export_json_string(fp, g[i].name);
 		fprintf(fp, ", \"offset\": %d, \"count\": %d}", only ? offset : g[i].offset, g[i].count);
 		offset += g[i].count;
 		first = 0;
@@ -150,16 +150,16 @@ static void write_json(FILE *fp, Arena *arena, const char *file, const Netlist *
                        const SignalGroup *from, const SignalGroup *to)
 {
 	fprintf(fp, "{\n  \"generator\": \"portnet %s\",\n  \"source\": ", PN_VERSION);
-	json_string(fp, file);
+	cli_export_json_string(fp, file);
 	fprintf(fp, ",\n  \"params\": [");
 	for (int i = 0, first = 1; i < net->n_params; i++) {
 		const Param *p = &net->params[i];
 		if (!param_text(arena, p))
 			continue;
 		fprintf(fp, "%s{\"name\": ", first ? "" : ", ");
-		json_string(fp, p->name);
+		cli_export_json_string(fp, p->name);
 		fprintf(fp, ", \"value\": %.15g, \"unit\": ", p->value.v[0] / p->unit_scale);
-		json_string(fp, p->unit ? p->unit : "");
+		cli_export_json_string(fp, p->unit ? p->unit : "");
 		fprintf(fp, "}");
 		first = 0;
 	}

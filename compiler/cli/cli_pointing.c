@@ -239,7 +239,7 @@ static int read_job(Arena *arena, Diag *diag, const Netlist *net, const Block *b
 	return status ? -1 : 0;
 }
 
-int pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b)
+int cli_pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b)
 {
 	Job job;
 	return read_job(arena, diag, net, b, &job);
@@ -247,7 +247,7 @@ int pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Blo
 
 /* ---- numbers ------------------------------------------------------------------------------ */
 /* |W_RPE(j w)| of eq. 21: t s (t s + sqrt 12) / ((t s)^2 + 6 t s + 12). */
-double pointing_rpe_gain(double t_delta, double w)
+double cli_pointing_rpe_gain(double t_delta, double w)
 {
 	double x = t_delta * w;   /* t s = j x */
 	double num = x * sqrt(x * x + 12);
@@ -337,7 +337,7 @@ static int budget(Arena *arena, Diag *diag, const Job *job, const Model *m, doub
 		                     : job->f_start + t * (job->f_stop - job->f_start);
 		double w = TWO_PI * hz, rate = job->envelope ? w : speed;
 		b->hz[k] = hz;
-		b->req[k] = job->eps_max / pointing_rpe_gain(job->t_delta, w);
+		b->req[k] = job->eps_max / cli_pointing_rpe_gain(job->t_delta, w);
 		if ((status = evaluate(diag, &r, w)))
 			break;
 		for (int a = 0; a < 3; a++) {

@@ -161,7 +161,7 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 	Netlist net;
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
-	if (analysis_check_blocks(opt, arena, diag, &net))
+	if (cli_run_check_blocks(opt, arena, diag, &net))
 		return EXIT_MODEL;
 	OutFile out;
 	if (outfile_open(&out, opt->output))
@@ -179,7 +179,7 @@ static void json_list(FILE *fp, const char *key, const char *const *items, int n
 	fprintf(fp, "  \"%s\": [", key);
 	for (int i = 0; i < n; i++) {
 		fputs(i ? ", " : "", fp);
-		json_string(fp, items[i]);
+		cli_export_json_string(fp, items[i]);
 	}
 	fprintf(fp, "]%s\n", last ? "" : ",");
 }

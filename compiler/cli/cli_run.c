@@ -167,7 +167,7 @@ static int freq_field(Reader *r, FreqGrid *g, const Loc **loc)
 	if (frequency(r, e->a[0], "freq START", &g->start) || frequency(r, e->a[1], "freq STOP", &g->stop)
 	    || whole_number(r, e->a[2], "the number of frequencies", 1, 10000000, &g->n))
 		return -1;
-	return freq_grid_check(r->diag, &e->loc, g);
+	return analysis_freq_grid_check(r->diag, &e->loc, g);
 }
 
 /* show = sigma | channel(I, J) | peak(sigma) | peak(channel(I, J)) */
@@ -425,7 +425,7 @@ static int run_sweep(Run *run, Reader *r, const char *file)
 	job.opt = &opt;
 	NamedFigure *named;
 	Figure *fig = figure_for(run, svg, &named);
-	return job_done(run, r, named, job.output, svg, sweep_job_run(&job, run->arena, run->diag, fig));
+	return job_done(run, r, named, job.output, svg, cli_sweep_job_run(&job, run->arena, run->diag, fig));
 }
 
 static int band_field(Reader *r, CampbellJob *job)
@@ -465,7 +465,7 @@ static int run_campbell(Run *run, Reader *r, const char *file)
 	job.opt = &opt;
 	NamedFigure *named;
 	Figure *fig = figure_for(run, svg, &named);
-	return job_done(run, r, named, job.output, svg, campbell_job_run(&job, run->arena, run->diag, fig));
+	return job_done(run, r, named, job.output, svg, cli_campbell_job_run(&job, run->arena, run->diag, fig));
 }
 
 /* pointing and harmonic blocks: the pointing command runs one block by name. */
@@ -478,7 +478,7 @@ static int run_pointing_block(Run *run, const Block *b)
 	return cli_pointing(&opt, run->arena, run->diag);
 }
 
-int analysis_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net)
+int cli_run_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net)
 {
 	Run *run = calloc(1, sizeof *run);
 	if (!run)
@@ -493,7 +493,7 @@ int analysis_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Ne
 		else if (!strcmp(b->keyword, "campbell"))
 			failed |= run_campbell(run, &r, opt->file) != 0;
 		else
-			failed |= pointing_check_block(arena, diag, net, b) != 0;
+			failed |= cli_pointing_check_block(arena, diag, net, b) != 0;
 	}
 	free(run);
 	return failed ? -1 : 0;

@@ -113,7 +113,7 @@ static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Steps *s
 	int nf = job->freq.n, nm = st->n;
 	r->hz = arena_alloc(arena, sizeof(double) * (size_t)nf);
 	r->omega = arena_alloc(arena, sizeof(double) * (size_t)nf);
-	freq_grid_values(&job->freq, r->hz);
+	analysis_freq_grid_values(&job->freq, r->hz);
 	for (int k = 0; k < nf; k++)
 		r->omega[k] = two_pi * r->hz[k];
 	int threads = analysis_threads(job->opt), bad_model, bad_freq, status;
@@ -297,7 +297,7 @@ static int same_kind(const SweepJob *job, Diag *diag, const Figure *fig, const c
 	return EXIT_MODEL;
 }
 
-int sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig)
+int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig)
 {
 	const char *kind = job->peak ? "peak" : job->channel_in ? "bode" : "sigma";
 	if (fig && same_kind(job, diag, fig, kind))
@@ -367,9 +367,9 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 	job.peak = opt->peak;
 	job.opt = opt;
 	job.output = opt->output;
-	if (freq_grid_parse(opt->freq, &job.freq))
+	if (analysis_freq_grid_parse(opt->freq, &job.freq))
 		return EXIT_USAGE;
-	if (freq_grid_check(diag, NULL, &job.freq))
+	if (analysis_freq_grid_check(diag, NULL, &job.freq))
 		return EXIT_USAGE;
 	if (opt->channel && parse_channel(opt->channel, &job.channel_in, &job.channel_out))
 		return EXIT_USAGE;
@@ -384,7 +384,7 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 	if (cli_check_size(opt, job.vary, job.freq.n))
 		return EXIT_USAGE;
 	Figure fig = {0};
-	int status = sweep_job_run(&job, arena, diag, opt->plot ? &fig : NULL);
+	int status = cli_sweep_job_run(&job, arena, diag, opt->plot ? &fig : NULL);
 	if (!status && opt->plot && plot_write_svg(&fig, opt->plot))
 		status = EXIT_MODEL;
 	return status;

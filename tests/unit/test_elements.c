@@ -45,7 +45,7 @@ static void test_wheel_inverse_is_eq16(void **s)
 	unsigned char roles[2] = {ROLE_WRENCH, ROLE_WRENCH};
 	pn_ss sys;
 	ElementForm form;
-	assert_int_equal(element_model(&e, roles, &sys, &form), 0);
+	assert_int_equal(elements_model(&e, roles, &sys, &form), 0);
 	assert_int_equal(form.inverted_port, 0);
 	double w = e.Jz * speed / e.Jr;   /* nutation rate Jz Omega / Jr */
 	assert_close(AT(sys.A, 2, 0, 1), -w, 1e-14, 0);
@@ -77,7 +77,7 @@ static void test_wheel_direct_is_eq15(void **s)
 	unsigned char roles[2] = {ROLE_ACC, ROLE_WRENCH};
 	pn_ss sys;
 	ElementForm form;
-	assert_int_equal(element_model(&e, roles, &sys, &form), 0);
+	assert_int_equal(elements_model(&e, roles, &sys, &form), 0);
 	assert_int_equal(form.inverted_port, -1);
 	double h = e.Jz * speed;
 	for (int j = 0; j < 6; j++) {
@@ -121,7 +121,7 @@ static void test_body_direct_is_eq6(void **s)
 	unsigned char roles[3] = {ROLE_ACC, ROLE_WRENCH, ROLE_WRENCH};
 	pn_ss sys;
 	ElementForm form;
-	assert_int_equal(element_model(&e, roles, &sys, &form), 0);
+	assert_int_equal(elements_model(&e, roles, &sys, &form), 0);
 	assert_int_equal(sys.nx, 0);
 	double tauCP[36], tauGP[36], DG[36] = {0}, t[36], tT[36], DP[36];
 	tau6(e.ports[1].pos, e.ports[0].pos, tauCP);
@@ -152,7 +152,7 @@ static void test_body_free_free_is_eq8(void **s)
 	unsigned char roles[3] = {ROLE_WRENCH, ROLE_WRENCH, ROLE_WRENCH};
 	pn_ss sys;
 	ElementForm form;
-	assert_int_equal(element_model(&e, roles, &sys, &form), 0);
+	assert_int_equal(elements_model(&e, roles, &sys, &form), 0);
 	assert_int_equal(form.inverted_port, 0);
 	/* D_G^-1 applied by hand: translations 1/m; rotations by the inverse of J (adjugate) */
 	const double *J = e.inertia;
@@ -205,7 +205,7 @@ static void test_spring_is_eq10(void **s)
 	unsigned char roles[2] = {ROLE_ACC, ROLE_ACC};
 	pn_ss sys;
 	ElementForm form;
-	assert_int_equal(element_model(&e, roles, &sys, &form), 0);
+	assert_int_equal(elements_model(&e, roles, &sys, &form), 0);
 	assert_int_equal(form.n_kept, 5);
 	assert_int_equal(sys.nx, 10);
 	double tGC[36], tGP[36];
@@ -251,7 +251,7 @@ static void test_appendage_direct(void **s)
 	unsigned char roles[1] = {ROLE_ACC};
 	pn_ss sys;
 	ElementForm form;
-	assert_int_equal(element_model(&e, roles, &sys, &form), 0);
+	assert_int_equal(elements_model(&e, roles, &sys, &form), 0);
 	double w = mode.omega, *l = mode.participation;
 	assert_close(AT(sys.A, 2, 1, 0), -w * w, 1e-15, 0);
 	assert_close(AT(sys.A, 2, 1, 1), -2 * 0.001 * w, 1e-15, 0);

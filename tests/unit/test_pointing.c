@@ -144,10 +144,10 @@ static void test_rpe_gain(void **s)
 	static const double freqs[] = {1e-3, 0.1, 1, 3.7, 10, 100, 1e3};
 	for (size_t k = 0; k < sizeof freqs / sizeof freqs[0]; k++) {
 		double w = TWO_PI * freqs[k];
-		assert_close(pointing_rpe_gain(0.1, w), cabs(rpe_closed_form(0.1, w)), 1e-14, 0);
+		assert_close(cli_pointing_rpe_gain(0.1, w), cabs(rpe_closed_form(0.1, w)), 1e-14, 0);
 	}
-	assert_close(pointing_rpe_gain(0.1, 1e-4), 0.1 * 1e-4 / sqrt(12), 1e-6, 0);
-	assert_close(pointing_rpe_gain(0.1, 1e6), 1, 1e-5, 0);
+	assert_close(cli_pointing_rpe_gain(0.1, 1e-4), 0.1 * 1e-4 / sqrt(12), 1e-6, 0);
+	assert_close(cli_pointing_rpe_gain(0.1, 1e6), 1, 1e-5, 0);
 }
 
 /* The rpe_filter block's state-space realisation has the transfer of eq. 21. */

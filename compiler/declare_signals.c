@@ -1,4 +1,4 @@
-/* signals.c — the signal side of a netlist: control blocks (gain, integrator, pd, ss, tf,
+/* declare_signals.c — the signal side of a netlist: control blocks (gain, integrator, pd, ss, tf,
  * rpe_filter, sum) declared like elements, and their state-space models on SI signals.
  * Wires between blocks and the mechanism are resolved in resolve.c. */
 #include <math.h>
@@ -70,7 +70,7 @@ static void single_ports(Build *b)
 
 static int channels(Build *b)
 {
-	const LocalField *f = block_field(b->bv, "channels");
+	const LocalField *f = fields_get(b->bv, "channels");
 	double n = f ? f->value.v[0] : 1;
 	if (n < 1 || n > 1000 || n != floor(n)) {
 		diag_error(b->r->diag, f ? &f->loc : b->loc, "%s: channels must be a whole number from 1 to 1000", b->bv->what);
@@ -82,7 +82,7 @@ static int channels(Build *b)
 /* A value as a vector (n x 1 or 1 x n); returns its length, or -1 after an error. */
 static int as_vector(Build *b, const char *name, const double **v)
 {
-	const LocalField *f = block_field(b->bv, name);
+	const LocalField *f = fields_get(b->bv, name);
 	if (f->value.rows != 1 && f->value.cols != 1) {
 		diag_error(b->r->diag, &f->loc, "%s: '%s' must be a vector", b->bv->what, name);
 		return -1;
@@ -93,7 +93,7 @@ static int as_vector(Build *b, const char *name, const double **v)
 
 static int build_gain(Build *b)
 {
-	const LocalField *f = block_field(b->bv, "value");
+	const LocalField *f = fields_get(b->bv, "value");
 	const Value *v = &f->value;
 	int n = channels(b);
 	if (n < 0)
@@ -146,7 +146,7 @@ static int build_pd(Build *b)
 
 static int copy_matrix(Build *b, const char *name, int rows, int cols, double *dst)
 {
-	const LocalField *f = block_field(b->bv, name);
+	const LocalField *f = fields_get(b->bv, name);
 	if (!f)
 		return 0;   /* D defaults to zero */
 	if (f->value.rows != rows || f->value.cols != cols) {
@@ -162,8 +162,8 @@ static int copy_matrix(Build *b, const char *name, int rows, int cols, double *d
 
 static int build_ss(Build *b)
 {
-	const Value *A = &block_field(b->bv, "A")->value, *B = &block_field(b->bv, "B")->value,
-	            *C = &block_field(b->bv, "C")->value;
+	const Value *A = &fields_get(b->bv, "A")->value, *B = &fields_get(b->bv, "B")->value,
+	            *C = &fields_get(b->bv, "C")->value;
 	int nx = A->rows, nu = B->cols, ny = C->rows;
 	alloc_model(b, nx, nu, ny);
 	if (copy_matrix(b, "A", nx, nx, b->blk->A) || copy_matrix(b, "B", nx, nu, b->blk->B) ||
@@ -213,12 +213,12 @@ static int build_tf(Build *b)
 /* W_RPE(s) = t s (t s + sqrt 12) / ((t s)^2 + 6 t s + 12), MODEL eq. 21, per channel. */
 static int build_rpe_filter(Build *b)
 {
-	double t = block_field(b->bv, "t_delta")->value.v[0];
+	double t = fields_get(b->bv, "t_delta")->value.v[0];
 	int n = channels(b);
 	if (n < 0)
 		return -1;
 	if (!(t > 0)) {
-		diag_error(b->r->diag, &block_field(b->bv, "t_delta")->loc, "%s: t_delta must be positive", b->bv->what);
+		diag_error(b->r->diag, &fields_get(b->bv, "t_delta")->loc, "%s: t_delta must be positive", b->bv->what);
 		return -1;
 	}
 	double num[3] = {t * t, sqrt(12.0) * t, 0}, den[3] = {t * t, 6 * t, 12};
@@ -248,7 +248,7 @@ static int build_sum(Build *b)
 	return 0;
 }
 
-int declare_signal_block(Resolver *r, Scope *s, const Stmt *st)
+int declare_signals_block(Resolver *r, Scope *s, const Stmt *st)
 {
 	const Block *bl = st->block;
 	int kind = -1;
@@ -265,7 +265,7 @@ int declare_signal_block(Resolver *r, Scope *s, const Stmt *st)
 	blk.path = arena_printf(r->arena, "%s%s", s->prefix, bl->name);
 	blk.loc = bl->name_loc;
 	const FieldSpec *specs = block_kinds[kind].fields;
-	int status = block_read(r, s, bl, specs, bv) | block_check_fields(r, &bl->name_loc, specs, bv);
+	int status = fields_read(r, s, bl, specs, bv) | fields_check(r, &bl->name_loc, specs, bv);
 	if (!status && bv->n_ports) {
 		diag_error(r->diag, &bv->ports[0]->name_loc, "%s: a signal block has no mechanical ports", bv->what);
 		status = -1;

@@ -1,4 +1,4 @@
-/* loop.c — closing the signal side around the mechanism (issue 6).
+/* assemble_signals.c — closing the signal side around the mechanism (issue 6).
  *
  * The mechanism is assembled as a plant whose inputs are every mechanical source that an
  * input or a wire feeds, and whose outputs are every probe that an output or a wire reads.
@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "assemble.h"
-#include "loop.h"
+#include "assemble_signals.h"
 
 typedef struct {
 	Arena *arena;
@@ -160,9 +160,9 @@ static const char *channel_name(Loop *l, const char *group, const Endpoint *e, i
 {
 	const Netlist *net = l->net;
 	if (e->kind == END_SOURCE)
-		return asm_source_channel(l->arena, group, &net->sources[e->index], e->first + c);
+		return assemble_source_channel(l->arena, group, &net->sources[e->index], e->first + c);
 	if (e->kind == END_PROBE)
-		return asm_probe_channel(l->arena, group, &net->probes[e->index], e->first + c);
+		return assemble_probe_channel(l->arena, group, &net->probes[e->index], e->first + c);
 	return e->count == 1 ? group : arena_printf(l->arena, "%s.%d", group, c + 1);
 }
 
@@ -226,7 +226,7 @@ static void report_ill_posed(Loop *l, double rcond)
 	}
 }
 
-int loop_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model)
+int assemble_signals_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model)
 {
 	memset(model, 0, sizeof *model);
 	Loop l = {0};
