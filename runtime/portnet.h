@@ -279,12 +279,18 @@ int pn_sweep(int n_models, const pn_ss *models, int n_freq, const double *omega,
              const pn_sweep_opts *opts, double *values, double *rcond, int *bad_model,
              int *bad_freq);
 
-/* Peak gain of each model over the band of the ascending grid omega[0 .. n_freq-1] (rad/s):
- * of σ̄(G) when out = in = -1, else of |G(out, in)| (0-based). w_peak[m] and g_peak[m]
- * receive the refined peak of model m (see sweep.c for the method). On PN_EPOLE, *bad_model
- * and *bad_omega name the first model and the frequency that fell on a pole. */
-int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *omega, int out,
-                  int in, int threads, double *w_peak, double *g_peak, int *bad_model,
+/* What pn_sweep_peak measures, and on how many threads. */
+typedef struct {
+	int out, in;   /* the gain |G(out, in)| of one channel (0-based), or both -1 for σ̄(G) */
+	int threads;   /* >= 1: the calling thread plus threads - 1 workers */
+} pn_sweep_peak_opts;
+
+/* Peak gain of each model over the band of the ascending grid omega[0 .. n_freq-1] (rad/s),
+ * of what opts names. w_peak[m] and g_peak[m] receive the refined peak of model m (see
+ * sweep.c for the method). On PN_EPOLE, *bad_model and *bad_omega name the first model and
+ * the frequency that fell on a pole. */
+int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *omega,
+                  const pn_sweep_peak_opts *opts, double *w_peak, double *g_peak, int *bad_model,
                   double *bad_omega);
 
 #ifdef __cplusplus

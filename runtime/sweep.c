@@ -518,16 +518,18 @@ static int peak_args_ok(int n_models, const pn_ss *models, int n, const double *
 	return 1;
 }
 
-int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *omega, int out,
-                  int in, int threads, double *w_peak, double *g_peak, int *bad_model,
+int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *omega,
+                  const pn_sweep_peak_opts *opts, double *w_peak, double *g_peak, int *bad_model,
                   double *bad_omega)
 {
 	if (bad_model)
 		*bad_model = -1;
 	if (bad_omega)
 		*bad_omega = 0.0;
-	if (!peak_args_ok(n_models, models, n_freq, omega, out, in, threads) || !w_peak || !g_peak)
+	if (!opts || !peak_args_ok(n_models, models, n_freq, omega, opts->out, opts->in, opts->threads)
+	    || !w_peak || !g_peak)
 		return PN_EARG;
+	int out = opts->out, in = opts->in, threads = opts->threads;
 	PeakQueue q = {calloc((size_t)n_models, sizeof(PeakJob)), n_models, 0, PTHREAD_MUTEX_INITIALIZER};
 	if (!q.jobs)
 		return PN_ENOMEM;

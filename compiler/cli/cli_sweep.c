@@ -121,8 +121,10 @@ static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Steps *s
 		r->peak_hz = arena_alloc(arena, sizeof(double) * (size_t)nm);
 		r->peak_gain = arena_alloc(arena, sizeof(double) * (size_t)nm);
 		double bad_omega;
-		status = pn_sweep_peak(nm, st->sys, nf, r->omega, job->channel_in ? 0 : -1, job->channel_in ? 0 : -1,
-		                       threads, r->peak_hz, r->peak_gain, &bad_model, &bad_omega);
+		int channel = job->channel_in ? 0 : -1;
+		pn_sweep_peak_opts po = {channel, channel, threads};
+		status = pn_sweep_peak(nm, st->sys, nf, r->omega, &po, r->peak_hz, r->peak_gain, &bad_model,
+		                       &bad_omega);
 		for (int m = 0; !status && m < nm; m++)
 			r->peak_hz[m] /= two_pi;
 		return status ? report_failure(job, arena, diag, status, bad_model, bad_omega / two_pi) : 0;

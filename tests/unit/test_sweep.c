@@ -571,17 +571,19 @@ static void test_peak_of_mass_spring_damper(void **state)
 	double grid[7] = {1.0, 10.0, 60.0, 150.0, 230.0, 400.0, 1000.0};   /* ωn = 200 */
 	double w_peak, g_peak, bad;
 	int bm;
-	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, -1, -1, 1, &w_peak, &g_peak, &bm, &bad), PN_OK);
+	const pn_sweep_peak_opts norm = {-1, -1, 1}, channel = {0, 0, 2};
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, &norm, &w_peak, &g_peak, &bm, &bad), PN_OK);
 	assert_close(w_peak, wn * sqrt(1.0 - 2.0 * zeta * zeta), 1e-9, 0.0);
 	assert_close(g_peak, 1.0 / (2.0 * zeta * k * sqrt(1.0 - zeta * zeta)), 1e-12, 0.0);
-	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, 0, 0, 2, &w_peak, &g_peak, &bm, &bad), PN_OK);
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, &channel, &w_peak, &g_peak, &bm, &bad), PN_OK);
 	assert_close(w_peak, wn * sqrt(1.0 - 2.0 * zeta * zeta), 1e-9, 0.0);
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, NULL, &w_peak, &g_peak, &bm, &bad), PN_EARG);
 	/* no damping: the peak is unbounded; the pole joins the grid and is reported */
 	AT(sys.A, 2, 1, 1) = 0.0;
-	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, -1, -1, 1, &w_peak, &g_peak, &bm, &bad), PN_EPOLE);
+	assert_int_equal(pn_sweep_peak(1, &sys, 7, grid, &norm, &w_peak, &g_peak, &bm, &bad), PN_EPOLE);
 	assert_close(bad, wn, 1e-12, 0.0);
 	double on_pole[3] = {100.0, wn, 300.0};
-	assert_int_equal(pn_sweep_peak(1, &sys, 3, on_pole, -1, -1, 1, &w_peak, &g_peak, &bm, &bad), PN_EPOLE);
+	assert_int_equal(pn_sweep_peak(1, &sys, 3, on_pole, &norm, &w_peak, &g_peak, &bm, &bad), PN_EPOLE);
 	assert_int_equal(bm, 0);
 	assert_close(bad, wn, 1e-15, 0.0);
 	pn_ss_destroy(&sys);
