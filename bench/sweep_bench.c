@@ -3,7 +3,7 @@
  * frequencies from 1 Hz to 1 kHz for each wheel speed Omega = 10, 11, ..., 50 Hz, by
  *   - pn_fr (the modal path when the eigenvector basis is well conditioned, else the balanced
  *     Hessenberg path; pn_sweep, PN_SWEEP_SIGMA_MAX) on 1 thread and on T,
- *   - the Hessenberg path alone (pn_fr_use_hessenberg), on 1 thread,
+ *   - the Hessenberg path alone (PN_FR_PATH_HESSENBERG), on 1 thread,
  *   - the dense-LU oracle in the same run (pn_fr_dense, then the same σ̄),
  *   - all the singular values (PN_SWEEP_SIGMA, one-sided Jacobi), which Octave's sigma()
  *     computes, on 1 thread,
@@ -72,7 +72,7 @@ static double timed_sweep(int n_models, const pn_ss *models, int nf, const doubl
 	return best;
 }
 
-/* The Hessenberg path alone (pn_fr_use_hessenberg), one thread: what a model without a
+/* The Hessenberg path alone (PN_FR_PATH_HESSENBERG), one thread: what a model without a
  * well-conditioned eigenvector basis costs. Returns seconds; the values go to out. */
 static double timed_hessenberg(int n_models, const pn_ss *models, int nf, const double *omega, double *out)
 {
@@ -84,7 +84,7 @@ static double timed_hessenberg(int n_models, const pn_ss *models, int nf, const 
 		pn_fr *fr;
 		if (pn_fr_create(&fr, &models[m]))
 			exit(1);
-		pn_fr_use_hessenberg(fr);
+		pn_fr_set_path(fr, PN_FR_PATH_HESSENBERG);
 		for (int k = 0; k < nf; k++)
 			if (pn_fr_eval(fr, omega[k], G, NULL) || pn_sigma_max(ny, nu, G, &out[(size_t)m * nf + k], work))
 				exit(1);

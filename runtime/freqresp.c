@@ -37,7 +37,8 @@ struct pn_fr {
 	double complex *G;      /* ny*nu: the response before it is checked and copied out */
 	FrModal *modal;         /* the modal path, when the eigenvector basis of H is well
 	                           conditioned (fr_modal.c); NULL otherwise */
-	int direct;             /* 1: the direct path (fr_direct.c) on the model as given */
+	int path;               /* PN_FR_PATH_AUTO, _HESSENBERG or _DIRECT (fr_direct.c, on the
+	                           model as given) */
 	double *A0, *B0, *C0;   /* the model balanced (permuted, scaled), for the direct path */
 	double complex *R;      /* nx*nu: the direct path's residual, then its correction */
 	int *piv;               /* nx: the direct path's row interchanges */
@@ -375,7 +376,7 @@ static int largest(int n, const double complex *x)
 /* x ← Z⁻¹ x and x ← Z⁻ᴴ x with the factors of this point's path. */
 static void solve_vector(struct pn_fr *fr, double complex *x)
 {
-	if (fr->direct)
+	if (fr->path == PN_FR_PATH_DIRECT)
 		pni_fr_direct_solve(fr->nx, fr->Z, fr->piv, fr->rpiv, x, 1);
 	else
 		hess_solve(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
@@ -383,7 +384,7 @@ static void solve_vector(struct pn_fr *fr, double complex *x)
 
 static void solve_vector_h(struct pn_fr *fr, double complex *x)
 {
-	if (fr->direct)
+	if (fr->path == PN_FR_PATH_DIRECT)
 		pni_fr_direct_solve_h(fr->nx, fr->Z, fr->piv, fr->rpiv, x);
 	else
 		hess_solve_h(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
@@ -516,7 +517,7 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 			{fr->C, src->C, count(fr->ny, n)}, {fr->D, src->D, count(fr->ny, fr->nu)},
 			{fr->A0, src->A0, count(n, n)}, {fr->B0, src->B0, count(n, fr->nu)},
 			{fr->C0, src->C0, count(fr->ny, n)}};
-		fr->direct = src->direct;
+		fr->path = src->path;
 		for (int i = 0; i < 7; i++)
 			if (parts[i].n > 0)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
@@ -529,23 +530,25 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 	return status;
 }
 
-void pn_fr_use_hessenberg(pn_fr *fr)
+int pn_fr_set_path(pn_fr *fr, int path)
 {
-	if (fr) {
-		pni_fr_modal_destroy(fr->modal);
-		fr->modal = NULL;
-		if (fr->direct && fr->nx > 0)   /* the band solver expects zeros below its band */
-			memset(fr->Z, 0, sizeof(double complex) * count(fr->nx, fr->nx));
-		fr->direct = 0;
-	}
+	if (fr == NULL || (path != PN_FR_PATH_AUTO && path != PN_FR_PATH_HESSENBERG
+	                   && path != PN_FR_PATH_DIRECT))
+		return PN_EARG;
+	/* The direct LU fills Z below the subdiagonal; the Hessenberg solver expects zeros there. */
+	if (fr->path == PN_FR_PATH_DIRECT && path != PN_FR_PATH_DIRECT && fr->nx > 0)
+		memset(fr->Z, 0, sizeof(double complex) * count(fr->nx, fr->nx));
+	fr->path = path;
+	return PN_OK;
 }
 
-int pn_fr_is_modal(const pn_fr *fr) { return fr && fr->modal != NULL && !fr->direct; }
-
-void pn_fr_use_direct(pn_fr *fr)
+int pn_fr_get_path(const pn_fr *fr)
 {
-	if (fr)
-		fr->direct = 1;
+	if (fr == NULL)
+		return PN_EARG;
+	if (fr->path == PN_FR_PATH_AUTO)
+		return fr->modal ? PN_FR_PATH_MODAL : PN_FR_PATH_HESSENBERG;
+	return fr->path;
 }
 
 int pn_fr_create(pn_fr **out, const pn_ss *sys)
@@ -635,9 +638,9 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 		return PN_EARG;
 	int n = fr->nx;
 	double rc = 1.0;   /* no states: G = D, nothing to invert */
-	if (fr->direct && n > 0)
+	if (fr->path == PN_FR_PATH_DIRECT && n > 0)
 		return direct_eval(fr, omega, G, rcond);
-	if (fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
+	if (fr->path == PN_FR_PATH_AUTO && fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
 		int status = pni_fr_modal_eval(fr->modal, omega, G, &rc);
 		if (rcond)
 			*rcond = rc;

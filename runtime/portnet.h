@@ -196,15 +196,11 @@ void pn_fr_destroy(pn_fr *fr);
  * results. Reads only what pn_fr_eval never writes, so src may be in use meanwhile. */
 int pn_fr_copy(pn_fr **fr, const pn_fr *src);
 
-/* pn_fr_create also diagonalises the balanced A; when the eigenvector basis V is well
- * conditioned (|V|_1 |V^-1|_1 <= PN_FR_MODAL_KAPPA) pn_fr_eval sums the modes, O(nx nu ny)
- * per point, with an error near eps times that bound; otherwise (a defective or nearly
- * defective A) it takes the Hessenberg path. pn_fr_use_hessenberg forces the Hessenberg path
- * (tests, benchmarks); pn_fr_is_modal says which path a workspace takes. */
-#define PN_FR_MODAL_KAPPA 1e4
-void pn_fr_use_hessenberg(pn_fr *fr);
-int pn_fr_is_modal(const pn_fr *fr);
-/* The direct path: complex LU with partial pivoting of j omega I - A in the model's own
+/* The path pn_fr_eval takes. pn_fr_create also diagonalises the balanced A; when the
+ * eigenvector basis V is well conditioned (|V|_1 |V^-1|_1 <= PN_FR_MODAL_KAPPA) the modal
+ * path sums the modes, O(nx nu ny) per point, with an error near eps times that bound;
+ * otherwise (a defective or nearly defective A), and at omega = 0, the Hessenberg path runs.
+ * The direct path: complex LU with partial pivoting of j omega I - A in the model's own
  * coordinates (permuted and scaled by powers of two only), refined once, O(nx^3) per point
  * (as the dense oracle, but plain C and thread-safe). The Hessenberg and modal paths change
  * coordinates first, which is stable only in norm: an entry of G far below the largest, or
@@ -213,7 +209,22 @@ int pn_fr_is_modal(const pn_fr *fr);
  * 3 kHz. The direct path keeps every entry within 1e-8 of itself there; the sweeps take it
  * whenever single entries are returned (PN_SWEEP_RESPONSE, a channel's peak), the fast
  * paths for singular values, which are only defined in norm. */
-void pn_fr_use_direct(pn_fr *fr);
+#define PN_FR_MODAL_KAPPA 1e4
+enum {
+	PN_FR_PATH_AUTO = 0,        /* modal when V is well conditioned, else Hessenberg: what
+	                               pn_fr_create sets */
+	PN_FR_PATH_MODAL = 1,       /* reported by pn_fr_get_path only: AUTO chose the modes */
+	PN_FR_PATH_HESSENBERG = 2,  /* the balanced Hessenberg form (tests, benchmarks) */
+	PN_FR_PATH_DIRECT = 3       /* the model's own coordinates: every entry accurate */
+};
+/* Sets the path of fr: PN_FR_PATH_AUTO, _HESSENBERG or _DIRECT, any number of times and in
+ * any order (no path loses what the workspace holds). PN_EARG for a NULL fr or another
+ * value. pn_fr_copy gives the copy the source's path. */
+int pn_fr_set_path(pn_fr *fr, int path);
+/* The path pn_fr_eval takes at omega != 0: PN_FR_PATH_MODAL, _HESSENBERG or _DIRECT (never
+ * AUTO); PN_EARG for a NULL fr. With nx = 0 every path is G = D (reported as HESSENBERG,
+ * or DIRECT when set). */
+int pn_fr_get_path(const pn_fr *fr);
 
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
  * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of

@@ -171,7 +171,7 @@ static void make_workspaces(Sweep *s)
 		             : copy ? pn_fr_copy(&it->fr, before->fr)
 		                    : pn_fr_create(&it->fr, &s->models[it->model]);
 		if (status == PN_OK && it->fr && s->what == PN_SWEEP_RESPONSE)
-			pn_fr_use_direct(it->fr);   /* single entries: accurate each (portnet.h) */
+			pn_fr_set_path(it->fr, PN_FR_PATH_DIRECT);   /* single entries: accurate each (portnet.h) */
 		pthread_mutex_lock(&s->lock);
 		if (status)
 			note_failure(s, i, it->first, status);
@@ -491,7 +491,7 @@ static int peak_job_init(PeakJob *j, const pn_ss *sys, int n, const double *omeg
 	if (!status)
 		status = pn_fr_create(&j->g.fr, sys);
 	if (!status && out >= 0)
-		pn_fr_use_direct(j->g.fr);   /* one channel: accurate by itself (portnet.h) */
+		pn_fr_set_path(j->g.fr, PN_FR_PATH_DIRECT);   /* one channel: accurate by itself (portnet.h) */
 	if (!status)
 		status = augmented_grid(sys, n, omega, j->grid, &j->n, &j->g.bad_omega);
 	return status;

@@ -290,7 +290,7 @@ static int open_response(Arena *arena, Diag *diag, const Job *job, const Model *
 		diag_error(diag, NULL, "frequency response: cannot prepare the model");
 		return -1;
 	}
-	pn_fr_use_direct(r->fr);   /* the budget reads single channels, some far below the largest */
+	pn_fr_set_path(r->fr, PN_FR_PATH_DIRECT);   /* the budget reads single channels, some far below the largest */
 	return 0;
 }
 

@@ -149,11 +149,10 @@ static void test_both_paths_match_dense(void **state)
 	for (int path = 0; path < 3; path++) {
 		pn_fr *fr;
 		assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
-		if (path == 1)
-			pn_fr_use_hessenberg(fr);
-		if (path == 2)
-			pn_fr_use_direct(fr);
-		assert_int_equal(pn_fr_is_modal(fr), path == 0);
+		static const int set[3] = {PN_FR_PATH_AUTO, PN_FR_PATH_HESSENBERG, PN_FR_PATH_DIRECT};
+		static const int taken[3] = {PN_FR_PATH_MODAL, PN_FR_PATH_HESSENBERG, PN_FR_PATH_DIRECT};
+		assert_int_equal(pn_fr_set_path(fr, set[path]), PN_OK);
+		assert_int_equal(pn_fr_get_path(fr), taken[path]);
 		for (int k = 0; k < NOSC; k++) {
 			double wn = two_pi * osc_hz[k];
 			assert_paths_agree(&sys, fr, wn * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
@@ -193,7 +192,7 @@ static void test_modal_with_real_poles(void **state)
 		sys.D[i] = rnd(&seed);
 	pn_fr *fr;
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
-	assert_int_equal(pn_fr_is_modal(fr), 1);
+	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_MODAL);
 	for (int k = 0; k < 3; k++) {
 		double wn = two_pi * hz[k];
 		assert_paths_agree(&sys, fr, wn * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
@@ -213,7 +212,7 @@ static void test_modal_with_real_poles(void **state)
 	for (int i = 0; i < n * n; i++)
 		sys.A[i] *= 1e-150;
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
-	assert_int_equal(pn_fr_is_modal(fr), 1);
+	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_MODAL);
 	for (int k = 0; k < 3; k++)
 		assert_paths_agree(&sys, fr, 1e-150 * two_pi * hz[k] * sqrt(1.0 - 2.0 * osc_zeta * osc_zeta));
 	assert_paths_agree(&sys, fr, 1e-150 * two_pi * 0.3);
@@ -232,9 +231,9 @@ static void test_copy_gives_the_same_bits(void **state)
 		pn_fr *fr, *copy;
 		assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
 		if (path)
-			pn_fr_use_hessenberg(fr);
+			assert_int_equal(pn_fr_set_path(fr, PN_FR_PATH_HESSENBERG), PN_OK);
 		assert_int_equal(pn_fr_copy(&copy, fr), PN_OK);
-		assert_int_equal(pn_fr_is_modal(copy), pn_fr_is_modal(fr));
+		assert_int_equal(pn_fr_get_path(copy), pn_fr_get_path(fr));
 		double Ga[2 * 6], Gb[2 * 6], ra, rb;
 		double omega[4] = {0.0, 3.1, two_pi * osc_hz[4], -40.0};
 		for (int k = 0; k < 4; k++) {
@@ -255,6 +254,43 @@ static void test_copy_gives_the_same_bits(void **state)
 	pn_ss_destroy(&sys);
 }
 
+/* pn_fr_set_path in any order: after the direct path the Hessenberg and automatic (modal)
+ * paths give the bits of a workspace that never left them, at a resonance and at ω = 0
+ * (where AUTO takes the Hessenberg solve); MODAL is reported, never set. */
+static void test_path_switches_back(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	lightly_damped_system(&sys);
+	static const int order[4] = {PN_FR_PATH_DIRECT, PN_FR_PATH_HESSENBERG, PN_FR_PATH_DIRECT,
+	                             PN_FR_PATH_AUTO};
+	double omega[2] = {two_pi * osc_hz[2], 0.0};
+	pn_fr *fr, *fresh;
+	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+	for (int i = 0; i < 4; i++) {
+		assert_int_equal(pn_fr_set_path(fr, order[i]), PN_OK);
+		assert_int_equal(pn_fr_create(&fresh, &sys), PN_OK);
+		assert_int_equal(pn_fr_set_path(fresh, order[i]), PN_OK);
+		assert_int_equal(pn_fr_get_path(fr), pn_fr_get_path(fresh));
+		for (int k = 0; k < 2; k++) {
+			double Ga[2 * 6], Gb[2 * 6], ra, rb;
+			assert_int_equal(pn_fr_eval(fr, omega[k], Ga, &ra), PN_OK);
+			assert_int_equal(pn_fr_eval(fresh, omega[k], Gb, &rb), PN_OK);
+			assert_memory_equal(Ga, Gb, sizeof Ga);
+			assert_true(ra == rb);
+		}
+		pn_fr_destroy(fresh);
+	}
+	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_MODAL);
+	assert_int_equal(pn_fr_set_path(fr, PN_FR_PATH_MODAL), PN_EARG);   /* reported, not set */
+	assert_int_equal(pn_fr_set_path(fr, 7), PN_EARG);
+	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_MODAL);
+	assert_int_equal(pn_fr_set_path(NULL, PN_FR_PATH_DIRECT), PN_EARG);
+	assert_int_equal(pn_fr_get_path(NULL), PN_EARG);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&sys);
+}
+
 /* x'' + 9x = u with the velocity state scaled by 1e10 (x = z1, x' = 1e10 z2): jωI − A as given
  * has rcond 1e-20 at ω = 1, far from the poles ±3j, and the direct path refused the point
  * before it took the balanced model; it must give 1/(9 − ω²) = 0.125 (1e-12) at the
@@ -271,8 +307,8 @@ static void test_direct_path_on_a_badly_scaled_model(void **state)
 	pn_fr *direct, *hess;
 	assert_int_equal(pn_fr_create(&direct, &sys), PN_OK);
 	assert_int_equal(pn_fr_create(&hess, &sys), PN_OK);
-	pn_fr_use_direct(direct);
-	pn_fr_use_hessenberg(hess);
+	assert_int_equal(pn_fr_set_path(direct, PN_FR_PATH_DIRECT), PN_OK);
+	assert_int_equal(pn_fr_set_path(hess, PN_FR_PATH_HESSENBERG), PN_OK);
 	double G[2], H[2], rd, rh;
 	assert_int_equal(pn_fr_eval(direct, 1.0, G, &rd), PN_OK);
 	assert_int_equal(pn_fr_eval(hess, 1.0, H, &rh), PN_OK);
@@ -295,7 +331,7 @@ static void test_defective_takes_hessenberg(void **state)
 	sys.C[0] = 1;
 	pn_fr *fr;
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
-	assert_int_equal(pn_fr_is_modal(fr), 0);
+	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_HESSENBERG);
 	double G[2], rcond;
 	assert_int_equal(pn_fr_eval(fr, 2.0, G, &rcond), PN_OK);
 	assert_close(G[0], -0.25, 1e-14, 0);   /* 1 / (j w)^2 at w = 2 */
@@ -442,13 +478,13 @@ static void test_pole_hit_exactly(void **state)
 	assert_pole(fr, &sys, -2.0);
 	pn_fr *direct;   /* the direct path refuses the pole too, and its copy stays direct */
 	assert_int_equal(pn_fr_create(&direct, &sys), PN_OK);
-	pn_fr_use_direct(direct);
+	assert_int_equal(pn_fr_set_path(direct, PN_FR_PATH_DIRECT), PN_OK);
 	assert_pole(direct, &sys, 2.0);
 	pn_fr *copy;
 	assert_int_equal(pn_fr_copy(&copy, direct), PN_OK);
-	assert_int_equal(pn_fr_is_modal(fr), 1);   /* distinct poles: modal, unless direct */
-	assert_int_equal(pn_fr_is_modal(direct), 0);
-	assert_int_equal(pn_fr_is_modal(copy), 0);
+	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_MODAL);   /* distinct poles: modal, unless direct */
+	assert_int_equal(pn_fr_get_path(direct), PN_FR_PATH_DIRECT);
+	assert_int_equal(pn_fr_get_path(copy), PN_FR_PATH_DIRECT);
 	assert_pole(copy, &sys, -2.0);
 	pn_fr_destroy(copy);
 	pn_fr_destroy(direct);
@@ -594,6 +630,7 @@ int main(void)
 		cmocka_unit_test(test_both_paths_match_dense),
 		cmocka_unit_test(test_modal_with_real_poles),
 		cmocka_unit_test(test_copy_gives_the_same_bits),
+		cmocka_unit_test(test_path_switches_back),
 		cmocka_unit_test(test_direct_path_on_a_badly_scaled_model),
 		cmocka_unit_test(test_defective_takes_hessenberg),
 		cmocka_unit_test(test_balancing_permutation_matches_dense),

@@ -73,7 +73,7 @@ static void test_hessenberg_matches_dense_on_paper_netlist(void **state)
 	pn_fr *fr;
 	assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
 	if (path == 0)
-		pn_fr_use_hessenberg(fr);
+		pn_fr_set_path(fr, PN_FR_PATH_HESSENBERG);
 	checked = poles = 0;
 	for (int k = 0; k < count; k++) {
 		const pn_mode *m = &modes[k];
