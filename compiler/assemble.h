@@ -12,7 +12,7 @@
 #define PORTNET_ASSEMBLE_H
 
 #include "causality.h"
-#include "compile.h"
+#include "model.h"
 
 int assemble_model(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model);
 /* Channel names: "d.Fx", "Tm", "acc.rx", "F.Tz". */

@@ -4,7 +4,7 @@
 #define PORTNET_ASSEMBLE_SIGNALS_H
 
 #include "causality.h"
-#include "compile.h"
+#include "model.h"
 
 int assemble_signals_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model);
 

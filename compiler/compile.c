@@ -1,4 +1,5 @@
-/* compile.c — the pipeline in one call: parse -> resolve -> causality -> assemble. */
+/* compile.c — the pipeline in one call: parse -> resolve -> causality -> assemble.
+ * The driver: it calls the passes, none of them calls it. */
 #include "compile.h"
 
 #include <string.h>
@@ -6,7 +7,6 @@
 #include "assemble.h"
 #include "causality.h"
 #include "assemble_signals.h"
-#include "resolve.h"
 
 int compile_netlist(Arena *arena, Diag *diag, const Netlist *net, Model *model)
 {
@@ -26,10 +26,4 @@ int compile_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	if (resolve_file(arena, diag, path, overrides, n_overrides, &net))
 		return -1;
 	return compile_netlist(arena, diag, &net, model);
-}
-
-void model_free(Model *model)
-{
-	pn_ss_destroy(&model->sys);
-	memset(model, 0, sizeof *model);
 }

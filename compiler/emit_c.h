@@ -13,7 +13,7 @@
 
 #include <stdio.h>
 
-#include "compile.h"
+#include "model.h"
 #include "netlist.h"
 
 /* A parameter is accepted as affine when, in each of A, B, C and D, every entry of the model

@@ -7,8 +7,14 @@
 #ifndef PORTNET_RESOLVE_H
 #define PORTNET_RESOLVE_H
 
-#include "compile.h"
+#include "arena.h"
+#include "diag.h"
 #include "netlist.h"
+
+typedef struct {          /* --param NAME=VALUE, VALUE text as typed (may carry a unit) */
+	const char *name;
+	const char *value;
+} ParamOverride;
 
 /* Returns 0 when the netlist resolved without error. */
 int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
