@@ -1,10 +1,12 @@
 /* declare_signals.c — the signal side of a netlist: control blocks (gain, integrator, pd, ss, tf,
- * rpe_filter, sum) declared like elements, and their state-space models on SI signals.
- * Wires between blocks and the mechanism are resolved in resolve.c. */
+ * rpe_filter, sum) declared like elements (their fields read by fields.c), their state-space
+ * models on SI signals, and the wires between blocks and the mechanism. */
+#include "declare_signals.h"
+
 #include <math.h>
 #include <string.h>
 
-#include "scope.h"
+#include "fields.h"
 
 static const FieldSpec gain_fields[] = {{"value", "*", 0, 0, 1}, {"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
 static const FieldSpec integrator_fields[] = {{"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
@@ -248,15 +250,25 @@ static int build_sum(Build *b)
 	return 0;
 }
 
+static int find_block_kind(const char *keyword)
+{
+	for (int i = 0; i < N_BLOCK_KINDS; i++)
+		if (!strcmp(keyword, block_kinds[i].keyword))
+			return i;
+	return -1;
+}
+
+int declare_signals_is_block(const char *keyword)
+{
+	return find_block_kind(keyword) >= 0;
+}
+
 int declare_signals_block(Resolver *r, Scope *s, const Stmt *st)
 {
 	const Block *bl = st->block;
-	int kind = -1;
-	for (int i = 0; i < N_BLOCK_KINDS; i++)
-		if (!strcmp(bl->keyword, block_kinds[i].keyword))
-			kind = i;
+	int kind = find_block_kind(bl->keyword);
 	if (kind < 0)
-		return 1;
+		die("declare_signals_block: '%s' is not a signal block kind", bl->keyword);
 	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
 	bv->what = arena_printf(r->arena, "%s '%s%s'", bl->keyword, s->prefix, bl->name);
 	SignalBlock blk = {0};
@@ -284,8 +296,63 @@ int declare_signals_block(Resolver *r, Scope *s, const Stmt *st)
 		return -1;
 	}
 	Netlist *net = r->net;
-	SignalBlock *slot = resolver_push(r, (void **)&net->blocks, &net->n_blocks, &r->cap_blocks, sizeof *slot);
+	SignalBlock *slot = scope_push(r, (void **)&net->blocks, &net->n_blocks, &r->cap_blocks, sizeof *slot);
 	*slot = blk;
 	sym->index = net->n_blocks - 1;
+	return 0;
+}
+
+/* ---- wires ----------------------------------------------------------------------------- */
+static const char *endpoint_what(EndKind k)
+{
+	static const char *const what[] = {"a mechanical input", "a mechanical output", "a block input", "a block output"};
+	return what[k];
+}
+
+/* Narrows an endpoint to the selected channels [first:last] (1-based). */
+static int select_channels(Resolver *r, const Selection *sel, Endpoint *e)
+{
+	if (!sel->first)
+		return 0;
+	if (sel->last > e->count) {
+		diag_error(r->diag, &sel->loc, "channels [%d:%d] asked of a signal with %d channel%s", sel->first, sel->last,
+		           e->count, e->count == 1 ? "" : "s");
+		return -1;
+	}
+	e->first += sel->first - 1;
+	e->count = sel->last - sel->first + 1;
+	return 0;
+}
+
+static int wire_end(Resolver *r, Scope *s, const Selection *sel, int is_from, Endpoint *e)
+{
+	Ref ref;
+	if (scope_path(r, s, sel->path, &ref) || scope_expect_consumed(r, sel->path, &ref))
+		return -1;
+	int ok = is_from ? ref.kind == REF_PROBE || ref.kind == REF_BLOCK_OUT
+	                 : ref.kind == REF_SOURCE || ref.kind == REF_BLOCK_IN;
+	if (!ok) {
+		int is_signal = ref.kind == REF_PROBE || ref.kind == REF_BLOCK_OUT || ref.kind == REF_SOURCE || ref.kind == REF_BLOCK_IN;
+		diag_error(r->diag, &sel->loc, "a wire runs from an output (PORT.acc, PORT.wrench, BLOCK.out) to an input (a motor, PORT.load, a disturbance, BLOCK.in); this %s is %s",
+		           is_from ? "start" : "end", is_signal ? endpoint_what(scope_endpoint(r, &ref, &sel->loc).kind) : "not a signal");
+		return -1;
+	}
+	*e = scope_endpoint(r, &ref, &sel->loc);
+	return select_channels(r, sel, e);
+}
+
+int declare_signals_wire(Resolver *r, Scope *s, const Stmt *st)
+{
+	Wire w = {{0}, {0}, st->loc};
+	if (wire_end(r, s, st->from, 1, &w.from) | wire_end(r, s, st->to, 0, &w.to))
+		return -1;
+	if (w.from.count != w.to.count) {
+		diag_error(r->diag, &st->loc, "wire joins %d channel%s to %d: select channels with [first:last]", w.from.count,
+		           w.from.count == 1 ? "" : "s", w.to.count);
+		return -1;
+	}
+	Netlist *net = r->net;
+	Wire *slot = scope_push(r, (void **)&net->wires, &net->n_wires, &r->cap_wires, sizeof *slot);
+	*slot = w;
 	return 0;
 }

@@ -1,6 +1,7 @@
-/* resolve.c — statements to the resolved netlist: scopes, params, includes, modules,
- * instances and their placement, connections, clamps, motors, inputs and outputs.
- * Element declarations themselves are read by declare.c. */
+/* resolve.c — statements to the resolved netlist: params (with command-line overrides),
+ * includes, modules, instances and their placement, connections, clamps, motors, ports, inputs
+ * and outputs. A block statement goes to declare.c (elements, frames) or declare_signals.c
+ * (control blocks, wires); names, paths and expressions are scope.c's. */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "resolve.h"
 
@@ -8,524 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "declare.h"
+#include "declare_signals.h"
 #include "scope.h"
 
-/* ---- scopes -------------------------------------------------------------------------- */
-Symbol *scope_find_local(Scope *s, const char *name)
-{
-	for (int i = 0; i < s->n_symbols; i++)
-		if (!strcmp(s->symbols[i].name, name))
-			return &s->symbols[i];
-	return NULL;
-}
-
-Symbol *scope_find(Scope *s, const char *name)
-{
-	for (; s; s = s->lexical) {
-		Symbol *sym = scope_find_local(s, name);
-		if (sym)
-			return sym;
-	}
-	return NULL;
-}
-
-void *resolver_push(Resolver *r, void **array, int *n, int *cap, size_t size)
-{
-	if (*n == *cap) {
-		int grown = *cap ? 2 * *cap : 8;
-		void *bigger = arena_alloc(r->arena, size * (size_t)grown);
-		if (*n)
-			memcpy(bigger, *array, size * (size_t)*n);
-		*array = bigger;
-		*cap = grown;
-	}
-	return (char *)*array + size * (size_t)(*n)++;
-}
-
-Symbol *scope_add(Resolver *r, Scope *s, const char *name, SymbolKind kind, const Loc *loc)
-{
-	Symbol *old = scope_find_local(s, name);
-	if (old) {
-		diag_error(r->diag, loc, "'%s' is already defined in this scope", name);
-		diag_note(r->diag, &old->loc, "'%s' was defined here", name);
-		return NULL;
-	}
-	Symbol *sym = resolver_push(r, (void **)&s->symbols, &s->n_symbols, &s->cap, sizeof *sym);
-	sym->name = name;
-	sym->kind = kind;
-	sym->loc = *loc;
-	return sym;
-}
-
-/* Names of one scope and its lexical parents, for "did you mean". */
-static const char *nearest_in_scope(Resolver *r, Scope *s, const char *name)
-{
-	int n = 0;
-	for (Scope *t = s; t; t = t->lexical)
-		n += t->n_symbols;
-	const char **names = arena_alloc(r->arena, sizeof *names * (size_t)(n + 1));
-	n = 0;
-	for (Scope *t = s; t; t = t->lexical)
-		for (int i = 0; i < t->n_symbols; i++)
-			names[n++] = t->symbols[i].name;
-	return diag_nearest(name, names, n);
-}
-
-static void error_unknown(Resolver *r, Scope *s, const Loc *loc, const char *what, const char *name)
-{
-	const char *near = nearest_in_scope(r, s, name);
-	if (near)
-		diag_error(r->diag, loc, "unknown %s '%s' (did you mean '%s'?)", what, name, near);
-	else
-		diag_error(r->diag, loc, "unknown %s '%s'", what, name);
-}
-
-/* ---- paths ---------------------------------------------------------------------------- */
-typedef enum { REF_NONE, REF_PORT, REF_SOURCE, REF_PROBE, REF_ELEMENT, REF_CLAMP, REF_BLOCK_IN, REF_BLOCK_OUT } RefKind;
-typedef struct {
-	RefKind kind;
-	PortRef port;
-	int index;        /* source, probe, element, clamp or block */
-	Endpoint end;     /* REF_BLOCK_IN, REF_BLOCK_OUT: the block port's channels */
-	int consumed;     /* path parts used */
-} Ref;
-
-/* The signal a reference names, as the endpoint of an input, output or wire. */
-static Endpoint ref_endpoint(const Resolver *r, const Ref *ref, const Loc *loc)
-{
-	Endpoint e = ref->end;
-	if (ref->kind == REF_SOURCE)
-		e = (Endpoint){END_SOURCE, ref->index, 0, r->net->sources[ref->index].channels, *loc};
-	else if (ref->kind == REF_PROBE)
-		e = (Endpoint){END_PROBE, ref->index, 0, 6, *loc};
-	e.loc = *loc;
-	return e;
-}
-
-static void ref_from_endpoint(const Endpoint *e, Ref *ref)
-{
-	ref->kind = e->kind == END_SOURCE ? REF_SOURCE : e->kind == END_PROBE ? REF_PROBE
-	          : e->kind == END_BLOCK_IN ? REF_BLOCK_IN : REF_BLOCK_OUT;
-	ref->index = e->index;
-	ref->end = *e;
-}
-
-/* BLOCK.PORT: one of a signal block's named inputs or outputs. */
-static int resolve_block_port(Resolver *r, const Path *p, int i, int block, Ref *ref)
-{
-	const SignalBlock *b = &r->net->blocks[block];
-	if (i >= p->n) {
-		diag_error(r->diag, &p->loc, "name one of the ports of %s '%s' (e.g. '%s.%s')", b->kind_name, b->path,
-		           p->names[p->n - 1], b->out[0].name);
-		return -1;
-	}
-	for (int dir = 0; dir < 2; dir++) {
-		const BlockPort *ports = dir ? b->out : b->in;
-		int n = dir ? b->n_out : b->n_in;
-		for (int k = 0; k < n; k++)
-			if (!strcmp(ports[k].name, p->names[i])) {
-				ref->kind = dir ? REF_BLOCK_OUT : REF_BLOCK_IN;
-				ref->index = block;
-				ref->end = (Endpoint){dir ? END_BLOCK_OUT : END_BLOCK_IN, block, ports[k].offset, ports[k].count, p->loc};
-				ref->consumed = i + 1;
-				return 0;
-			}
-	}
-	char list[256] = "";
-	size_t len = 0;
-	for (int k = 0; k < b->n_in && len < 200; k++)
-		len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", len ? ", " : "", b->in[k].name);
-	for (int k = 0; k < b->n_out && len < 200; k++)
-		len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", len ? ", " : "", b->out[k].name);
-	diag_error(r->diag, &p->locs[i], "unknown port '%s' of %s '%s' (it has %s)", p->names[i], b->kind_name, b->path, list);
-	return -1;
-}
-
-static const char *path_text(Resolver *r, const Path *p, int n)
-{
-	size_t len = 0;
-	for (int i = 0; i < n; i++)
-		len += strlen(p->names[i]) + 1;
-	char *text = arena_alloc(r->arena, len + 1);
-	for (int i = 0; i < n; i++) {
-		if (i)
-			strcat(text, ".");
-		strcat(text, p->names[i]);
-	}
-	return text;
-}
-
-static int element_port_index(const Element *e, const char *name)
-{
-	for (int i = 0; i < e->n_ports; i++)
-		if (!strcmp(e->ports[i].name, name))
-			return i;
-	return -1;
-}
-
-static void error_unknown_port(Resolver *r, const Loc *loc, const Element *e, const char *name)
-{
-	char list[256] = "";
-	size_t len = 0;
-	for (int i = 0; i < e->n_ports && len < sizeof list - 40; i++)
-		len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "", e->ports[i].name);
-	diag_error(r->diag, loc, "unknown port '%s' of %s '%s' (it has %s)", name, e->kind_name,
-	           e->path, e->n_ports ? list : "no ports");
-}
-
-static int add_source(Resolver *r, SourceKind kind, const char *path, int element, int port,
-                      int channels, const Loc *loc)
-{
-	Netlist *net = r->net;
-	Source *src = resolver_push(r, (void **)&net->sources, &net->n_sources, &r->cap_sources, sizeof *src);
-	*src = (Source){kind, path, element, -1, port, channels, *loc};
-	return net->n_sources - 1;
-}
-
-static int add_probe(Resolver *r, OutputQuantity q, PortRef at, const char *path, const Loc *loc)
-{
-	Netlist *net = r->net;
-	Probe *p = resolver_push(r, (void **)&net->probes, &net->n_probes, &r->cap_probes, sizeof *p);
-	*p = (Probe){q, at, path, *loc};
-	return net->n_probes - 1;
-}
-
-/* What follows an element's port in a path: acc, wrench, load. */
-static int resolve_port_suffix(Resolver *r, const Path *p, int i, Ref *ref)
-{
-	const char *what = p->names[i];
-	const char *path = path_text(r, p, i + 1);
-	if (!strcmp(what, "acc") || !strcmp(what, "wrench")) {
-		ref->kind = REF_PROBE;
-		ref->index = add_probe(r, what[0] == 'a' ? OUT_ACC : OUT_WRENCH, ref->port, path, &p->loc);
-	} else if (!strcmp(what, "load")) {
-		ref->kind = REF_SOURCE;
-		ref->index = add_source(r, SRC_LOAD, path, ref->port.element, ref->port.port, 6, &p->loc);
-	} else {
-		diag_error(r->diag, &p->locs[i], "unknown signal '%s' of port '%s' (it has acc, wrench, load)",
-		           what, path_text(r, p, i));
-		return -1;
-	}
-	ref->consumed = i + 1;
-	return 0;
-}
-
-/* Inside an element: a port, the flywheel's disturbance, or (one port) the element itself. */
-static int resolve_in_element(Resolver *r, const Path *p, int i, int element, Ref *ref)
-{
-	const Element *e = &r->net->elements[element];
-	ref->kind = REF_ELEMENT;
-	ref->index = element;
-	ref->consumed = i;
-	if (i == p->n)
-		return 0;
-	const char *name = p->names[i];
-	if (e->kind == EL_FLYWHEEL && !strcmp(name, "disturbance")) {
-		ref->kind = REF_SOURCE;
-		ref->index = add_source(r, SRC_DISTURBANCE, path_text(r, p, i + 1), element, -1, 5, &p->loc);
-		ref->consumed = i + 1;
-		return 0;
-	}
-	int port = element_port_index(e, name);
-	if (port < 0) {
-		error_unknown_port(r, &p->locs[i], e, name);
-		return -1;
-	}
-	ref->kind = REF_PORT;
-	ref->port = (PortRef){element, port};
-	ref->consumed = i + 1;
-	if (i + 1 < p->n)
-		return resolve_port_suffix(r, p, i + 1, ref);
-	return 0;
-}
-
-/* Walks a dotted path through instances down to an element, port, source or probe. */
-static int resolve_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
-{
-	memset(ref, 0, sizeof *ref);
-	for (int i = 0; i < p->n; i++) {
-		Symbol *sym = scope_find_local(s, p->names[i]);
-		if (!sym && i) {
-			const char *near = nearest_in_scope(r, s, p->names[i]);
-			diag_error(r->diag, &p->locs[i], "unknown name '%s' in instance '%s'%s%s%s", p->names[i],
-			           path_text(r, p, i), near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
-			return -1;
-		}
-		if (!sym) {
-			error_unknown(r, s, &p->locs[i], "name", p->names[i]);
-			return -1;
-		}
-		if (sym->poisoned)
-			return -1;   /* its declaration failed and was reported */
-		switch (sym->kind) {
-		case SYM_INSTANCE:
-			s = sym->instance;
-			continue;
-		case SYM_ELEMENT:
-			if (sym->index < 0)
-				return -1;   /* its declaration failed and was reported */
-			return resolve_in_element(r, p, i + 1, sym->index, ref);
-		case SYM_PORT:
-			ref->kind = REF_PORT;
-			ref->port = sym->port;
-			ref->consumed = i + 1;
-			return i + 1 < p->n ? resolve_port_suffix(r, p, i + 1, ref) : 0;
-		case SYM_MOTOR:
-			ref->kind = REF_SOURCE;
-			ref->index = sym->index;
-			ref->consumed = i + 1;
-			return 0;
-		case SYM_INPUT:
-		case SYM_OUTPUT:
-			ref_from_endpoint(&sym->end, ref);
-			ref->consumed = i + 1;
-			return 0;
-		case SYM_BLOCK:
-			if (sym->index < 0)
-				return -1;   /* its declaration failed and was reported */
-			return resolve_block_port(r, p, i + 1, sym->index, ref);
-		case SYM_CLAMP:
-			ref->kind = REF_CLAMP;
-			ref->index = sym->index;
-			ref->port = r->net->clamps[sym->index].at;
-			ref->consumed = i + 1;
-			if (i + 1 < p->n && !strcmp(p->names[i + 1], "wrench")) {
-				ref->kind = REF_PROBE;
-				ref->index = add_probe(r, OUT_WRENCH, ref->port, path_text(r, p, i + 2), &p->loc);
-				ref->consumed = i + 2;
-			} else if (i + 1 < p->n) {
-				diag_error(r->diag, &p->locs[i + 1], "unknown signal '%s' of clamp '%s' (it has wrench)",
-				           p->names[i + 1], p->names[i]);
-				return -1;
-			}
-			return 0;
-		default:
-			diag_error(r->diag, &p->locs[i], "'%s' is a %s, not a part or a signal", p->names[i],
-			           sym->kind == SYM_PARAM ? "param" : sym->kind == SYM_MODULE ? "module" : "frame");
-			return -1;
-		}
-	}
-	diag_error(r->diag, &p->loc, "'%s' is an instance; name one of its ports or signals",
-	           path_text(r, p, p->n));
-	return -1;
-}
-
-static int expect_all_consumed(Resolver *r, const Path *p, const Ref *ref)
-{
-	if (ref->consumed == p->n)
-		return 0;
-	diag_error(r->diag, &p->locs[ref->consumed], "unexpected '%s' after '%s'",
-	           p->names[ref->consumed], path_text(r, p, ref->consumed));
-	return -1;
-}
-
-/* A path that must name a port (connect, clamp, port, mate, motor bodies). */
-static int resolve_port(Resolver *r, Scope *s, const Path *p, PortRef *out)
-{
-	Ref ref;
-	if (resolve_path(r, s, p, &ref))
-		return -1;
-	if (ref.kind == REF_ELEMENT) {
-		const Element *e = &r->net->elements[ref.index];
-		if (e->n_ports != 1) {
-			diag_error(r->diag, &p->loc, "%s '%s' has %d ports: name one", e->kind_name, e->path, e->n_ports);
-			return -1;
-		}
-		ref.kind = REF_PORT;
-		ref.port = (PortRef){ref.index, 0};
-	}
-	if (ref.kind == REF_CLAMP)
-		ref.kind = REF_PORT;
-	if (ref.kind != REF_PORT) {
-		diag_error(r->diag, &p->loc, "'%s' is not a port", path_text(r, p, p->n));
-		return -1;
-	}
-	*out = ref.port;
-	return expect_all_consumed(r, p, &ref);
-}
-
-static int resolve_element(Resolver *r, Scope *s, const Path *p, int *element)
-{
-	Ref ref;
-	if (resolve_path(r, s, p, &ref))
-		return -1;
-	if (ref.kind != REF_ELEMENT) {
-		diag_error(r->diag, &p->loc, "'%s' is not an element", path_text(r, p, p->n));
-		return -1;
-	}
-	*element = ref.index;
-	return 0;
-}
-
-/* ---- expression names ------------------------------------------------------------------ */
-typedef struct {
-	Resolver *r;
-	Scope *s;
-	const Transform *frame;
-	LocalField *fields;
-	int n_fields;
-} LookupCtx;
-
-static Value port_position_value(LookupCtx *c, PortRef ref)
-{
-	const double *g = c->r->net->elements[ref.element].ports[ref.port].pos;
-	Value v = value_matrix(c->r->arena, 3, 1);
-	Dim metre = {{2, 0, 0, 0}};
-	transform_point_inverse(c->frame, g, v.v);
-	for (int i = 0; i < 3; i++)
-		v.dim[i] = metre;
-	return v;
-}
-
-static int lookup_name(void *ctx, const Path *p, Value *out)
-{
-	LookupCtx *c = ctx;
-	if (p->n == 1) {
-		for (int i = c->n_fields - 1; i >= 0; i--)
-			if (!strcmp(c->fields[i].name, p->names[0])) {
-				c->fields[i].used = 1;
-				*out = c->fields[i].value;
-				return 1;
-			}
-		Symbol *sym = scope_find(c->s, p->names[0]);
-		if (sym && sym->poisoned)
-			return -1;   /* reported where it was declared */
-		if (sym && sym->kind == SYM_PARAM) {
-			*out = sym->param.value;
-			return 1;
-		}
-		if (!sym || (sym->kind != SYM_ELEMENT && sym->kind != SYM_PORT && sym->kind != SYM_INSTANCE))
-			return 0;
-	}
-	Symbol *first = scope_find_local(c->s, p->names[0]);
-	if (!first || (first->kind != SYM_ELEMENT && first->kind != SYM_PORT &&
-	               first->kind != SYM_INSTANCE && first->kind != SYM_CLAMP))
-		return 0;
-	PortRef ref;
-	if (resolve_port(c->r, c->s, p, &ref))
-		return -1;
-	*out = port_position_value(c, ref);
-	return 1;
-}
-
-static const char *nearest_name(void *ctx, const char *name);
-
-/* The elements a name covers: one element, or every element of an instance. */
-static int elements_of(LookupCtx *c, const Expr *arg, int *first, int *last)
-{
-	if (arg->kind != EX_NAME) {
-		diag_error(c->r->diag, &arg->loc, "total_inertia(): name an instance or an element here");
-		return -1;
-	}
-	Scope *s = c->s;
-	const Path *p = arg->path;
-	for (int i = 0; i < p->n; i++) {
-		Symbol *sym = scope_find_local(s, p->names[i]);
-		if (sym && sym->kind == SYM_INSTANCE && i + 1 < p->n) {
-			s = sym->instance;
-			continue;
-		}
-		if (sym && sym->kind == SYM_ELEMENT && i + 1 == p->n && sym->index >= 0) {
-			*first = sym->index;
-			*last = sym->index + 1;
-			return 0;
-		}
-		if (sym && sym->kind == SYM_INSTANCE && i + 1 == p->n) {
-			*first = *last = -1;   /* the instance's elements: by path prefix */
-			return 1;
-		}
-		break;
-	}
-	diag_error(c->r->diag, &arg->loc, "total_inertia(): '%s' is not an instance or an element", p->names[p->n - 1]);
-	return -1;
-}
-
-static int covers(const Netlist *net, int e, const char *prefix)
-{
-	return !strncmp(net->elements[e].path, prefix, strlen(prefix));
-}
-
-/* total_inertia(POINT, PART...): the 3x3 rigid inertia of the parts about POINT (kg*m^2),
- * parts being instances or elements; appendages count as rigid. */
-static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
-{
-	if (e->n < 2) {
-		diag_error(c->r->diag, &e->loc, "total_inertia() takes a point and at least one instance or element");
-		return -1;
-	}
-	Value point;
-	EvalEnv env = {c->r->arena, c->r->diag, lookup_name, c, 0, NULL, nearest_name};
-	if (eval_expr(&env, e->a[0], &point))
-		return -1;
-	if (point.rows != 3 || point.cols != 1) {
-		diag_error(c->r->diag, &e->a[0]->loc, "total_inertia(): the first argument is the point (x, y, z) or a port");
-		return -1;
-	}
-	double o[3];
-	transform_point(c->frame, point.v, o);
-	const Netlist *net = c->r->net;
-	double J[9] = {0};
-	for (int k = 1; k < e->n; k++) {
-		int first, last, whole = elements_of(c, e->a[k], &first, &last);
-		if (whole < 0)
-			return -1;
-		const char *prefix = whole ? arena_printf(c->r->arena, "%s%s.", c->s->prefix,
-		                                          path_text(c->r, e->a[k]->path, e->a[k]->path->n)) : "";
-		for (int i = 0; i < net->n_elements; i++) {
-			const Element *el = &net->elements[i];
-			if (!element_is_rigid(el) || (whole ? !covers(net, i, prefix) : (i < first || i >= last)))
-				continue;
-			double d[3] = {el->com[0] - o[0], el->com[1] - o[1], el->com[2] - o[2]};
-			double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-			for (int a = 0; a < 3; a++)
-				for (int b = 0; b < 3; b++)
-					J[a * 3 + b] += el->inertia[a * 3 + b] + el->mass * ((a == b ? d2 : 0) - d[a] * d[b]);
-		}
-	}
-	/* in the coordinates of the caller: R^T J R */
-	double Rt[9];
-	mat3_transpose(c->frame->R, Rt);
-	mat3_rotate(Rt, J, J);
-	*out = value_matrix(c->r->arena, 3, 3);
-	Dim inertia = {{4, 2, 0, 0}};
-	for (int i = 0; i < 9; i++) {
-		out->v[i] = J[i];
-		out->dim[i] = inertia;
-	}
-	return 0;
-}
-
-/* Params, fields of the element being read, and the scope's names, for "did you mean". */
-static const char *nearest_name(void *ctx, const char *name)
-{
-	LookupCtx *c = ctx;
-	int n = c->n_fields;
-	for (Scope *t = c->s; t; t = t->lexical)
-		n += t->n_symbols;
-	const char **names = arena_alloc(c->r->arena, sizeof *names * (size_t)(n + 1));
-	n = 0;
-	for (int i = 0; i < c->n_fields; i++)
-		names[n++] = c->fields[i].name;
-	for (Scope *t = c->s; t; t = t->lexical)
-		for (int i = 0; i < t->n_symbols; i++)
-			names[n++] = t->symbols[i].name;
-	return diag_nearest(name, names, n);
-}
-
-static int call_hook(void *ctx, const Expr *e, Value *out)
-{
-	if (strcmp(e->text, "total_inertia"))
-		return 0;
-	return call_total_inertia(ctx, e, out) ? -1 : 1;
-}
-
-int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields, int n_fields,
-               const Expr *e, Value *out)
-{
-	LookupCtx ctx = {r, s, frame, fields, n_fields};
-	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0, call_hook, nearest_name};
-	return eval_expr(&env, e, out);
-}
+enum { RESOLVE_MAX_DEPTH = 32, RESOLVE_MAX_INCLUDES = 64 };
 
 /* ---- params ------------------------------------------------------------------------------ */
 /* The unit a param was written in, so that a bare command-line value can use it. */
@@ -639,7 +127,7 @@ static int resolve_param(Resolver *r, Scope *s, const Stmt *st, int top)
 		return -1;
 	if (top) {
 		Netlist *net = r->net;
-		Param *p = resolver_push(r, (void **)&net->params, &net->n_params, &r->cap_params, sizeof *p);
+		Param *p = scope_push(r, (void **)&net->params, &net->n_params, &r->cap_params, sizeof *p);
 		*p = sym->param;
 	}
 	return 0;
@@ -691,7 +179,7 @@ static int resolve_include(Resolver *r, Scope *s, const Stmt *st, int top)
 static int resolve_connect(Resolver *r, Scope *s, const Stmt *st)
 {
 	PortRef a, b;
-	if (resolve_port(r, s, st->a, &a) | resolve_port(r, s, st->b, &b))
+	if (scope_port(r, s, st->a, &a) | scope_port(r, s, st->b, &b))
 		return -1;
 	const Element *ea = &r->net->elements[a.element], *eb = &r->net->elements[b.element];
 	const Port *pa = &ea->ports[a.port], *pb = &eb->ports[b.port];
@@ -708,7 +196,7 @@ static int resolve_connect(Resolver *r, Scope *s, const Stmt *st)
 		return -1;
 	}
 	Netlist *net = r->net;
-	Connection *c = resolver_push(r, (void **)&net->connections, &net->n_connections,
+	Connection *c = scope_push(r, (void **)&net->connections, &net->n_connections,
 	                              &r->cap_connections, sizeof *c);
 	*c = (Connection){a, b, st->loc};
 	return 0;
@@ -717,10 +205,10 @@ static int resolve_connect(Resolver *r, Scope *s, const Stmt *st)
 static int resolve_clamp(Resolver *r, Scope *s, const Stmt *st)
 {
 	PortRef at;
-	if (resolve_port(r, s, st->a, &at))
+	if (scope_port(r, s, st->a, &at))
 		return -1;
 	Netlist *net = r->net;
-	Clamp *c = resolver_push(r, (void **)&net->clamps, &net->n_clamps, &r->cap_clamps, sizeof *c);
+	Clamp *c = scope_push(r, (void **)&net->clamps, &net->n_clamps, &r->cap_clamps, sizeof *c);
 	*c = (Clamp){st->name ? arena_printf(r->arena, "%s%s", s->prefix, st->name) : NULL, at, st->loc};
 	if (st->name) {
 		Symbol *sym = scope_add(r, s, st->name, SYM_CLAMP, &st->name_loc);
@@ -757,12 +245,12 @@ static int resolve_motor(Resolver *r, Scope *s, const Stmt *st)
 	if (!sym)
 		return -1;
 	int wheel, body;
-	if ((resolve_element(r, s, st->a, &wheel) | resolve_element(r, s, st->b, &body)) ||
+	if ((scope_element(r, s, st->a, &wheel) | scope_element(r, s, st->b, &body)) ||
 	    check_motor(r, st, wheel, body)) {
 		sym->poisoned = 1;
 		return -1;
 	}
-	sym->index = add_source(r, SRC_MOTOR, arena_printf(r->arena, "%s%s", s->prefix, st->name), wheel,
+	sym->index = scope_add_source(r, SRC_MOTOR, arena_printf(r->arena, "%s%s", s->prefix, st->name), wheel,
 	                        -1, 1, &st->loc);
 	r->net->sources[sym->index].reaction = body;
 	return 0;
@@ -771,14 +259,14 @@ static int resolve_motor(Resolver *r, Scope *s, const Stmt *st)
 static int resolve_export_port(Resolver *r, Scope *s, const Stmt *st)
 {
 	PortRef ref;
-	if (resolve_port(r, s, st->a, &ref))
+	if (scope_port(r, s, st->a, &ref))
 		return -1;
 	Symbol *sym = scope_add(r, s, st->name, SYM_PORT, &st->name_loc);
 	if (!sym)
 		return -1;
 	sym->port = ref;
 	Netlist *net = r->net;
-	ExportedPort *e = resolver_push(r, (void **)&net->exports, &net->n_exports, &r->cap_exports, sizeof *e);
+	ExportedPort *e = scope_push(r, (void **)&net->exports, &net->n_exports, &r->cap_exports, sizeof *e);
 	*e = (ExportedPort){arena_printf(r->arena, "%s%s", s->prefix, st->name), ref};
 	return 0;
 }
@@ -803,16 +291,16 @@ static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
 			return -1;
 		}
 		Ref ref = {REF_SOURCE, {0, 0}, sym->index, {0}, 1};
-		end = ref_endpoint(r, &ref, &st->loc);
+		end = scope_endpoint(r, &ref, &st->loc);
 		sym->kind = SYM_INPUT;   /* the motor is now seen under its input name */
 		sym->end = end;
 	} else {
 		Ref ref;
-		if (resolve_path(r, s, st->a, &ref) || expect_all_consumed(r, st->a, &ref))
+		if (scope_path(r, s, st->a, &ref) || scope_expect_consumed(r, st->a, &ref))
 			return -1;
 		if (ref.kind != REF_SOURCE && ref.kind != REF_BLOCK_IN)
 			return input_needs_source(r, st);
-		end = ref_endpoint(r, &ref, &st->a->loc);
+		end = scope_endpoint(r, &ref, &st->a->loc);
 		Symbol *sym = scope_add(r, s, st->name, SYM_INPUT, &st->name_loc);
 		if (!sym)
 			return -1;
@@ -825,7 +313,7 @@ static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
 				diag_error(r->diag, &st->name_loc, "input '%s' is declared twice", st->name);
 				return -1;
 			}
-		InputDecl *in = resolver_push(r, (void **)&net->inputs, &net->n_inputs, &r->cap_inputs, sizeof *in);
+		InputDecl *in = scope_push(r, (void **)&net->inputs, &net->n_inputs, &r->cap_inputs, sizeof *in);
 		*in = (InputDecl){st->name, end.kind == END_SOURCE ? end.index : -1, end, st->name_loc};
 	}
 	return 0;
@@ -834,78 +322,23 @@ static int resolve_input(Resolver *r, Scope *s, const Stmt *st, int top)
 static int resolve_output(Resolver *r, Scope *s, const Stmt *st, int top)
 {
 	Ref ref;
-	if (resolve_path(r, s, st->a, &ref) || expect_all_consumed(r, st->a, &ref))
+	if (scope_path(r, s, st->a, &ref) || scope_expect_consumed(r, st->a, &ref))
 		return -1;
 	if (ref.kind != REF_PROBE && ref.kind != REF_BLOCK_OUT) {
 		diag_error(r->diag, &st->a->loc, "output '%s' needs a signal: PORT.acc, PORT.wrench, CLAMP.wrench or a block's output",
 		           st->name);
 		return -1;
 	}
-	Endpoint end = ref_endpoint(r, &ref, &st->a->loc);
+	Endpoint end = scope_endpoint(r, &ref, &st->a->loc);
 	Symbol *sym = scope_add(r, s, st->name, SYM_OUTPUT, &st->name_loc);
 	if (!sym)
 		return -1;
 	sym->end = end;
 	if (top) {
 		Netlist *net = r->net;
-		OutputDecl *o = resolver_push(r, (void **)&net->outputs, &net->n_outputs, &r->cap_outputs, sizeof *o);
+		OutputDecl *o = scope_push(r, (void **)&net->outputs, &net->n_outputs, &r->cap_outputs, sizeof *o);
 		*o = (OutputDecl){st->name, end.kind == END_PROBE ? end.index : -1, end, st->name_loc};
 	}
-	return 0;
-}
-
-/* ---- wires ----------------------------------------------------------------------------- */
-static const char *endpoint_what(EndKind k)
-{
-	static const char *const what[] = {"a mechanical input", "a mechanical output", "a block input", "a block output"};
-	return what[k];
-}
-
-/* Narrows an endpoint to the selected channels [first:last] (1-based). */
-static int select_channels(Resolver *r, const Selection *sel, Endpoint *e)
-{
-	if (!sel->first)
-		return 0;
-	if (sel->last > e->count) {
-		diag_error(r->diag, &sel->loc, "channels [%d:%d] asked of a signal with %d channel%s", sel->first, sel->last,
-		           e->count, e->count == 1 ? "" : "s");
-		return -1;
-	}
-	e->first += sel->first - 1;
-	e->count = sel->last - sel->first + 1;
-	return 0;
-}
-
-static int wire_end(Resolver *r, Scope *s, const Selection *sel, int is_from, Endpoint *e)
-{
-	Ref ref;
-	if (resolve_path(r, s, sel->path, &ref) || expect_all_consumed(r, sel->path, &ref))
-		return -1;
-	int ok = is_from ? ref.kind == REF_PROBE || ref.kind == REF_BLOCK_OUT
-	                 : ref.kind == REF_SOURCE || ref.kind == REF_BLOCK_IN;
-	if (!ok) {
-		int is_signal = ref.kind == REF_PROBE || ref.kind == REF_BLOCK_OUT || ref.kind == REF_SOURCE || ref.kind == REF_BLOCK_IN;
-		diag_error(r->diag, &sel->loc, "a wire runs from an output (PORT.acc, PORT.wrench, BLOCK.out) to an input (a motor, PORT.load, a disturbance, BLOCK.in); this %s is %s",
-		           is_from ? "start" : "end", is_signal ? endpoint_what(ref_endpoint(r, &ref, &sel->loc).kind) : "not a signal");
-		return -1;
-	}
-	*e = ref_endpoint(r, &ref, &sel->loc);
-	return select_channels(r, sel, e);
-}
-
-int resolve_wire(Resolver *r, Scope *s, const Stmt *st)
-{
-	Wire w = {{0}, {0}, st->loc};
-	if (wire_end(r, s, st->from, 1, &w.from) | wire_end(r, s, st->to, 0, &w.to))
-		return -1;
-	if (w.from.count != w.to.count) {
-		diag_error(r->diag, &st->loc, "wire joins %d channel%s to %d: select channels with [first:last]", w.from.count,
-		           w.from.count == 1 ? "" : "s", w.to.count);
-		return -1;
-	}
-	Netlist *net = r->net;
-	Wire *slot = resolver_push(r, (void **)&net->wires, &net->n_wires, &r->cap_wires, sizeof *slot);
-	*slot = w;
 	return 0;
 }
 
@@ -973,7 +406,7 @@ static int place_instance(Resolver *r, Scope *caller, const Stmt *st, Transform 
 		if (pl->kind == PL_IN_FRAME) {
 			Symbol *f = scope_find(caller, pl->name);
 			if (!f || f->kind != SYM_FRAME) {
-				error_unknown(r, caller, &pl->name_loc, "frame", pl->name);
+				scope_error_unknown(r, caller, &pl->name_loc, "frame", pl->name);
 				return -1;
 			}
 			Transform in_caller = f->frame;   /* global; bring it to caller coordinates */
@@ -1016,10 +449,10 @@ static int mate_instance(Resolver *r, Scope *caller, Scope *inner, const Stmt *s
 		Symbol *own = scope_find_local(inner, pl->name);
 		PortRef target;
 		if (!own || own->kind != SYM_PORT) {
-			error_unknown(r, inner, &pl->name_loc, "exported port", pl->name);
+			scope_error_unknown(r, inner, &pl->name_loc, "exported port", pl->name);
 			return -1;
 		}
-		if (resolve_port(r, caller, pl->target, &target))
+		if (scope_port(r, caller, pl->target, &target))
 			return -1;
 		Netlist *net = r->net;
 		const double *from = net->elements[own->port.element].ports[own->port.port].pos;
@@ -1042,7 +475,7 @@ static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
 {
 	Symbol *msym = scope_find(s, st->module_name);
 	if (!msym || msym->kind != SYM_MODULE) {
-		error_unknown(r, s, &st->module_loc, "module", st->module_name);
+		scope_error_unknown(r, s, &st->module_loc, "module", st->module_name);
 		return -1;
 	}
 	if (r->depth >= RESOLVE_MAX_DEPTH) {
@@ -1104,6 +537,8 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 		return sym ? 0 : -1;
 	}
 	case ST_ELEMENT:
+		if (declare_signals_is_block(st->block->keyword))
+			return declare_signals_block(r, s, st);
 		return declare_element(r, s, st);
 	case ST_FRAME:
 		return resolve_frame(r, s, st);
@@ -1122,7 +557,7 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 	case ST_OUTPUT:
 		return resolve_output(r, s, st, top);
 	case ST_WIRE:
-		return resolve_wire(r, s, st);
+		return declare_signals_wire(r, s, st);
 	case ST_ANALYSIS: {
 		if (!top) {
 			diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
@@ -1139,7 +574,7 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 			return -1;
 		}
 		Netlist *net = r->net;
-		const Block **slot = resolver_push(r, (void **)&net->analyses, &net->n_analyses,
+		const Block **slot = scope_push(r, (void **)&net->analyses, &net->n_analyses,
 		                                   &r->cap_analyses, sizeof *slot);
 		*slot = st->block;
 		return 0;

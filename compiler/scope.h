@@ -1,5 +1,7 @@
-/* scope.h — names visible while resolving: one Scope per file top level and per module
- * instance. Shared by resolve.c (statements) and declare.c (element declarations). */
+/* scope.h — names visible while resolving (scope.c): one Scope per file top level and per
+ * module instance, the paths that walk them down to elements, ports and signals, and the
+ * evaluation of expressions in a scope. Every part of resolution (resolve.c, declare.c,
+ * declare_signals.c, fields.c) works through these; scope.c calls none of them. */
 #ifndef PORTNET_SCOPE_H
 #define PORTNET_SCOPE_H
 
@@ -36,6 +38,8 @@ struct Scope {
 	Symbol *symbols;
 };
 
+/* The state of one resolution (resolve_file), handed to every part of it: where nodes come
+ * from, where errors go, the netlist being built and the capacities of its arrays. */
 typedef struct {
 	Arena *arena;
 	Diag *diag;
@@ -50,67 +54,51 @@ typedef struct {
 	int cap_inputs, cap_outputs, cap_params, cap_exports, cap_analyses, cap_blocks, cap_wires;
 } Resolver;
 
-enum { RESOLVE_MAX_DEPTH = 32, RESOLVE_MAX_INCLUDES = 64 };
-
 /* Finds name in s only (not its lexical parents). */
 Symbol *scope_find_local(Scope *s, const char *name);
 /* Finds name in s, then up the lexical chain. */
 Symbol *scope_find(Scope *s, const char *name);
 /* Adds a symbol; reports a duplicate (with a note at the first) and returns NULL then. */
 Symbol *scope_add(Resolver *r, Scope *s, const char *name, SymbolKind kind, const Loc *loc);
-
-/* Evaluates e in scope s, with coordinates in frame (points of ports are returned in it).
- * fields/n_fields: names of the element being declared, visible to later fields. */
-typedef struct {
-	const char *name;
-	Value value;
-	Loc loc;
-	int used;
-} LocalField;
-int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields, int n_fields,
-               const Expr *e, Value *out);
+/* "unknown WHAT 'name'", with the nearest name of s and its lexical parents as a suggestion. */
+void scope_error_unknown(Resolver *r, Scope *s, const Loc *loc, const char *what, const char *name);
 
 /* Grows an arena array by one element and returns a pointer to it. */
-void *resolver_push(Resolver *r, void **array, int *n, int *cap, size_t size);
+void *scope_push(Resolver *r, void **array, int *n, int *cap, size_t size);
 
-typedef struct {
-	const char *name;
-	const char *unit;     /* expected unit text; NULL: 6x6 stiffness/damping, or a bare SI vector;
-	                         "*": any dimension (signal blocks work on SI numbers) */
-	int rows, cols;       /* 0 rows: any shape */
-	int required;
-} FieldSpec;
+/* ---- paths ---- */
+typedef enum { REF_NONE, REF_PORT, REF_SOURCE, REF_PROBE, REF_ELEMENT, REF_CLAMP, REF_BLOCK_IN, REF_BLOCK_OUT } RefKind;
+typedef struct {          /* what a dotted path names */
+	RefKind kind;
+	PortRef port;
+	int index;        /* source, probe, element, clamp or block */
+	Endpoint end;     /* REF_BLOCK_IN, REF_BLOCK_OUT: the block port's channels */
+	int consumed;     /* path parts used */
+} Ref;
 
-typedef struct {          /* the fields and ports of one block, evaluated in order */
-	LocalField *fields;   /* each array holds the block's item count */
-	int n_fields;
-	const Item **ports;
-	Value *port_values;
-	int n_ports;
-	const Item **blocks;
-	int n_blocks;
-	Transform frame;
-	const char *what;     /* "body 'plate'" for messages */
-	int read_failed;      /* a field was unknown or did not evaluate: missing ones not reported */
-} BlockValues;
+/* Walks a dotted path through instances down to an element, port, source or probe. A path to
+ * PORT.acc, PORT.wrench, PORT.load or a disturbance adds that probe or source to the netlist.
+ * Returns 0, or -1 after a diagnostic (or silently when the name's declaration failed). */
+int scope_path(Resolver *r, Scope *s, const Path *p, Ref *ref);
+/* Reports what follows the part of p that ref used, if anything. Returns 0 or -1. */
+int scope_expect_consumed(Resolver *r, const Path *p, const Ref *ref);
+/* A path that must name a port (connect, clamp, port, mate, points in expressions). */
+int scope_port(Resolver *r, Scope *s, const Path *p, PortRef *out);
+/* A path that must name an element. */
+int scope_element(Resolver *r, Scope *s, const Path *p, int *element);
+/* The signal a source, probe or block port reference names, as an endpoint at loc. */
+Endpoint scope_endpoint(const Resolver *r, const Ref *ref, const Loc *loc);
+/* Appends a source to the netlist; returns its index. */
+int scope_add_source(Resolver *r, SourceKind kind, const char *path, int element, int port,
+                     int channels, const Loc *loc);
 
-/* declare.c: evaluates a block's fields and ports in order (each may use those before it),
- * checking names against specs; then fields_check checks presence, shapes and units. */
-int fields_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv);
-int fields_check(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv);
-const LocalField *fields_get(const BlockValues *bv, const char *name);
+/* ---- expressions ---- */
+typedef struct LocalField LocalField;   /* fields.h: a field of the block being read */
 
-/* declare_signals.c: a control block declaration (gain, integrator, pd, ss, tf, rpe_filter, sum).
- * Returns 1 if b's keyword is not a signal block kind (nothing done), 0 ok, -1 error. */
-int declare_signals_block(Resolver *r, Scope *s, const Stmt *st);
-/* resolve.c: wire FROM -> TO; */
-int resolve_wire(Resolver *r, Scope *s, const Stmt *st);
-
-/* declare.c: an element declaration in scope s, appended to r->net. Returns 0 if valid. */
-int declare_element(Resolver *r, Scope *s, const Stmt *st);
-/* declare.c: a frame declaration: its transform local -> global. */
-int declare_frame(Resolver *r, Scope *s, const Block *b, Transform *out);
-/* declare.c: a rotation-matrix value, checked orthonormal and right-handed. */
-int declare_rotation(Resolver *r, const Loc *loc, const Value *v, double R[9]);
+/* Evaluates e in scope s, with coordinates in frame (points of ports are returned in it).
+ * fields/n_fields: the fields read so far of the block being declared, visible by name (the
+ * later one wins) and marked used. Returns 0, or -1 after a diagnostic. */
+int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields, int n_fields,
+               const Expr *e, Value *out);
 
 #endif
