@@ -1,4 +1,4 @@
-# portnet — make | make demo | make test | make asan | make bench | make golden-update | make clean
+# portnet — make | make demo | make test | make asan | make coverage | make bench | make golden-update | make clean
 # Sources are found by wildcard: a new .c in runtime/, compiler/ or compiler/cli/ joins the
 # build by itself.
 CC      ?= cc
@@ -29,7 +29,7 @@ UNIT_BIN     := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 # What a test or a tool built on the passes links, in link order.
 LIBS         := $(BUILD)/libpncli.a $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
 
-.PHONY: all deps demo test asan fuzz valgrind bench install golden-update clean
+.PHONY: all deps demo test asan coverage fuzz valgrind bench install golden-update clean
 all: $(BUILD)/portnet
 
 deps:
@@ -97,6 +97,14 @@ test: $(BUILD)/portnet $(UNIT_BIN)
 asan:
 	@$(MAKE) --no-print-directory BUILD=build/asan CC=clang \
 		CFLAGS="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" test
+
+# Line and branch coverage of the whole suite per layer, built with gcc --coverage in its own
+# tree; scripts/coverage.sh reads gcov's summaries (figures in docs/TESTING.md). The counters
+# start from zero on every run, so the figures are those of one run of `make test`.
+coverage:
+	@find build/coverage -name '*.gcda' -exec rm -f {} + 2>/dev/null || true
+	@$(MAKE) --no-print-directory BUILD=build/coverage CC=gcc CFLAGS="-O0 -g --coverage" test
+	@sh scripts/coverage.sh build/coverage
 
 # libFuzzer over text -> assembled model (fuzz/, docs/TESTING.md) in its own tree, for
 # FUZZ_SECONDS, seeded by fuzz/seeds.sh; crashes land in build/fuzz/artifacts/.
