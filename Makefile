@@ -43,6 +43,14 @@ $(BUILD)/gen/lexer.c $(BUILD)/gen/lexer.h &: grammar/lexer.l
 	@mkdir -p $(BUILD)/gen
 	flex --header-file=$(BUILD)/gen/lexer.h -o $(BUILD)/gen/lexer.c $<
 
+# Code the emitters print, kept as C files (compiler/templates/, docs/CODEGEN.md): checked
+# here with the project's warnings, embedded as string literals by scripts/embed.sh.
+$(BUILD)/gen/template_%.h: compiler/templates/%.c scripts/embed.sh
+	@mkdir -p $(BUILD)/gen
+	$(CC) -std=c99 $(WARN) -fsyntax-only $<
+	sh scripts/embed.sh $< template_$* > $@.tmp && mv $@.tmp $@
+$(BUILD)/obj/compiler/emit_c.o: $(BUILD)/gen/template_evaluation.h
+
 # Generated code is not held to -Wshadow and friends, only to correctness.
 $(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c | $(GEN_HDR)
 	@mkdir -p $(dir $@)

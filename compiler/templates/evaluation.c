@@ -1,0 +1,383 @@
+/* evaluation.c — the evaluation code of every NAME.c that `portnet emit-c` writes
+ * (docs/CODEGEN.md): NAME.h's functions over the model's tables, the same for every model.
+ * It is a C file so that editors and compilers see it: the build checks it with
+ * -fsyntax-only, and tests/codegen/run.sh compiles it under -std=c99 -Wall -Wextra -Werror
+ * -pedantic with gcc and clang, and as C++ with g++.
+ *
+ * How it gets into emit-c: a Makefile rule runs scripts/embed.sh, which turns the lines
+ * after the marker line below into string literals, one per line, in
+ * $(BUILD)/gen/template_evaluation.h; emit_c.c includes that and prints them after the
+ * model's tables. What comes before the marker (this comment and a stand-in for what
+ * emit_c.c writes first: NAME.h's declarations, the entry and term types, a model's tables,
+ * defaults and weights) is there only so that this file compiles by itself; it is dropped.
+ * The stand-in's types must match emit_c.c's source_preamble: the golden test and the
+ * compiled paper netlists in tests/codegen/run.sh see the real ones.
+ *
+ * The model's name is written as plain identifiers: every "pnmodel" becomes NAME and every
+ * "PNMODEL" NAME in upper case (pnmodel_params is NAME_params, PNMODEL_NX is NAME_NX), so the
+ * file stays valid C. embed.sh turns them into emit_c.c's $p and $P words; below the marker a
+ * '$' of its own or a character outside printable ASCII and tab is refused (it would be
+ * misread, or leave the emitted file's character set). */
+
+/* ---- stand-in: NAME.h ----------------------------------------------------------------------- */
+enum { PNMODEL_NX = 2, PNMODEL_NU = 1, PNMODEL_NY = 1, PNMODEL_NP = 1 };
+
+typedef struct {
+	double Omega;
+} pnmodel_params;
+
+void pnmodel_default_params(pnmodel_params *p);
+void pnmodel_matrices(const pnmodel_params *p, double *A, double *B, double *C, double *D);
+void pnmodel_derivatives(const pnmodel_params *p, const double *x, const double *u,
+	double *dx, double *y);
+void pnmodel_step_rk4(const pnmodel_params *p, double *x, const double *u, double dt);
+int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd);
+
+/* ---- stand-in: the types and tables of NAME.c ----------------------------------------------- */
+typedef struct {
+	int row, col;
+	double value;
+} entry;
+
+typedef struct {
+	const entry *A, *B, *C, *D;
+	int nA, nB, nC, nD;
+} term;
+
+/* An oscillator x1'' = -x1 - 0.1 x1' + u whose damping moves with Omega; y = x1. */
+static const entry A0[3] = {{0, 1, 1}, {1, 0, -1}, {1, 1, -0.1}};
+static const entry B0[1] = {{1, 0, 1}};
+static const entry C0[1] = {{0, 0, 1}};
+static const entry A_Omega[1] = {{1, 1, -0.01}};
+static const term terms[PNMODEL_NP + 1] = {
+	{A0, B0, C0, 0, 3, 1, 1, 0},
+	{A_Omega, 0, 0, 0, 1, 0, 0, 0}
+};
+
+static const pnmodel_params defaults = {0};
+
+static void weights(const pnmodel_params *p, double w[PNMODEL_NP + 1])
+{
+	if (!p)
+		p = &defaults;
+	w[0] = 1;
+	w[1] = p->Omega - defaults.Omega;
+}
+
+/* ==== emit-c copies every line below this one into NAME.c ==================================== */
+/* ---- evaluation: the same code for every model ------------------------------------------- */
+
+static void zero(double *v, int n)
+{
+	for (int i = 0; i < n; i++)
+		v[i] = 0;
+}
+
+/* M[row + ld * col] += w * value for each entry. */
+static void scatter(const entry *e, int n, double w, double *M, int ld)
+{
+	for (int k = 0; k < n; k++)
+		M[e[k].row + ld * e[k].col] += w * e[k].value;
+}
+
+/* out[row] += w * (value * v[col]) for each entry. */
+static void multiply_add(const entry *e, int n, double w, const double *v, double *out)
+{
+	for (int k = 0; k < n; k++)
+		out[e[k].row] += w * (e[k].value * v[e[k].col]);
+}
+
+void pnmodel_default_params(pnmodel_params *p)
+{
+	*p = defaults;
+}
+
+void pnmodel_matrices(const pnmodel_params *p, double *A, double *B, double *C, double *D)
+{
+	double w[PNMODEL_NP + 1];
+	weights(p, w);
+	if (A)
+		zero(A, PNMODEL_NX * PNMODEL_NX);
+	if (B)
+		zero(B, PNMODEL_NX * PNMODEL_NU);
+	if (C)
+		zero(C, PNMODEL_NY * PNMODEL_NX);
+	if (D)
+		zero(D, PNMODEL_NY * PNMODEL_NU);
+	for (int t = 0; t <= PNMODEL_NP; t++) {
+		if (w[t] == 0)   /* a parameter at its netlist value: the matrices stay exact */
+			continue;
+		if (A)
+			scatter(terms[t].A, terms[t].nA, w[t], A, PNMODEL_NX);
+		if (B)
+			scatter(terms[t].B, terms[t].nB, w[t], B, PNMODEL_NX);
+		if (C)
+			scatter(terms[t].C, terms[t].nC, w[t], C, PNMODEL_NY);
+		if (D)
+			scatter(terms[t].D, terms[t].nD, w[t], D, PNMODEL_NY);
+	}
+}
+
+void pnmodel_derivatives(const pnmodel_params *p, const double *x, const double *u, double *dx, double *y)
+{
+	double w[PNMODEL_NP + 1];
+	weights(p, w);
+	if (dx)
+		zero(dx, PNMODEL_NX);
+	if (y)
+		zero(y, PNMODEL_NY);
+	for (int t = 0; t <= PNMODEL_NP; t++) {
+		if (w[t] == 0)
+			continue;
+		if (dx) {
+			multiply_add(terms[t].A, terms[t].nA, w[t], x, dx);
+			multiply_add(terms[t].B, terms[t].nB, w[t], u, dx);
+		}
+		if (y) {
+			multiply_add(terms[t].C, terms[t].nC, w[t], x, y);
+			multiply_add(terms[t].D, terms[t].nD, w[t], u, y);
+		}
+	}
+}
+
+/* C has no zero-length arrays: state-sized work arrays get a spare element, so that a model
+ * without states compiles too. */
+enum { STATES = PNMODEL_NX + 1 };
+
+void pnmodel_step_rk4(const pnmodel_params *p, double *x, const double *u, double dt)
+{
+	double k1[STATES], k2[STATES], k3[STATES], k4[STATES], xt[STATES];
+	pnmodel_derivatives(p, x, u, k1, 0);
+	for (int i = 0; i < PNMODEL_NX; i++)
+		xt[i] = x[i] + 0.5 * dt * k1[i];
+	pnmodel_derivatives(p, xt, u, k2, 0);
+	for (int i = 0; i < PNMODEL_NX; i++)
+		xt[i] = x[i] + 0.5 * dt * k2[i];
+	pnmodel_derivatives(p, xt, u, k3, 0);
+	for (int i = 0; i < PNMODEL_NX; i++)
+		xt[i] = x[i] + dt * k3[i];
+	pnmodel_derivatives(p, xt, u, k4, 0);
+	for (int i = 0; i < PNMODEL_NX; i++)
+		x[i] += dt / 6 * (k1[i] + 2 * (k2[i] + k3[i]) + k4[i]);
+}
+
+/* ---- the zero-order hold: e^M of M = [A B; 0 0] dt ----------------------------------------
+ * Every matrix of the computation has the form [X1 X2; 0 c I] (the powers of M, with c = 0,
+ * the Pade numerator and denominator, the exponential itself with c = 1), so only its top
+ * ROWS rows are stored: X = [X1 X2], ROWS x COLS, column-major. */
+enum { ROWS = PNMODEL_NX, COLS = PNMODEL_NX + PNMODEL_NU, WORK = PNMODEL_NX * (PNMODEL_NX + PNMODEL_NU) + 1 };
+
+static double magnitude(double v)
+{
+	return v < 0 ? -v : v;
+}
+
+/* Top rows of P Q, P = [P1 P2; 0 0], Q = [Q1 Q2; 0 q I]: [P1 Q1, P1 Q2 + q P2]. */
+static void multiply(const double *P, const double *Q, double q, double *out)
+{
+	for (int j = 0; j < COLS; j++) {
+		for (int i = 0; i < ROWS; i++)
+			out[i + ROWS * j] = j < ROWS ? 0 : q * P[i + ROWS * j];
+		for (int k = 0; k < ROWS; k++) {
+			double qkj = Q[k + ROWS * j];
+			if (qkj != 0)   /* Q is mostly zero (and finite: a NaN or Inf stops discretize first) */
+				for (int i = 0; i < ROWS; i++)
+					out[i + ROWS * j] += P[i + ROWS * k] * qkj;
+		}
+	}
+}
+
+/* out = a X + b Y + c Z */
+static void combine(double a, const double *X, double b, const double *Y, double c,
+                    const double *Z, double *out)
+{
+	for (int i = 0; i < ROWS * COLS; i++)
+		out[i] = a * X[i] + b * Y[i] + c * Z[i];
+}
+
+/* Largest column sum of |M|: the 1-norm of the augmented matrix (its bottom rows are 0). */
+static double norm1(const double *M)
+{
+	double norm = 0;
+	for (int j = 0; j < COLS; j++) {
+		double sum = 0;
+		for (int i = 0; i < ROWS; i++)
+			sum += magnitude(M[i + ROWS * j]);
+		if (!(sum <= norm))
+			norm = sum;
+	}
+	return norm;
+}
+
+/* D^-1 M D with D = diag(d, I), d powers of two chosen so that row i and column i of the
+ * augmented matrix have similar 1-norms (Parlett and Reinsch 1969; LAPACK dgebal without
+ * permutations). Exact in floating point. States of very different scales (a wheel's
+ * momentum next to a bearing deflection) make ||A|| orders of magnitude larger than the
+ * spectral radius; balancing removes most of that, and with it most of the squarings. */
+static void balance(double *M, double *d)
+{
+	for (int i = 0; i < ROWS; i++)
+		d[i] = 1;
+	for (int sweep = 0, changed = 1; changed && sweep < 100; sweep++) {
+		changed = 0;
+		for (int i = 0; i < ROWS; i++) {
+			double c = 0, r = 0;
+			for (int j = 0; j < COLS; j++)
+				if (j != i) {
+					r += magnitude(M[i + ROWS * j]);
+					if (j < ROWS)
+						c += magnitude(M[j + ROWS * i]);
+				}
+			if (c == 0 || r == 0)
+				continue;
+			double f = 1, s = c + r;
+			for (int e = 0; c < r / 2 && e < 256; e++) {
+				f *= 2;
+				c *= 2;
+				r /= 2;
+			}
+			for (int e = 0; c / 2 >= r && e < 256; e++) {
+				f /= 2;
+				c /= 2;
+				r *= 2;
+			}
+			if (c + r >= 0.95 * s || d[i] * f > 1e150 || d[i] * f < 1e-150)
+				continue;
+			d[i] *= f;
+			for (int j = 0; j < COLS; j++)
+				M[i + ROWS * j] /= f;
+			for (int j = 0; j < ROWS; j++)
+				M[j + ROWS * i] *= f;
+			changed = 1;
+		}
+	}
+}
+
+/* Solves L X = R in place (R becomes X; L is destroyed): Gaussian elimination with partial
+ * pivoting, L ROWS x ROWS, R ROWS x COLS. Returns 1 if a pivot is zero. */
+static int solve(double *L, double *R)
+{
+	for (int k = 0; k < ROWS; k++) {
+		int pivot = k;
+		for (int i = k + 1; i < ROWS; i++)
+			if (magnitude(L[i + ROWS * k]) > magnitude(L[pivot + ROWS * k]))
+				pivot = i;
+		if (L[pivot + ROWS * k] == 0)
+			return 1;
+		for (int j = 0; j < COLS && pivot != k; j++) {
+			double t;
+			if (j >= k && j < ROWS) {
+				t = L[k + ROWS * j];
+				L[k + ROWS * j] = L[pivot + ROWS * j];
+				L[pivot + ROWS * j] = t;
+			}
+			t = R[k + ROWS * j];
+			R[k + ROWS * j] = R[pivot + ROWS * j];
+			R[pivot + ROWS * j] = t;
+		}
+		for (int i = k + 1; i < ROWS; i++) {
+			double f = L[i + ROWS * k] / L[k + ROWS * k];
+			for (int j = k + 1; j < ROWS; j++)
+				L[i + ROWS * j] -= f * L[k + ROWS * j];
+			for (int j = 0; j < COLS; j++)
+				R[i + ROWS * j] -= f * R[k + ROWS * j];
+		}
+	}
+	for (int k = ROWS - 1; k >= 0; k--)
+		for (int j = 0; j < COLS; j++) {
+			double sum = R[k + ROWS * j];
+			for (int i = k + 1; i < ROWS; i++)
+				sum -= L[k + ROWS * i] * R[i + ROWS * j];
+			R[k + ROWS * j] = sum / L[k + ROWS * k];
+		}
+	return 0;
+}
+
+/* M = r13(M), the [13/13] Pade approximant of e^M for ||M||_1 <= theta_13 (Higham 2005,
+ * eqs. 2.1-2.2 and 10.3.5 of Higham 2008): U = M (M6 (b13 M6 + b11 M4 + b9 M2) + b7 M6 +
+ * b5 M4 + b3 M2 + b1 I), V = M6 (b12 M6 + b10 M4 + b8 M2) + b6 M6 + b4 M4 + b2 M2 + b0 I,
+ * r13 = (V - U)^-1 (V + U). In the block form, (V - U) X = V + U reduces to
+ * (V1 - U1) X1 = V1 + U1 and (V1 - U1) X2 = 2 U2 (the bottom blocks are b0 I on both sides). */
+static int pade13(double *M)
+{
+	static const double b[14] = {
+		64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
+		129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0,
+		40840800.0, 960960.0, 16380.0, 182.0, 1.0};
+	double M2[WORK], M4[WORK], M6[WORK], T[WORK], U[WORK], V[WORK];
+	multiply(M, M, 0, M2);
+	multiply(M2, M2, 0, M4);
+	multiply(M4, M2, 0, M6);
+	combine(b[12], M6, b[10], M4, b[8], M2, T);
+	multiply(M6, T, 0, V);
+	combine(1, V, b[6], M6, b[4], M4, V);
+	combine(1, V, b[2], M2, 0, M2, V);
+	for (int i = 0; i < ROWS; i++)
+		V[i + ROWS * i] += b[0];
+	combine(b[13], M6, b[11], M4, b[9], M2, T);
+	multiply(M6, T, 0, U);
+	combine(1, U, b[7], M6, b[5], M4, U);
+	combine(1, U, b[3], M2, 0, M2, U);
+	for (int i = 0; i < ROWS; i++)
+		U[i + ROWS * i] += b[1];
+	multiply(M, U, b[1], T);   /* U = M (...); the bracket's bottom block is b1 I */
+	for (int j = 0; j < COLS; j++)
+		for (int i = 0; i < ROWS; i++) {
+			int k = i + ROWS * j;
+			if (j < ROWS)
+				M2[k] = V[k] - T[k];
+			M[k] = j < ROWS ? V[k] + T[k] : 2 * T[k];
+		}
+	return solve(M2, M);
+}
+
+static void square(double *M, int s)
+{
+	double T[WORK];
+	for (; s > 0; s--) {
+		multiply(M, M, 1, T);
+		for (int i = 0; i < ROWS * COLS; i++)
+			M[i] = T[i];
+	}
+}
+
+static int is_finite(double v)
+{
+	return v - v == 0;
+}
+
+int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd)
+{
+	static const double theta13 = 5.371920351148152;
+	double M[WORK], d[STATES];
+	if (!Ad || (!Bd && PNMODEL_NU > 0) || !is_finite(dt))
+		return -1;
+	pnmodel_matrices(p, M, M + ROWS * ROWS, 0, 0);
+	for (int i = 0; i < ROWS * COLS; i++)
+		M[i] *= dt;
+	balance(M, d);
+	int s = 0;
+	double norm = norm1(M), scale = 1;
+	for (; !(norm <= theta13) && s < 1100; s++) {
+		norm /= 2;
+		scale /= 2;
+	}
+	if (!(norm <= theta13))
+		return 1;
+	for (int i = 0; i < ROWS * COLS; i++)
+		M[i] *= scale;
+	if (pade13(M))
+		return 1;
+	square(M, s);
+	for (int j = 0; j < COLS; j++)   /* undo the balancing: e^M = D e^(D^-1 M D) D^-1 */
+		for (int i = 0; i < ROWS; i++) {
+			M[i + ROWS * j] *= j < ROWS ? d[i] / d[j] : d[i];
+			if (!is_finite(M[i + ROWS * j]))
+				return 1;
+		}
+	for (int i = 0; i < ROWS * ROWS; i++)
+		Ad[i] = M[i];
+	for (int i = 0; i < ROWS * PNMODEL_NU; i++)
+		Bd[i] = M[ROWS * ROWS + i];
+	return 0;
+}
