@@ -12,7 +12,10 @@
 #     driver.c and docs/CODEGEN.md);
 #  3. refusals: a runtime param that is not affine, two whose product appears, an unknown
 #     one, a bad NAME, no -o; a failed run leaves the previous NAME.h in place;
-#  4. examples/harmonic.c against tests/codegen/harmonic.expected (numbers to rtol 1e-9).
+#  4. examples/harmonic.c against tests/codegen/harmonic.expected (numbers to rtol 1e-9);
+#  5. the template of the evaluation code, compiler/templates/evaluation.c, on its own: as it
+#     is and with its placeholder name replaced, with gcc, clang and g++ as in 2; and
+#     scripts/embed.sh refusing a template it would embed wrongly.
 # Prints one line per failure, "codegen: N checks, M failed" at the end; exit 1 on failure.
 BUILD=${1:-build}
 UPDATE=${2:-}
@@ -157,6 +160,41 @@ example() {
 	fi
 }
 
+# ---- 5. the template ------------------------------------------------------------------------
+TEMPLATE=compiler/templates/evaluation.c
+template() {
+	# the substitution emit-c makes (scripts/embed.sh, then put_template in emit_c.c)
+	sed 's/pnmodel/sample/g; s/PNMODEL/SAMPLE/g' "$TEMPLATE" > "$OUT/template_sample.c"
+	for source in "$TEMPLATE" "$OUT/template_sample.c"; do
+		gcc $STRICT -c "$source" -o "$OUT/template.gcc.o" || { fail "gcc $source"; continue; }
+		clang $STRICT -c "$source" -o "$OUT/template.clang.o" || { fail "clang $source"; continue; }
+		g++ -x c++ -std=c++11 -Wall -Wextra -Werror -pedantic -fsyntax-only "$source" ||
+			{ fail "g++ -x c++ $source"; continue; }
+		pass
+	done
+	nm "$OUT/template.gcc.o" | grep -q ' T sample_discretize$' || fail "template_sample.c defines no sample_discretize"
+	# what emit-c writes after the tables is the template below its marker, line for line
+	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/sample" || { fail "emit-c small.pn -o sample"; return; }
+	sed '1,/^\/\* ==== emit-c copies/d' "$OUT/template_sample.c" > "$OUT/template_sample.body"
+	lines=$(wc -l < "$OUT/template_sample.body")
+	if [ "$lines" -gt 300 ] && tail -n "$lines" "$OUT/sample.c" | cmp -s - "$OUT/template_sample.body"; then pass; else
+		fail "the end of sample.c is not the $lines lines of $TEMPLATE below its marker"
+		tail -n "$lines" "$OUT/sample.c" | diff - "$OUT/template_sample.body" | head -10
+	fi
+	# what embed.sh must refuse: no marker, a '$' below it, a byte outside printable ASCII
+	marker=$(grep -F '/* ==== emit-c copies' "$TEMPLATE")
+	printf 'int x;\n' > "$OUT/embed_nomarker.c"
+	printf '%s\nint $x;\n' "$marker" > "$OUT/embed_dollar.c"
+	printf '%s\n/* \303\251 */\n' "$marker" > "$OUT/embed_utf8.c"
+	for bad in nomarker dollar utf8; do
+		if sh scripts/embed.sh "$OUT/embed_$bad.c" t > /dev/null 2> "$OUT/embed_$bad.err"; then
+			fail "embed.sh took $OUT/embed_$bad.c"
+		elif grep -q '^[^ ]*: error: ' "$OUT/embed_$bad.err"; then pass; else
+			fail "embed.sh refused $OUT/embed_$bad.c without a file: error: line"
+		fi
+	done
+}
+
 job golden golden
 driver_object || fail "compiling tests/codegen/driver.c"
 job small model tests/codegen/small.pn small Omega d T 0 10 100
@@ -170,6 +208,8 @@ job spacecraft model netlists/spacecraft.pn spacecraft - T acc
 wait
 job refusals refusals
 job example example
+wait
+job template template
 wait
 cat "$OUT"/tally.* >> "$TALLY" 2>/dev/null
 checks=$(grep -c '^ok$\|^FAIL codegen' "$TALLY")
