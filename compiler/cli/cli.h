@@ -52,9 +52,6 @@ int cli_check_size(const Options *opt, const Vary *vary, int n_freq);
 /* Overrides of opt plus NAME=value (SI, written with full precision in the declared unit). */
 int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out);
 
-/* s as a JSON string literal, quotes and escapes included (cli_export.c). */
-void cli_export_json_string(FILE *fp, const char *s);
-
 int cli_check(const Options *opt, Arena *arena, Diag *diag);
 int cli_info(const Options *opt, Arena *arena, Diag *diag);
 int cli_modes(const Options *opt, Arena *arena, Diag *diag);

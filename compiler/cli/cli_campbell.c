@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "escape.h"
 #include "resolve.h"
 #include "units.h"
 
@@ -108,7 +109,8 @@ static int write_csv(const CampbellJob *job, const Step *steps, int n_steps, con
 	OutFile out;
 	if (outfile_open(&out, job->output))
 		return EXIT_MODEL;
-	fprintf(out.fp, "%s,mode_id,freq_hz,damping,whirl\n", job->vary->name);
+	escape_csv(out.fp, job->vary->name);
+	fprintf(out.fp, ",mode_id,freq_hz,damping,whirl\n");
 	for (int k = 0; k < n_steps; k++)
 		for (int id = 1; id <= n_ids; id++)
 			for (int i = 0; i < steps[k].n; i++) {

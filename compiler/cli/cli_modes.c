@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "escape.h"
 #include "cli.h"
 #include "resolve.h"
 
@@ -116,7 +117,9 @@ static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model 
 		if (csv) {
 			if (vary)
 				fprintf(fp, "%.12e,", vary->declared[k]);
-			fprintf(fp, "%d,%.12e,%.12e,%s\n", i + 1, modes[i].freq_hz, modes[i].damping, dom);
+			fprintf(fp, "%d,%.12e,%.12e,", i + 1, modes[i].freq_hz, modes[i].damping);
+			escape_csv(fp, dom);
+			fputc('\n', fp);
 		} else {
 			if (vary)
 				fprintf(fp, "%12.6g  ", vary->declared[k]);
@@ -128,7 +131,11 @@ static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model 
 static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary *vary)
 {
 	if (opt->format && !strcmp(opt->format, "csv")) {
-		fprintf(fp, "%s%smode,freq_hz,damping,dominant\n", vary ? vary->name : "", vary ? "," : "");
+		if (vary) {
+			escape_csv(fp, vary->name);
+			fputc(',', fp);
+		}
+		fprintf(fp, "mode,freq_hz,damping,dominant\n");
 		return;
 	}
 	if (vary)

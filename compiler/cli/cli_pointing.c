@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "escape.h"
 #include "cli.h"
 #include "plot.h"
 #include "resolve.h"
@@ -412,14 +413,19 @@ static int compile_step(Run *run, const Vary *vary, int k, Netlist *net, Model *
 }
 
 /* The CSV goes where -o or the block's `output` says; without either, only the report is
- * printed (the CSV would drown it), into a sink. */
-static int open_csv(Run *run, const Job *job, const char *header)
+ * printed (the CSV would drown it), into a sink. The header: the varied param's name (NULL:
+ * none), then the fixed columns. */
+static int open_csv(Run *run, const Job *job, const char *varied, const char *columns)
 {
 	const char *path = run->opt->output ? run->opt->output : job->output;
 	if (outfile_open(&run->csv, path ? path : "/dev/null"))
 		return -1;
 	run->csv_open = 1;
-	fputs(header, run->csv.fp);
+	if (varied) {
+		escape_csv(run->csv.fp, varied);
+		fputc(',', run->csv.fp);
+	}
+	fputs(columns, run->csv.fp);
 	return 0;
 }
 
@@ -445,8 +451,6 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 	if (varied < 0)
 		return EXIT_MODEL;
 	int n = varied ? vary.n : 1;
-	const char *header = varied ? arena_printf(run->arena, "%s,freq_hz,sigma_x,sigma_y,sigma_z,requirement\n", vary.name)
-	                            : "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n";
 	for (int k = 0; k < n; k++) {
 		Netlist net;
 		Model m;
@@ -456,7 +460,7 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 		Budget b;
 		int status = budget(run->arena, run->diag, job, &m, speed, &b);
 		model_free(&m);
-		if (status || (k == 0 && open_csv(run, job, header)))
+		if (status || (k == 0 && open_csv(run, job, varied ? vary.name : NULL, "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n")))
 			return EXIT_MODEL;
 		const char *step = varied ? arena_printf(run->arena, "%s = %.6g %s", vary.name, vary.declared[k], vary.unit ? vary.unit : "(SI)") : "";
 		print_budget(job, &b, step);
@@ -481,7 +485,7 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 static int run_harmonic(Run *run, const Job *job, const Netlist *first)
 {
 	Vary vary;
-	if (vary_of(run, job, first, &vary) < 0 || open_csv(run, job, arena_printf(run->arena, "%s,theta_x,theta_y,theta_z\n", job->vary_name)))
+	if (vary_of(run, job, first, &vary) < 0 || open_csv(run, job, job->vary_name, "theta_x,theta_y,theta_z\n"))
 		return EXIT_MODEL;
 	double worst[3] = {0}, at[3] = {0};
 	for (int k = 0; k < vary.n; k++) {

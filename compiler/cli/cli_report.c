@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "escape.h"
 #include "resolve.h"
 
 static void print_vec(FILE *fp, const double v[3])
@@ -179,7 +180,7 @@ static void json_list(FILE *fp, const char *key, const char *const *items, int n
 	fprintf(fp, "  \"%s\": [", key);
 	for (int i = 0; i < n; i++) {
 		fputs(i ? ", " : "", fp);
-		cli_export_json_string(fp, items[i]);
+		escape_json(fp, items[i]);
 	}
 	fprintf(fp, "]%s\n", last ? "" : ",");
 }

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "escape.h"
 #include "resolve.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
@@ -142,8 +143,10 @@ static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Steps *s
 
 static void write_header(FILE *fp, const SweepJob *job, int width)
 {
-	if (job->vary)
-		fprintf(fp, "%s,", job->vary->name);
+	if (job->vary) {
+		escape_csv(fp, job->vary->name);
+		fputc(',', fp);
+	}
 	if (job->peak)
 		fprintf(fp, "peak_freq_hz,peak_gain\n");
 	else if (job->channel_in)

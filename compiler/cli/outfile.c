@@ -75,6 +75,22 @@ int outfile_commit(OutFile *out)
 	return 0;
 }
 
+FILE *outfile_scratch(void)
+{
+	const char *dir = getenv("TMPDIR") && *getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
+	char path[4096];
+	if (snprintf(path, sizeof path, "%s/portnet.XXXXXX", dir) >= (int)sizeof path)
+		return NULL;
+	int fd = mkstemp(path);
+	if (fd < 0)
+		return NULL;
+	unlink(path);   /* nameless from here on: gone when closed, however the process ends */
+	FILE *fp = fdopen(fd, "w+");
+	if (!fp)
+		close(fd);
+	return fp;
+}
+
 void outfile_abort(OutFile *out)
 {
 	if (!out->path || !out->fp)

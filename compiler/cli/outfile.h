@@ -21,4 +21,8 @@ int outfile_open(OutFile *out, const char *path);
 int outfile_commit(OutFile *out);
 void outfile_abort(OutFile *out);
 
+/* A scratch file for reading and writing, in $TMPDIR (or /tmp), with no name: removed when
+ * closed or when the process ends, even by SIGKILL. NULL on failure (errno set). */
+FILE *outfile_scratch(void);
+
 #endif

@@ -1,8 +1,8 @@
 /* plot.c — figures through gnuplot: a script (with the data inline, as datablocks) is
- * written to a temporary file and run by `gnuplot SCRIPT`, which draws into a temporary
- * SVG next to the destination; that is renamed into place only when gnuplot exits with
- * success. gnuplot's own messages are kept aside and shown only when it fails. */
-#define _XOPEN_SOURCE 700 /* mkstemp, fdopen */
+ * written to an anonymous temporary file and run by gnuplot, which draws on its standard
+ * output into the atomic writer's temporary file (outfile.h); that is renamed into place only
+ * when gnuplot exits with success. gnuplot's own messages are kept aside and shown only when
+ * it fails. */
 #include "plot.h"
 
 #include <errno.h>
@@ -10,10 +10,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "escape.h"
+#include "outfile.h"
 
 /* Colour-blind-safe (Okabe and Ito) first, then more. */
 static const char *const colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00",
@@ -33,16 +35,11 @@ void plot_add_curve(Arena *arena, PlotPanel *panel, const PlotCurve *curve)
 	panel->curves[panel->n_curves++] = *curve;
 }
 
-/* A gnuplot single-quoted string: only ' is special, written twice. */
+/* Every text of a figure (titles, axis labels, legends: names and file names) is a gnuplot
+ * single-quoted string written by escape_gnuplot; NULL is the empty string. */
 static void put_string(FILE *fp, const char *s)
 {
-	fputc('\'', fp);
-	for (; s && *s; s++) {
-		if (*s == '\'')
-			fputc('\'', fp);
-		fputc(*s, fp);
-	}
-	fputc('\'', fp);
+	escape_gnuplot(fp, s ? s : "");
 }
 
 /* A point is drawable when finite, and positive on a logarithmic axis. */
@@ -105,14 +102,13 @@ static void put_panel(FILE *fp, const PlotPanel *p, int panel)
 	fprintf(fp, "\n");
 }
 
-static int write_script(FILE *fp, const Figure *fig, const char *svg)
+/* The script draws to gnuplot's standard output: no file name of portnet's reaches gnuplot. */
+static int write_script(FILE *fp, const Figure *fig)
 {
 	int height = fig->n_panels > 1 ? 900 : 600, any = 0;
 	fprintf(fp, "set encoding utf8\nset terminal svg size 1000,%d dynamic font 'Helvetica,13' background rgb 'white'\n", height);
-	fprintf(fp, "set output ");
-	put_string(fp, svg);
 	/* a fixed right margin for the legend, so that stacked panels keep the same width */
-	fprintf(fp, "\nset termoption noenhanced\nset grid\nset key outside right top noenhanced\n"
+	fprintf(fp, "set termoption noenhanced\nset grid\nset key outside right top noenhanced\n"
 	            "set rmargin at screen 0.76\n");
 	for (int p = 0; p < fig->n_panels; p++)
 		for (int i = 0; i < fig->panels[p].n_curves; i++)
@@ -137,17 +133,18 @@ static int write_script(FILE *fp, const Figure *fig, const char *svg)
 	return any;
 }
 
-/* Runs gnuplot on script with its stderr into errfd; returns its exit status (127 when it
- * could not be started). */
-static int run_gnuplot(const char *script, int errfd)
+/* Runs `gnuplot /dev/stdin` reading the script from fd script, drawing to fd svg, its
+ * messages to fd errs; returns its exit status (127 when it could not be started). As a file
+ * argument, the script stops at its first error (read as standard input, gnuplot would go on). */
+static int run_gnuplot(int script, int svg, int errs)
 {
 	pid_t pid = fork();
 	if (pid < 0)
 		return 127;
 	if (pid == 0) {
-		dup2(errfd, 2);
-		dup2(errfd, 1);
-		execlp("gnuplot", "gnuplot", script, (char *)NULL);
+		if (dup2(script, 0) < 0 || dup2(svg, 1) < 0 || dup2(errs, 2) < 0)
+			_exit(127);
+		execlp("gnuplot", "gnuplot", "/dev/stdin", (char *)NULL);
 		_exit(127);
 	}
 	int status;
@@ -157,79 +154,52 @@ static int run_gnuplot(const char *script, int errfd)
 	return WIFEXITED(status) ? WEXITSTATUS(status) : 126;
 }
 
-static void show_messages(int fd)
+static void show_messages(FILE *fp)
 {
 	char buf[512];
-	ssize_t n;
-	lseek(fd, 0, SEEK_SET);
-	while ((n = read(fd, buf, sizeof buf)) > 0)
-		fwrite(buf, 1, (size_t)n, stderr);
+	size_t n;
+	rewind(fp);
+	while ((n = fread(buf, 1, sizeof buf, fp)) > 0)
+		fwrite(buf, 1, n, stderr);
 }
 
-static int temp_in(char *buf, size_t size, const char *dir_of, const char *suffix)
-{
-	if (snprintf(buf, size, "%s%s", dir_of, suffix) >= (int)size)
-		return -1;
-	return mkstemp(buf);
-}
-
-/* Fails with a message; removes whatever temporary files exist. */
-static int fail(const char *msg, const char *path, char *const *temps, int n)
+static int fail(const char *msg, const char *path)
 {
 	fprintf(stderr, "portnet: error: plot '%s': %s\n", path, msg);
-	for (int i = 0; i < n; i++)
-		if (temps[i][0])
-			unlink(temps[i]);
 	return -1;
+}
+
+/* The script and gnuplot's messages are nameless scratch files (outfile_scratch); the picture
+ * goes through the atomic writer. */
+static int draw(const Figure *fig, const char *path, FILE *script, FILE *errs)
+{
+	if (!write_script(script, fig))
+		return fail("nothing to draw", path);
+	if (fflush(script) || ferror(script))
+		return fail("writing the gnuplot script failed", path);
+	rewind(script);
+	OutFile svg;
+	if (outfile_open(&svg, path))
+		return -1;
+	fflush(svg.fp);
+	int status = run_gnuplot(fileno(script), fileno(svg.fp), fileno(errs));
+	if (status) {
+		outfile_abort(&svg);
+		if (status == 127)
+			return fail("cannot run gnuplot (is it installed? Debian: gnuplot-nox)", path);
+		show_messages(errs);
+		return fail("gnuplot failed (its messages are above)", path);
+	}
+	return outfile_commit(&svg);
 }
 
 int plot_write_svg(const Figure *fig, const char *path)
 {
-	char svg[4096] = "", script[4096] = "", errs[4096] = "";
-	char *temps[3] = {svg, script, errs};
-	const char *tmpdir = getenv("TMPDIR") && *getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
-	char base[4096];
-	snprintf(base, sizeof base, "%s/portnet-plot", tmpdir);
-	int fsvg = temp_in(svg, sizeof svg, path, ".tmp.XXXXXX");
-	if (fsvg < 0) {
-		svg[0] = '\0';
-		return fail(strerror(errno), path, temps, 3);
-	}
-	mode_t mask = umask(0);   /* mkstemp makes 0600: give the picture the usual 0666 & ~umask */
-	umask(mask);
-	fchmod(fsvg, 0666 & ~mask);
-	close(fsvg);
-	int fscript = temp_in(script, sizeof script, base, ".gp.XXXXXX");
-	int ferr = temp_in(errs, sizeof errs, base, ".err.XXXXXX");
-	FILE *fp = fscript >= 0 ? fdopen(fscript, "w") : NULL;
-	if (!fp || ferr < 0) {
-		if (fscript < 0)
-			script[0] = 0;
-		if (ferr < 0)
-			errs[0] = 0;
-		if (ferr >= 0)
-			close(ferr);
-		return fail("cannot create temporary files", path, temps, 3);
-	}
-	int any = write_script(fp, fig, svg);
-	int bad = fclose(fp) != 0;
-	if (!any || bad) {
-		close(ferr);
-		return fail(bad ? "writing the gnuplot script failed" : "nothing to draw", path, temps, 3);
-	}
-	int status = run_gnuplot(script, ferr);
-	if (status)
-		show_messages(ferr);
-	close(ferr);
-	if (status == 127)
-		return fail("cannot run gnuplot (is it installed? Debian: gnuplot-nox)", path, temps, 3);
-	if (status)
-		return fail("gnuplot failed (its messages are above)", path, temps, 3);
-	unlink(script);
-	unlink(errs);
-	if (rename(svg, path)) {
-		char *only[1] = {svg};
-		return fail(strerror(errno), path, only, 1);
-	}
-	return 0;
+	FILE *script = outfile_scratch(), *errs = outfile_scratch();
+	int status = script && errs ? draw(fig, path, script, errs) : fail("cannot create temporary files", path);
+	if (script)
+		fclose(script);
+	if (errs)
+		fclose(errs);
+	return status;
 }
