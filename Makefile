@@ -94,6 +94,19 @@ $(BUILD)/tests/test_oracle: tests/unit/test_oracle.c tests/unit/oracle.c $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(INC_TESTS) $(CFLAGS) $(WARN) -DORACLE_WITH_COMPILER -Itests/unit -MMD -MP -MF $@.d -o $@ tests/unit/test_oracle.c tests/unit/oracle.c $(LIBS) -lcmocka $(LDLIBS)
 
+# The runtime again with its allocator's fault hook (-DPNI_FAULT_INJECTION, runtime/storage.h),
+# linked by test_faults alone: the normal library keeps no global mutable state.
+FAULT_OBJ := $(RUNTIME_SRC:%.c=$(BUILD)/fault/%.o)
+$(BUILD)/fault/runtime/%.o: runtime/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -DPNI_FAULT_INJECTION $(INC_RUNTIME) $(CFLAGS) $(WARN) -MMD -MP -c -o $@ $<
+$(BUILD)/libportnet_fault.a: $(FAULT_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+$(BUILD)/tests/test_faults: tests/unit/test_faults.c $(BUILD)/libportnet_fault.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -DPNI_FAULT_INJECTION $(INC_RUNTIME) $(CFLAGS) $(WARN) -MMD -MP -MF $@.d -o $@ $< $(BUILD)/libportnet_fault.a -lcmocka $(LDLIBS)
+
 demo: deps
 	@$(MAKE) --no-print-directory all
 	@./scripts/demo.sh $(BUILD)/portnet
@@ -169,4 +182,4 @@ golden-update: $(BUILD)/portnet
 clean:
 	rm -rf build
 
--include $(shell find $(BUILD)/obj $(BUILD)/tests -name '*.d' 2>/dev/null)
+-include $(shell find $(BUILD)/obj $(BUILD)/fault $(BUILD)/tests -name '*.d' 2>/dev/null)

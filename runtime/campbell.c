@@ -30,6 +30,7 @@
  * whirl coordinates take a share of at least PN_WHIRL_MIN_SHARE of its participation and the
  * orbit is clearly round (|w| >= PN_WHIRL_MIN_RATIO), otherwise it is PN_WHIRL_UNKNOWN. */
 #include "portnet.h"
+#include "storage.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -55,8 +56,6 @@ struct pn_campbell {
 	double *new_ref, *new_refl, *new_freq;
 };
 
-static size_t count_of(int a, int b) { return (size_t)a * (size_t)b; }
-
 void pn_campbell_destroy(pn_campbell *cb)
 {
 	if (!cb)
@@ -66,15 +65,14 @@ void pn_campbell_destroy(pn_campbell *cb)
 	               cb->hv, cb->minv, cb->hp, cb->way, cb->members, cb->used, cb->match,
 	               cb->new_id, cb->new_group, cb->new_ref, cb->new_refl, cb->new_freq};
 	for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
-		free(all[i]);
-	free(cb);
+		pni_storage_free(all[i]);
+	pni_storage_free(cb);
 }
 
+/* At least one element even at nx = 0: the step's pointer arithmetic needs real storage. */
 static void *take(size_t n, size_t size, int *failed)
 {
-	void *p = calloc(n ? n : 1, size);
-	*failed |= p == NULL;
-	return p;
+	return pni_storage_alloc(n ? n : 1, size, failed);
 }
 
 int pn_campbell_create(pn_campbell **out, int nx)
@@ -84,10 +82,10 @@ int pn_campbell_create(pn_campbell **out, int nx)
 	*out = NULL;
 	if (nx < 0)
 		return PN_EARG;
-	pn_campbell *cb = calloc(1, sizeof *cb);
+	int f = 0, n1 = nx + 1;
+	pn_campbell *cb = pni_storage_alloc(1, sizeof *cb, &f);
 	if (!cb)
 		return PN_ENOMEM;
-	int f = 0, n1 = nx + 1;
 	size_t vn = 2 * (size_t)nx;
 	cb->nx = nx;
 	cb->id = take((size_t)nx, sizeof(int), &f);
@@ -98,11 +96,11 @@ int pn_campbell_create(pn_campbell **out, int nx)
 	cb->modes = take((size_t)nx, sizeof(pn_mode), &f);
 	cb->vec = take(vn * (size_t)nx, sizeof(double), &f);
 	cb->lvec = take(vn * (size_t)nx, sizeof(double), &f);
-	cb->part = take(count_of(nx, nx), sizeof(double), &f);
+	cb->part = take(count(nx, nx), sizeof(double), &f);
 	cb->cluster = take((size_t)nx, sizeof(int), &f);
-	cb->score = take(count_of(nx, nx), sizeof(double), &f);
-	cb->cost = take(count_of(n1, n1), sizeof(double), &f);
-	cb->small = take(2 * count_of(nx, nx + 1), sizeof(double), &f);
+	cb->score = take(count(nx, nx), sizeof(double), &f);
+	cb->cost = take(count(n1, n1), sizeof(double), &f);
+	cb->small = take(2 * count(nx, nx + 1), sizeof(double), &f);
 	cb->hu = take((size_t)n1, sizeof(double), &f);
 	cb->hv = take((size_t)n1, sizeof(double), &f);
 	cb->minv = take((size_t)n1, sizeof(double), &f);

@@ -38,15 +38,15 @@ void pni_fr_modal_destroy(FrModal *m)
 {
 	if (m == NULL)
 		return;
-	free(m->lr);
-	free(m->li);
-	free(m->Rr);
-	free(m->Ri);
-	free(m->D);
-	free(m->coef);
-	free(m->re);
-	free(m->im);
-	free(m);
+	pni_storage_free(m->lr);
+	pni_storage_free(m->li);
+	pni_storage_free(m->Rr);
+	pni_storage_free(m->Ri);
+	pni_storage_free(m->D);
+	pni_storage_free(m->coef);
+	pni_storage_free(m->re);
+	pni_storage_free(m->im);
+	pni_storage_free(m);
 }
 
 /* Column k of V as dgeev returns it: real, or a ± jb stored as columns (a, b) of a pair. */
@@ -69,10 +69,10 @@ typedef struct {
 
 static void eigen_free(Eigen *e)
 {
-	free(e->wr);
-	free(e->wi);
-	free(e->V);
-	free(e->W);
+	pni_storage_free(e->wr);
+	pni_storage_free(e->wi);
+	pni_storage_free(e->V);
+	pni_storage_free(e->W);
 }
 
 /* Fills e; e->kappa is INFINITY when dgeev or the inversion fails. Returns PN_ENOMEM or
@@ -82,13 +82,13 @@ static int eigen_decompose(Eigen *e, int n, const double *H)
 	int failed = 0;
 	e->n = n;
 	e->kappa = INFINITY;
-	e->wr = take((size_t)n, sizeof(double), &failed);
-	e->wi = take((size_t)n, sizeof(double), &failed);
-	e->V = take(count(n, n), sizeof(double complex), &failed);
-	e->W = take(count(n, n), sizeof(double complex), &failed);
-	double *h = take(count(n, n), sizeof(double), &failed);
-	double *vr = take(count(n, n), sizeof(double), &failed);
-	lapack_int *ipiv = take((size_t)n, sizeof(lapack_int), &failed);
+	e->wr = pni_storage_alloc((size_t)n, sizeof(double), &failed);
+	e->wi = pni_storage_alloc((size_t)n, sizeof(double), &failed);
+	e->V = pni_storage_alloc(count(n, n), sizeof(double complex), &failed);
+	e->W = pni_storage_alloc(count(n, n), sizeof(double complex), &failed);
+	double *h = pni_storage_alloc(count(n, n), sizeof(double), &failed);
+	double *vr = pni_storage_alloc(count(n, n), sizeof(double), &failed);
+	lapack_int *ipiv = pni_storage_alloc((size_t)n, sizeof(lapack_int), &failed);
 	int ok = !failed;
 	if (ok) {
 		memcpy(h, H, sizeof(double) * count(n, n));
@@ -105,9 +105,9 @@ static int eigen_decompose(Eigen *e, int n, const double *H)
 	if (ok)
 		e->kappa = LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, e->V, n) *
 		           LAPACKE_zlange(LAPACK_COL_MAJOR, '1', n, n, e->W, n);
-	free(h);
-	free(vr);
-	free(ipiv);
+	pni_storage_free(h);
+	pni_storage_free(vr);
+	pni_storage_free(ipiv);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -135,14 +135,14 @@ static int allocate(FrModal *m, int n, int entries)
 {
 	int failed = 0;
 	m->entries = entries;
-	m->lr = take((size_t)n, sizeof(double), &failed);
-	m->li = take((size_t)n, sizeof(double), &failed);
-	m->Rr = take(count(n, entries), sizeof(double), &failed);
-	m->Ri = take(count(n, entries), sizeof(double), &failed);
-	m->D = take((size_t)entries, sizeof(double), &failed);
-	m->coef = take(4 * (size_t)n, sizeof(double), &failed);
-	m->re = take((size_t)entries, sizeof(double), &failed);
-	m->im = take((size_t)entries, sizeof(double), &failed);
+	m->lr = pni_storage_alloc((size_t)n, sizeof(double), &failed);
+	m->li = pni_storage_alloc((size_t)n, sizeof(double), &failed);
+	m->Rr = pni_storage_alloc(count(n, entries), sizeof(double), &failed);
+	m->Ri = pni_storage_alloc(count(n, entries), sizeof(double), &failed);
+	m->D = pni_storage_alloc((size_t)entries, sizeof(double), &failed);
+	m->coef = pni_storage_alloc(4 * (size_t)n, sizeof(double), &failed);
+	m->re = pni_storage_alloc((size_t)entries, sizeof(double), &failed);
+	m->im = pni_storage_alloc((size_t)entries, sizeof(double), &failed);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -158,7 +158,8 @@ int pni_fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, c
 		eigen_free(&e);
 		return status;
 	}
-	FrModal *m = calloc(1, sizeof *m);
+	int failed = 0;
+	FrModal *m = pni_storage_alloc(1, sizeof *m, &failed);
 	status = m ? allocate(m, n, ny * nu) : PN_ENOMEM;
 	for (int k = 0; status == PN_OK && k < n; k++) {
 		if (e.wi[k] < 0.0)
@@ -192,7 +193,8 @@ int pni_fr_modal_copy(FrModal **out, const FrModal *src)
 	*out = NULL;
 	if (src == NULL)
 		return PN_OK;
-	FrModal *m = calloc(1, sizeof *m);
+	int failed = 0;
+	FrModal *m = pni_storage_alloc(1, sizeof *m, &failed);
 	int status = m ? allocate(m, src->terms, src->entries) : PN_ENOMEM;
 	if (status != PN_OK) {
 		pni_fr_modal_destroy(m);

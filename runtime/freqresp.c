@@ -153,9 +153,9 @@ static void transform_inputs_outputs(struct pn_fr *fr, const double *Q, double *
 static int hessenberg(struct pn_fr *fr, lapack_int ilo, lapack_int ihi)
 {
 	int n = fr->nx, nu = fr->nu, ny = fr->ny, failed = 0;
-	double *tau = take((size_t)ld(n - 1), sizeof(double), &failed);
-	double *Q = take(count(n, n), sizeof(double), &failed);
-	double *tmp = take(count(n, nu > ny ? nu : ny), sizeof(double), &failed);
+	double *tau = pni_storage_alloc((size_t)ld(n - 1), sizeof(double), &failed);
+	double *Q = pni_storage_alloc(count(n, n), sizeof(double), &failed);
+	double *tmp = pni_storage_alloc(count(n, nu > ny ? nu : ny), sizeof(double), &failed);
 	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK)
 		status = from_lapack(LAPACKE_dgehrd(LAPACK_COL_MAJOR, n, ilo, ihi, fr->H, n, tau));
@@ -169,9 +169,9 @@ static int hessenberg(struct pn_fr *fr, lapack_int ilo, lapack_int ihi)
 				fr->H[i + count(n, j)] = 0.0;
 		transform_inputs_outputs(fr, Q, tmp);
 	}
-	free(tau);
-	free(Q);
-	free(tmp);
+	pni_storage_free(tau);
+	pni_storage_free(Q);
+	pni_storage_free(tmp);
 	return status;
 }
 
@@ -181,8 +181,8 @@ static int hessenberg(struct pn_fr *fr, lapack_int ilo, lapack_int ihi)
 static int balance(struct pn_fr *fr, const pn_ss *sys)
 {
 	int n = fr->nx, failed = 0;
-	double *scale = take((size_t)n, sizeof(double), &failed);
-	double *where = take((size_t)n, sizeof(double), &failed);
+	double *scale = pni_storage_alloc((size_t)n, sizeof(double), &failed);
+	double *where = pni_storage_alloc((size_t)n, sizeof(double), &failed);
 	lapack_int ilo, ihi;
 	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK)
@@ -201,8 +201,8 @@ static int balance(struct pn_fr *fr, const pn_ss *sys)
 		for (int r = 0; r < fr->ny; r++)
 			fr->C[r + count(fr->ny, j)] = sys->C[r + count(fr->ny, i)] * d;
 	}
-	free(scale);
-	free(where);
+	pni_storage_free(scale);
+	pni_storage_free(where);
 	if (status == PN_OK)
 		keep_balanced(fr);
 	if (status == PN_OK)
@@ -441,45 +441,45 @@ void pn_fr_destroy(pn_fr *fr)
 {
 	if (fr == NULL)
 		return;
-	free(fr->H);
-	free(fr->B);
-	free(fr->C);
-	free(fr->D);
-	free(fr->Z);
-	free(fr->mult);
-	free(fr->rpiv);
-	free(fr->swapped);
-	free(fr->X);
-	free(fr->w);
-	free(fr->G);
+	pni_storage_free(fr->H);
+	pni_storage_free(fr->B);
+	pni_storage_free(fr->C);
+	pni_storage_free(fr->D);
+	pni_storage_free(fr->Z);
+	pni_storage_free(fr->mult);
+	pni_storage_free(fr->rpiv);
+	pni_storage_free(fr->swapped);
+	pni_storage_free(fr->X);
+	pni_storage_free(fr->w);
+	pni_storage_free(fr->G);
 	pni_fr_modal_destroy(fr->modal);
-	free(fr->A0);
-	free(fr->B0);
-	free(fr->C0);
-	free(fr->piv);
-	free(fr->R);
-	free(fr);
+	pni_storage_free(fr->A0);
+	pni_storage_free(fr->B0);
+	pni_storage_free(fr->C0);
+	pni_storage_free(fr->piv);
+	pni_storage_free(fr->R);
+	pni_storage_free(fr);
 }
 
 static int allocate(struct pn_fr *fr)
 {
 	int n = fr->nx, failed = 0;
-	fr->H = take(count(n, n), sizeof(double), &failed);
-	fr->B = take(count(n, fr->nu), sizeof(double), &failed);
-	fr->C = take(count(fr->ny, n), sizeof(double), &failed);
-	fr->D = take(count(fr->ny, fr->nu), sizeof(double), &failed);
-	fr->Z = take(count(n, n), sizeof(double complex), &failed);
-	fr->mult = take((size_t)n, sizeof(double complex), &failed);
-	fr->rpiv = take((size_t)n, sizeof(double complex), &failed);
-	fr->swapped = take((size_t)n, 1, &failed);
-	fr->X = take(count(n, fr->nu), sizeof(double complex), &failed);
-	fr->w = take((size_t)n, sizeof(double complex), &failed);
-	fr->G = take(count(fr->ny, fr->nu), sizeof(double complex), &failed);
-	fr->A0 = take(count(n, n), sizeof(double), &failed);
-	fr->B0 = take(count(n, fr->nu), sizeof(double), &failed);
-	fr->C0 = take(count(fr->ny, n), sizeof(double), &failed);
-	fr->piv = take((size_t)n, sizeof(int), &failed);
-	fr->R = take(count(n, fr->nu), sizeof(double complex), &failed);
+	fr->H = pni_storage_alloc(count(n, n), sizeof(double), &failed);
+	fr->B = pni_storage_alloc(count(n, fr->nu), sizeof(double), &failed);
+	fr->C = pni_storage_alloc(count(fr->ny, n), sizeof(double), &failed);
+	fr->D = pni_storage_alloc(count(fr->ny, fr->nu), sizeof(double), &failed);
+	fr->Z = pni_storage_alloc(count(n, n), sizeof(double complex), &failed);
+	fr->mult = pni_storage_alloc((size_t)n, sizeof(double complex), &failed);
+	fr->rpiv = pni_storage_alloc((size_t)n, sizeof(double complex), &failed);
+	fr->swapped = pni_storage_alloc((size_t)n, 1, &failed);
+	fr->X = pni_storage_alloc(count(n, fr->nu), sizeof(double complex), &failed);
+	fr->w = pni_storage_alloc((size_t)n, sizeof(double complex), &failed);
+	fr->G = pni_storage_alloc(count(fr->ny, fr->nu), sizeof(double complex), &failed);
+	fr->A0 = pni_storage_alloc(count(n, n), sizeof(double), &failed);
+	fr->B0 = pni_storage_alloc(count(n, fr->nu), sizeof(double), &failed);
+	fr->C0 = pni_storage_alloc(count(fr->ny, n), sizeof(double), &failed);
+	fr->piv = pni_storage_alloc((size_t)n, sizeof(int), &failed);
+	fr->R = pni_storage_alloc(count(n, fr->nu), sizeof(double complex), &failed);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -487,7 +487,8 @@ static int allocate(struct pn_fr *fr)
 static int new_workspace(struct pn_fr **out, int nx, int nu, int ny)
 {
 	*out = NULL;
-	struct pn_fr *fr = calloc(1, sizeof *fr);
+	int failed = 0;
+	struct pn_fr *fr = pni_storage_alloc(1, sizeof *fr, &failed);
 	if (fr == NULL)
 		return PN_ENOMEM;
 	fr->nx = nx;
@@ -687,10 +688,10 @@ int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond)
 	if (!ss_ok(sys) || !isfinite(omega) || (G == NULL && count(sys->ny, sys->nu) > 0))
 		return PN_EARG;
 	int n = sys->nx, nu = sys->nu, ny = sys->ny, failed = 0;
-	double complex *Z = take(count(n, n), sizeof *Z, &failed);
-	double complex *X = take(count(n, nu), sizeof *X, &failed);
-	double complex *Gc = take(count(ny, nu), sizeof *Gc, &failed);
-	lapack_int *ipiv = take((size_t)n, sizeof *ipiv, &failed);
+	double complex *Z = pni_storage_alloc(count(n, n), sizeof *Z, &failed);
+	double complex *X = pni_storage_alloc(count(n, nu), sizeof *X, &failed);
+	double complex *Gc = pni_storage_alloc(count(ny, nu), sizeof *Gc, &failed);
+	lapack_int *ipiv = pni_storage_alloc((size_t)n, sizeof *ipiv, &failed);
 	double rc = 1.0;
 	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK && n > 0)
@@ -708,10 +709,10 @@ int pn_fr_dense(const pn_ss *sys, double omega, double *G, double *rcond)
 	}
 	if (rcond)
 		*rcond = rc;
-	free(Z);
-	free(X);
-	free(Gc);
-	free(ipiv);
+	pni_storage_free(Z);
+	pni_storage_free(X);
+	pni_storage_free(Gc);
+	pni_storage_free(ipiv);
 	return status;
 }
 
@@ -726,15 +727,15 @@ int pn_sigma(int ny, int nu, const double *G, double *sv)
 		return PN_OK;
 	if (!all_finite(G, 2 * count(ny, nu)))
 		return PN_EARG;
-	double complex *a = take(count(ny, nu), sizeof *a, &failed);
-	double *superb = take((size_t)ld(k - 1), sizeof *superb, &failed);
+	double complex *a = pni_storage_alloc(count(ny, nu), sizeof *a, &failed);
+	double *superb = pni_storage_alloc((size_t)ld(k - 1), sizeof *superb, &failed);
 	int status = failed ? PN_ENOMEM : PN_OK;
 	for (size_t i = 0; status == PN_OK && i < count(ny, nu); i++)
 		a[i] = make_complex(G[2 * i], G[2 * i + 1]);   /* zgesvd overwrites its input */
 	if (status == PN_OK)
 		status = from_lapack(LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'N', ny, nu, a, ny, sv,
 		                                    NULL, 1, NULL, 1, superb));
-	free(a);
-	free(superb);
+	pni_storage_free(a);
+	pni_storage_free(superb);
 	return status;
 }

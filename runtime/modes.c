@@ -9,6 +9,7 @@
  * wheel's x1 = Jz Ω θ̇y, MODEL.md §4) no longer looks dominant merely because its numbers
  * are big, as it did when states were ranked by the modulus of r alone. */
 #include "portnet.h"
+#include "storage.h"
 
 #include <lapacke.h>
 #include <float.h>
@@ -276,10 +277,13 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *le
 	size_t nn = (size_t)n * (size_t)n;
 	if (!all_finite(sys->A, nn))
 		return PN_EARG;
-	double *a = malloc(sizeof(double) * nn), *vl = malloc(sizeof(double) * nn);
-	double *vr = malloc(sizeof(double) * nn), *w = malloc(sizeof(double) * 6 * (size_t)n);
-	Entry *e = malloc(sizeof *e * (size_t)n);
-	int status = a && vl && vr && w && e ? PN_OK : PN_ENOMEM;
+	int failed = 0;
+	double *a = pni_storage_alloc(nn, sizeof(double), &failed);
+	double *vl = pni_storage_alloc(nn, sizeof(double), &failed);
+	double *vr = pni_storage_alloc(nn, sizeof(double), &failed);
+	double *w = pni_storage_alloc(6 * (size_t)n, sizeof(double), &failed);
+	Entry *e = pni_storage_alloc((size_t)n, sizeof *e, &failed);
+	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK) {
 		memcpy(a, sys->A, sizeof(double) * nn);   /* dgeev destroys its input */
 		status = from_lapack(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'V', 'V', n, a, n, w, w + n,
@@ -292,11 +296,11 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *le
 		fill_outputs(n, vl, vr, e, m, modes, &o);
 		*count = m;
 	}
-	free(a);
-	free(vl);
-	free(vr);
-	free(w);
-	free(e);
+	pni_storage_free(a);
+	pni_storage_free(vl);
+	pni_storage_free(vr);
+	pni_storage_free(w);
+	pni_storage_free(e);
 	return status;
 }
 

@@ -48,7 +48,8 @@ void pn_ss_destroy(pn_ss *sys);
 /* Deep copy; *dst must not own memory (it is created). */
 int pn_ss_copy(pn_ss *dst, const pn_ss *src);
 
-/* Block-diagonal append: states [a; b], inputs [a; b], outputs [a; b]. *out is created. */
+/* Block-diagonal append: states [a; b], inputs [a; b], outputs [a; b]. *out is created (it
+ * is not a or b); when that fails (PN_ENOMEM) it is zeroed and owns nothing. */
 int pn_ss_append(pn_ss *out, const pn_ss *a, const pn_ss *b);
 
 /* Partial channel inversion (MODEL.md §1). The channel is formed by inputs in_idx[0..k-1]

@@ -12,6 +12,7 @@
  * as it is backward stable by columns, and by rows once they are sorted by size. */
 #include "portnet.h"
 #include "small_matrix.h"
+#include "storage.h"
 
 #include <complex.h>
 #include <float.h>
@@ -217,8 +218,9 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 		return PN_OK;
 	if (!finite_all(G, 2 * (size_t)ny * (size_t)nu))
 		return PN_EARG;
+	int failed = 0;
 	double complex *W = work ? (double complex *)work
-	                         : malloc(sizeof(double) * pn_sigma_work_size(ny, nu));
+	                         : pni_storage_alloc(pn_sigma_work_size(ny, nu), sizeof(double), &failed);
 	if (!W)
 		return PN_ENOMEM;
 	int r, k, rotated = 1;
@@ -239,7 +241,7 @@ int pn_sigma_small(int ny, int nu, const double *G, double *sv, double *work)
 	if (!finite_all(sv, (size_t)k))
 		rotated = 1;   /* never a silent inf: reported as a failure to converge */
 	if (!work)
-		free(W);
+		pni_storage_free(W);
 	return rotated ? PN_ELAPACK : PN_OK;
 }
 

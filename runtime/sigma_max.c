@@ -13,6 +13,7 @@
  * small singular values that squaring would spoil). */
 #include "portnet.h"
 #include "small_matrix.h"
+#include "storage.h"
 
 #include <complex.h>
 #include <float.h>
@@ -230,8 +231,9 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	if (!finite_all(G, 2 * (size_t)ny * (size_t)nu))
 		return PN_EARG;
 	int k = ny < nu ? ny : nu, r = ny < nu ? nu : ny;
+	int failed = 0;
 	double complex *W = work ? (double complex *)work
-	                         : malloc(sizeof(double) * pn_sigma_work_size(ny, nu));
+	                         : pni_storage_alloc(pn_sigma_work_size(ny, nu), sizeof(double), &failed);
 	if (!W)
 		return PN_ENOMEM;
 	double complex *H = W + (size_t)r * k, *v = H + (size_t)k * k, *w = v + k;
@@ -252,6 +254,6 @@ int pn_sigma_max(int ny, int nu, const double *G, double *smax, double *work)
 	}
 	*smax = ldexp(value, exponent);
 	if (!work)
-		free(W);
+		pni_storage_free(W);
 	return isfinite(*smax) ? PN_OK : PN_ELAPACK;   /* never a silent inf */
 }

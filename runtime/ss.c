@@ -32,11 +32,6 @@ static int ss_ok(const pn_ss *s)
 	       && matrix_ok(s->C, s->ny, s->nx) && matrix_ok(s->D, s->ny, s->nu);
 }
 
-/* Zeroed storage for n doubles; NULL for n = 0, which missing() does not count as a failure. */
-static double *zeros(size_t n) { return n ? calloc(n, sizeof(double)) : NULL; }
-
-static int missing(const void *p, size_t n) { return p == NULL && n > 0; }
-
 /* m + off, except that an empty (NULL) matrix stays NULL: NULL + 0 is undefined. */
 static double *offset(double *m, size_t off) { return m ? m + off : m; }
 static const double *coffset(const double *m, size_t off) { return m ? m + off : m; }
@@ -70,12 +65,12 @@ int pn_ss_create(pn_ss *sys, int nx, int nu, int ny)
 	memset(sys, 0, sizeof *sys);
 	if (nx < 0 || nu < 0 || ny < 0)
 		return PN_EARG;
-	sys->A = zeros(count(nx, nx));
-	sys->B = zeros(count(nx, nu));
-	sys->C = zeros(count(ny, nx));
-	sys->D = zeros(count(ny, nu));
-	if (missing(sys->A, count(nx, nx)) || missing(sys->B, count(nx, nu))
-	    || missing(sys->C, count(ny, nx)) || missing(sys->D, count(ny, nu))) {
+	int failed = 0;
+	sys->A = pni_storage_alloc(count(nx, nx), sizeof(double), &failed);
+	sys->B = pni_storage_alloc(count(nx, nu), sizeof(double), &failed);
+	sys->C = pni_storage_alloc(count(ny, nx), sizeof(double), &failed);
+	sys->D = pni_storage_alloc(count(ny, nu), sizeof(double), &failed);
+	if (failed) {
 		pn_ss_destroy(sys);
 		return PN_ENOMEM;
 	}
@@ -89,10 +84,10 @@ void pn_ss_destroy(pn_ss *sys)
 {
 	if (sys == NULL)
 		return;
-	free(sys->A);
-	free(sys->B);
-	free(sys->C);
-	free(sys->D);
+	pni_storage_free(sys->A);
+	pni_storage_free(sys->B);
+	pni_storage_free(sys->C);
+	pni_storage_free(sys->D);
 	memset(sys, 0, sizeof *sys);
 }
 
@@ -116,8 +111,10 @@ int pn_ss_append(pn_ss *out, const pn_ss *a, const pn_ss *b)
 		return PN_EARG;
 	pn_ss s;
 	int status = pn_ss_create(&s, a->nx + b->nx, a->nu + b->nu, a->ny + b->ny);
-	if (status)
+	if (status) {
+		memset(out, 0, sizeof *out);
 		return status;
+	}
 	/* The b blocks start at row/column offsets (a->nx, a->nu, a->ny). */
 	copy_block(a->nx, a->nx, a->A, a->nx, s.A, s.nx);
 	copy_block(b->nx, b->nx, b->A, b->nx, offset(s.A, a->nx + count(s.nx, a->nx)), s.nx);
@@ -209,8 +206,9 @@ static void gather_channel(const pn_ss *sys, const int *in_idx, const int *out_i
 /* S = -D22^-1 rhs, after the rcond check; S overwrites rhs. */
 static int solve_channel(int k, int ncols, double *D22, double *rhs, double *rcond)
 {
-	lapack_int *ipiv = malloc(sizeof *ipiv * (size_t)k);
-	if (ipiv == NULL)
+	int failed = 0;
+	lapack_int *ipiv = pni_storage_alloc((size_t)k, sizeof *ipiv, &failed);
+	if (failed)
 		return PN_ENOMEM;
 	int status = lu_rcond(k, D22, ipiv, rcond);
 	if (status == PN_OK && *rcond < PN_RCOND_TOL)
@@ -218,7 +216,7 @@ static int solve_channel(int k, int ncols, double *D22, double *rhs, double *rco
 	if (status == PN_OK)
 		status = from_lapack(LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', k, ncols, D22, k, ipiv,
 		                                    rhs, k));
-	free(ipiv);
+	pni_storage_free(ipiv);
 	for (size_t i = 0; status == PN_OK && i < count(k, ncols); i++)
 		rhs[i] = -rhs[i];
 	return status;
@@ -250,10 +248,11 @@ int pn_ss_invert_channels(const pn_ss *sys, const int *in_idx, const int *out_id
 		return pn_ss_copy(out, sys);
 	}
 	int ncols = sys->nx + sys->nu;
-	double *D22 = malloc(sizeof(double) * count(k, k));
-	double *S = malloc(sizeof(double) * count(k, ncols));
+	int failed = 0;
+	double *D22 = pni_storage_alloc(count(k, k), sizeof(double), &failed);
+	double *S = pni_storage_alloc(count(k, ncols), sizeof(double), &failed);
 	pn_ss res = {0};
-	int status = D22 && S ? PN_OK : PN_ENOMEM;
+	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK) {
 		gather_channel(sys, in_idx, out_idx, k, D22, S);
 		status = solve_channel(k, ncols, D22, S, &rc);
@@ -266,8 +265,8 @@ int pn_ss_invert_channels(const pn_ss *sys, const int *in_idx, const int *out_id
 		place_inverted_outputs(&res, out_idx, k, S);
 		*out = res;
 	}
-	free(D22);
-	free(S);
+	pni_storage_free(D22);
+	pni_storage_free(S);
 	if (rcond)
 		*rcond = rc;
 	return status;
@@ -325,13 +324,14 @@ int pn_ss_interconnect(const pn_ss *sys, const double *M, const double *N, const
 		return PN_EARG;
 	memset(out, 0, sizeof *out);
 	int nx = sys->nx, nu = sys->nu, ny = sys->ny;
-	double *DM = zeros(count(ny, ny)), *E = zeros(count(ny, ny));
-	double *Y = zeros(count(ny, nx + nw)), *BM = zeros(count(nx, ny));
-	lapack_int *ipiv = malloc(sizeof *ipiv * (size_t)ld(ny));
+	int failed = 0;
+	double *DM = pni_storage_alloc(count(ny, ny), sizeof(double), &failed);
+	double *E = pni_storage_alloc(count(ny, ny), sizeof(double), &failed);
+	double *Y = pni_storage_alloc(count(ny, nx + nw), sizeof(double), &failed);
+	double *BM = pni_storage_alloc(count(nx, ny), sizeof(double), &failed);
+	lapack_int *ipiv = pni_storage_alloc((size_t)ld(ny), sizeof *ipiv, &failed);
 	pn_ss res = {0};
-	int status = missing(DM, count(ny, ny)) || missing(E, count(ny, ny)) || !ipiv
-	             || missing(Y, count(ny, nx + nw)) || missing(BM, count(nx, ny))
-	             ? PN_ENOMEM : PN_OK;
+	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK) {
 		mul_add(ny, ny, nu, sys->D, ny, M, nu, DM, ny);
 		status = loop_factor(ny, DM, E, ipiv, &rc);
@@ -350,11 +350,11 @@ int pn_ss_interconnect(const pn_ss *sys, const double *M, const double *N, const
 		close_loop(sys, M, N, P, Q, nw, nz, Y, BM, &res);
 		*out = res;
 	}
-	free(DM);
-	free(E);
-	free(Y);
-	free(BM);
-	free(ipiv);
+	pni_storage_free(DM);
+	pni_storage_free(E);
+	pni_storage_free(Y);
+	pni_storage_free(BM);
+	pni_storage_free(ipiv);
 	if (rcond)
 		*rcond = rc;
 	return status;

@@ -34,6 +34,7 @@
  * order there: a relative error (PEAK_XTOL/ζ)² in the peak value, 1e-14 at ζ = 1e-3).
  * The largest refined value is the peak; a band edge can be the peak. */
 #include "portnet.h"
+#include "storage.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -73,15 +74,16 @@ typedef struct {       /* per worker: buffers for one point */
 static int buffers_init(PointBuffers *b, int ny, int nu)
 {
 	size_t g = 2 * (size_t)ny * (size_t)nu;
-	b->G = malloc(sizeof(double) * (g ? g : 1));
-	b->work = malloc(sizeof(double) * (pn_sigma_work_size(ny, nu) + 1));
-	return b->G && b->work ? PN_OK : PN_ENOMEM;
+	int failed = 0;
+	b->G = pni_storage_alloc(g ? g : 1, sizeof(double), &failed);
+	b->work = pni_storage_alloc(pn_sigma_work_size(ny, nu) + 1, sizeof(double), &failed);
+	return failed ? PN_ENOMEM : PN_OK;
 }
 
 static void buffers_free(PointBuffers *b)
 {
-	free(b->G);
-	free(b->work);
+	pni_storage_free(b->G);
+	pni_storage_free(b->work);
 }
 
 /* G at omega by the chosen path, then reduced to what was asked. */
@@ -221,7 +223,8 @@ static void *worker(void *arg)
  * back to the calling thread alone when no thread can be started. */
 static void run_workers(Sweep *s, int threads)
 {
-	pthread_t *ids = malloc(sizeof *ids * (size_t)threads);
+	int failed = 0;   /* without the array, no worker: the calling thread does it all */
+	pthread_t *ids = pni_storage_alloc((size_t)threads, sizeof *ids, &failed);
 	int started = 0;
 	for (int t = 1; ids && t < threads; t++)
 		started += pthread_create(&ids[started], NULL, worker, s) == 0;
@@ -229,7 +232,7 @@ static void run_workers(Sweep *s, int threads)
 	worker(s);
 	for (int t = 0; t < started; t++)
 		pthread_join(ids[t], NULL);
-	free(ids);
+	pni_storage_free(ids);
 }
 
 /* Items: one per model when there are enough models to keep every thread busy, else
@@ -241,8 +244,9 @@ static int make_items(Sweep *s, int n_models, int threads, int dense)
 	if (blocks > s->n_freq)
 		blocks = s->n_freq > 0 ? s->n_freq : 1;
 	s->n_items = n_models * blocks;
-	s->items = calloc((size_t)s->n_items, sizeof *s->items);
-	if (!s->items)
+	int failed = 0;
+	s->items = pni_storage_alloc((size_t)s->n_items, sizeof *s->items, &failed);
+	if (failed)
 		return PN_ENOMEM;
 	for (int m = 0, i = 0; m < n_models; m++)
 		for (int c = 0; c < blocks; c++, i++) {
@@ -258,7 +262,7 @@ static void free_items(Sweep *s)
 {
 	for (int i = 0; s->items && i < s->n_items; i++)
 		pn_fr_destroy(s->items[i].fr);
-	free(s->items);
+	pni_storage_free(s->items);
 }
 
 static int models_ok(int n_models, const pn_ss *models)
@@ -398,9 +402,10 @@ static int augmented_grid(const pn_ss *sys, int n, const double *omega, double *
 	int nx = sys->nx, m = n, undamped = 0;
 	memcpy(grid, omega, sizeof(double) * (size_t)n);
 	if (nx > 0) {
-		double *a = malloc(sizeof(double) * (size_t)nx * (size_t)nx);
-		double *w = malloc(sizeof(double) * 2 * (size_t)nx);
-		int status = a && w ? PN_OK : PN_ENOMEM;
+		int failed = 0;
+		double *a = pni_storage_alloc((size_t)nx * (size_t)nx, sizeof(double), &failed);
+		double *w = pni_storage_alloc(2 * (size_t)nx, sizeof(double), &failed);
+		int status = failed ? PN_ENOMEM : PN_OK;
 		if (!status) {
 			memcpy(a, sys->A, sizeof(double) * (size_t)nx * (size_t)nx);
 			status = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', nx, a, nx, w, w + nx, NULL, 1,
@@ -417,8 +422,8 @@ static int augmented_grid(const pn_ss *sys, int n, const double *omega, double *
 		}
 		if (!status && undamped)
 			status = PN_EPOLE;
-		free(a);
-		free(w);
+		pni_storage_free(a);
+		pni_storage_free(w);
 		if (status)
 			return status;
 	}
@@ -485,9 +490,10 @@ static int peak_job_init(PeakJob *j, const pn_ss *sys, int n, const double *omeg
 {
 	memset(j, 0, sizeof *j);
 	j->g = (Gain){NULL, sys->ny, sys->nu, out, in, {NULL, NULL}, 0.0};
-	j->grid = malloc(sizeof(double) * (size_t)(n + sys->nx));
-	j->gains = malloc(sizeof(double) * (size_t)(n + sys->nx));
-	int status = j->grid && j->gains ? buffers_init(&j->g.b, sys->ny, sys->nu) : PN_ENOMEM;
+	int failed = 0;
+	j->grid = pni_storage_alloc((size_t)(n + sys->nx), sizeof(double), &failed);
+	j->gains = pni_storage_alloc((size_t)(n + sys->nx), sizeof(double), &failed);
+	int status = failed ? PN_ENOMEM : buffers_init(&j->g.b, sys->ny, sys->nu);
 	if (!status)
 		status = pn_fr_create(&j->g.fr, sys);
 	if (!status && out >= 0)
@@ -501,8 +507,8 @@ static void peak_job_free(PeakJob *j)
 {
 	pn_fr_destroy(j->g.fr);
 	buffers_free(&j->g.b);
-	free(j->grid);
-	free(j->gains);
+	pni_storage_free(j->grid);
+	pni_storage_free(j->gains);
 }
 
 static int peak_args_ok(int n_models, const pn_ss *models, int n, const double *omega,
@@ -530,19 +536,21 @@ int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *o
 	    || !w_peak || !g_peak)
 		return PN_EARG;
 	int out = opts->out, in = opts->in, threads = opts->threads;
-	PeakQueue q = {calloc((size_t)n_models, sizeof(PeakJob)), n_models, 0, PTHREAD_MUTEX_INITIALIZER};
-	if (!q.jobs)
+	int failed = 0;
+	PeakQueue q = {pni_storage_alloc((size_t)n_models, sizeof(PeakJob), &failed), n_models, 0,
+	               PTHREAD_MUTEX_INITIALIZER};
+	if (failed)
 		return PN_ENOMEM;
 	for (int m = 0; m < n_models; m++)
 		q.jobs[m].status = peak_job_init(&q.jobs[m], &models[m], n_freq, omega, out, in);
 	int started = 0, nt = threads < n_models ? threads : n_models;
-	pthread_t *ids = malloc(sizeof *ids * (size_t)nt);
+	pthread_t *ids = pni_storage_alloc((size_t)nt, sizeof *ids, &failed);   /* NULL: no worker */
 	for (int t = 1; ids && t < nt; t++)
 		started += pthread_create(&ids[started], NULL, peak_worker, &q) == 0;
 	peak_worker(&q);
 	for (int t = 0; t < started; t++)
 		pthread_join(ids[t], NULL);
-	free(ids);
+	pni_storage_free(ids);
 	int status = PN_OK;
 	for (int m = 0; m < n_models; m++) {
 		PeakJob *j = &q.jobs[m];
@@ -558,6 +566,6 @@ int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *o
 		peak_job_free(j);
 	}
 	pthread_mutex_destroy(&q.lock);
-	free(q.jobs);
+	pni_storage_free(q.jobs);
 	return status;
 }
