@@ -1,6 +1,15 @@
 /* main.c — portnet's entry point: options, then one command; each command runs the pipeline
  * parse -> resolve -> causality -> assemble -> (analyse | emit). Exit status: 0 ok, 1 the
- * model or the input is wrong (diagnostics printed), 2 bad usage. */
+ * model or the input is wrong (diagnostics printed), 2 bad usage.
+ *
+ * One table says which options exist (options[]) and one which command takes which
+ * (commands[]); parsing, `portnet --help` and `portnet CMD --help` all read them, so an
+ * option a command does not read is refused instead of silently ignored. docs/portnet.1 and
+ * README.md list the same (tests/golden/help.sh compares them with the tables). */
+#include <ctype.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,81 +17,239 @@
 #include "cli.h"
 #include "portnet.h"
 
+/* ---- the options ---------------------------------------------------------------------------- */
 
-static const char usage[] =
-	"usage: portnet COMMAND FILE [options]\n"
-	"\n"
-	"commands:\n"
-	"  check FILE [--dump=resolved]   parse and resolve: element inventory, rigid totals\n"
-	"  info  FILE [--json]            states, inputs, outputs, each element's form and inversions\n"
-	"  modes FILE [--vary P=A:STEP:B] [--format table|csv]\n"
-	"                                 frequencies, damping and dominant states of the model\n"
-	"  sweep FILE --from IN --to OUT --freq START:STOP:N[:log|:lin] [--sigma | --channel I,J]\n"
-	"        [--peak] [--vary P=A:STEP:B] [--plot FILE.svg]\n"
-	"                                 frequency response (Hz): singular values, one channel\n"
-	"                                 (input I of IN, output J of OUT), or the peak gain\n"
-	"  campbell FILE --vary P=A:STEP:B [--band FMIN:FMAX] [--plot FILE.svg]\n"
-	"                                 modes against a parameter, tracked; whirl sense\n"
-	"  export FILE --format m|json [--from IN --to OUT]\n"
-	"                                 the model as an Octave/MATLAB script or JSON\n"
-	"  compare A.csv B.csv [--rtol R] [--atol A]\n"
-	"                                 numeric comparison of two CSV files\n"
-	"  run FILE [--analysis NAME]     the netlist's analysis blocks, each writing the files it\n"
-	"                                 names (in the current directory)\n"
-	"  pointing FILE [--analysis NAME] [-o CSV] [--plot SVG]\n"
-	"                                 RPE budget per axis (margin, PASS/FAIL) and harmonic response\n"
-	"  emit-c FILE -o DIR/NAME [--runtime-param P]...\n"
-	"                                 DIR/NAME.h + DIR/NAME.c: the model as self-contained C99;\n"
-	"                                 each P (affine, like Omega) stays a run-time parameter\n"
-	"\n"
-	"options:\n"
-	"  --param NAME=VALUE   override a top-level param (VALUE may carry a unit: 2400rpm;\n"
-	"                       a bare number is in the param's declared unit)\n"
-	"  -o FILE              write the result to FILE (whole or not at all; - is stdout)\n"
-	"  --force              run a sweep past the soft limits (1000 --vary values, 100000 frequencies)\n"
-	"  --plot FILE.svg      draw the result with gnuplot (sweep, campbell; run --analysis)\n"
-	"  --threads N          worker threads for sweeps (default: one per processor;\n"
-	"                       the results do not depend on it)\n"
-	"  --help, --version\n";
+enum {
+	OPT_END, OPT_PARAM, OPT_OUTPUT, OPT_PLOT, OPT_VARY, OPT_FORCE, OPT_THREADS, OPT_FORMAT,
+	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
+	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, N_OPTIONS
+};
 
-static int usage_error(const char *fmt, const char *arg)
+typedef struct {
+	const char *name;          /* as typed: "--param", "-o" */
+	const char *metavar;       /* NULL: a flag */
+	const char *help;          /* the line `portnet CMD --help` prints, unless CMD says its own */
+	int (*set)(Options *opt, const char *value);   /* NULL: stored at offset */
+	size_t offset;             /* a const char * field, or an int field for a flag */
+} OptionDef;
+
+static int set_param(Options *opt, const char *value);
+static int set_runtime_param(Options *opt, const char *value);
+static int set_threads(Options *opt, const char *value);
+static int set_vary(Options *opt, const char *value);
+
+#define FIELD(f) offsetof(Options, f)
+static const OptionDef options[N_OPTIONS] = {
+	[OPT_PARAM] = {"--param", "NAME=VALUE", "override a top-level param (repeatable; a bare number is in "
+	               "its declared unit)", set_param, 0},
+	[OPT_OUTPUT] = {"-o", "FILE", "write the result there, whole or not at all (- is stdout)", NULL, FIELD(output)},
+	[OPT_PLOT] = {"--plot", "FILE.svg", "draw the result with gnuplot", NULL, FIELD(plot)},
+	[OPT_VARY] = {"--vary", "P=A:STEP:B", "one result per value of the top-level param P", set_vary, 0},
+	[OPT_FORCE] = {"--force", NULL, "run past the soft limits (1000 --vary values, 100000 frequencies)", NULL, FIELD(force)},
+	[OPT_THREADS] = {"--threads", "N", "worker threads (default: one per processor; the results "
+	                 "do not depend on it)", set_threads, 0},
+	[OPT_FORMAT] = {"--format", "FMT", "output format", NULL, FIELD(format)},
+	[OPT_DUMP] = {"--dump", "STAGE", "print the state after a pass", NULL, FIELD(dump)},
+	[OPT_JSON] = {"--json", NULL, "as JSON", NULL, FIELD(json)},
+	[OPT_FROM] = {"--from", "IN", "the input group", NULL, FIELD(from)},
+	[OPT_TO] = {"--to", "OUT", "the output group", NULL, FIELD(to)},
+	[OPT_FREQ] = {"--freq", "START:STOP:N[:log|:lin]", "frequencies in Hz (or with a unit: 1kHz); log "
+	              "spacing by default", NULL, FIELD(freq)},
+	[OPT_SIGMA] = {"--sigma", NULL, "the singular values (the default)", NULL, FIELD(sigma)},
+	[OPT_CHANNEL] = {"--channel", "I,J", "one channel: input I of IN to output J of OUT (1-based)", NULL, FIELD(channel)},
+	[OPT_PEAK] = {"--peak", NULL, "one row per param value: the peak gain, refined around every peak", NULL, FIELD(peak)},
+	[OPT_BAND] = {"--band", "FMIN:FMAX", "only the modes in this band (Hz unless a unit is given)", NULL, FIELD(band)},
+	[OPT_ANALYSIS] = {"--analysis", "NAME", "only the analysis block NAME", NULL, FIELD(analysis)},
+	[OPT_RTOL] = {"--rtol", "R", "relative tolerance (default 1e-9)", NULL, FIELD(rtol)},
+	[OPT_ATOL] = {"--atol", "A", "absolute tolerance (default 0)", NULL, FIELD(atol)},
+	[OPT_RUNTIME_PARAM] = {"--runtime-param", "P", "keep param P (affine, like Omega) a run-time parameter "
+	                       "(repeatable)", set_runtime_param, 0},
+};
+#undef FIELD
+
+/* ---- the commands ----------------------------------------------------------------------------- */
+
+typedef struct {
+	int id;                    /* OPT_*; OPT_END ends a list */
+	int required;              /* outside brackets in the usage line (the command checks it) */
+	const char *metavar, *help;/* NULL: the option's own */
+} CommandOption;
+
+enum { MAX_COMMAND_OPTIONS = 14 };
+
+typedef struct {
+	const char *name;
+	int (*run)(const Options *, Arena *, Diag *);
+	int n_files;               /* 1: a netlist; 2: compare's two CSV files */
+	const char *args;
+	const char *summary;
+	CommandOption options[MAX_COMMAND_OPTIONS];
+} Command;
+
+static const Command commands[] = {
+	{"check", cli_check, 1, "FILE", "parse and resolve: element inventory, rigid totals, analysis blocks read",
+	 {{OPT_DUMP, 0, "resolved", "print the resolved netlist instead of the inventory"},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
+	{"info", cli_info, 1, "FILE", "states, inputs, outputs, each element's form and inversions",
+	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
+	{"modes", cli_modes, 1, "FILE", "frequencies, damping and dominant states of the model",
+	 {{OPT_VARY, 0, NULL, "the modes for each value of the top-level param P"},
+	  {OPT_FORMAT, 0, "table|csv", "a table (the default) or CSV"}, {OPT_FORCE, 0, NULL, "more than 1000 --vary values"},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
+	{"sweep", cli_sweep, 1, "FILE", "frequency response (Hz): singular values, one channel, or the peak gain",
+	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_SIGMA, 0, NULL, NULL},
+	  {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_VARY, 0, NULL, "one curve per value of the top-level param P"},
+	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
+	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
+	{"campbell", cli_campbell, 1, "FILE", "modes against a parameter, tracked from value to value; whirl sense",
+	 {{OPT_VARY, 1, NULL, "the top-level param P and its values"}, {OPT_BAND, 0, NULL, NULL},
+	  {OPT_FORCE, 0, NULL, "more than 1000 --vary values"}, {OPT_PARAM, 0, NULL, NULL},
+	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
+	{"export", cli_export, 1, "FILE", "the model as an Octave/MATLAB script or JSON",
+	 {{OPT_FORMAT, 1, "m|json", "an Octave/MATLAB script or JSON"},
+	  {OPT_FROM, 0, NULL, "keep only the input group IN"}, {OPT_TO, 0, NULL, "keep only the output group OUT"},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
+	{"compare", cli_compare, 2, "A.csv B.csv", "numeric comparison of two CSV files (a golden test)",
+	 {{OPT_RTOL, 0, NULL, NULL}, {OPT_ATOL, 0, NULL, NULL}}},
+	{"run", cli_run, 1, "FILE", "the netlist's analysis blocks, each writing the files it names",
+	 {{OPT_ANALYSIS, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
+	  {OPT_OUTPUT, 0, NULL, "with --analysis: write its CSV file to FILE instead"},
+	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
+	{"pointing", cli_pointing, 1, "FILE", "RPE budget per axis (margin, PASS/FAIL) and harmonic response",
+	 {{OPT_ANALYSIS, 0, NULL, "only the pointing or harmonic block NAME"}, {OPT_PARAM, 0, NULL, NULL},
+	  {OPT_OUTPUT, 0, "FILE.csv", "with --analysis: write its CSV file to FILE.csv instead"},
+	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
+	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",
+	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
+	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}}},
+};
+enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
+
+static const Command *find_command(const char *name)
 {
-	fprintf(stderr, "portnet: ");
-	fprintf(stderr, fmt, arg);
-	fprintf(stderr, "\n(portnet --help lists the commands and options)\n");
-	return EXIT_USAGE;
-}
-
-/* "--name=value" or "--name value": returns the value, advancing *i as needed. */
-static const char *option_value(int argc, char **argv, int *i, const char *name)
-{
-	size_t len = strlen(name);
-	if (strncmp(argv[*i], name, len))
-		return NULL;
-	if (argv[*i][len] == '=')
-		return argv[*i] + len + 1;
-	if (argv[*i][len] == '\0' && *i + 1 < argc)
-		return argv[++*i];
+	for (int i = 0; i < N_COMMANDS; i++)
+		if (!strcmp(commands[i].name, name))
+			return &commands[i];
 	return NULL;
 }
 
-static int add_override(Options *opt, const char *spec)
+static const CommandOption *command_option(const Command *cmd, int id)
+{
+	for (const CommandOption *o = cmd->options; o->id != OPT_END; o++)
+		if (o->id == id)
+			return o;
+	return NULL;
+}
+
+/* ---- help ------------------------------------------------------------------------------------- */
+
+static void print_usage(FILE *fp)
+{
+	fprintf(fp, "usage: portnet COMMAND FILE [options]\n"
+	            "       portnet COMMAND --help    that command's options, one line each\n\ncommands:\n");
+	for (int i = 0; i < N_COMMANDS; i++) {
+		const char *head = commands[i].args;
+		fprintf(fp, "  %-8s %-12s %s\n", commands[i].name, head, commands[i].summary);
+	}
+	fprintf(fp, "\nAn option is written --name VALUE or --name=VALUE; a command refuses the options it\n"
+	            "does not take. Exit status: 0 ok, 1 the netlist, the model or an input is wrong, 2 bad usage.\n"
+	            "  --help, --version\n");
+}
+
+static void print_command_usage(FILE *fp, const Command *cmd)
+{
+	fprintf(fp, "usage: portnet %s %s", cmd->name, cmd->args);
+	int width = 0;
+	for (const CommandOption *o = cmd->options; o->id != OPT_END; o++) {
+		const OptionDef *d = &options[o->id];
+		const char *metavar = o->metavar ? o->metavar : d->metavar;
+		int w = (int)strlen(d->name) + (metavar ? 1 + (int)strlen(metavar) : 0);
+		width = w > width ? w : width;
+		if (o->required)
+			fprintf(fp, " %s%s%s", d->name, metavar ? " " : "", metavar ? metavar : "");
+	}
+	fprintf(fp, " [options]\n%s\n\noptions:\n", cmd->summary);
+	for (const CommandOption *o = cmd->options; o->id != OPT_END; o++) {
+		const OptionDef *d = &options[o->id];
+		const char *metavar = o->metavar ? o->metavar : d->metavar;
+		char head[64];
+		snprintf(head, sizeof head, "%s%s%s", d->name, metavar ? " " : "", metavar ? metavar : "");
+		fprintf(fp, "  %-*s  %s\n", width, head, o->help ? o->help : d->help);
+	}
+}
+
+/* ---- parsing ---------------------------------------------------------------------------------- */
+
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int usage_error(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	fprintf(stderr, "portnet: ");
+	vfprintf(stderr, fmt, ap);
+	fprintf(stderr, "\n(portnet --help lists the commands and options)\n");
+	va_end(ap);
+	return EXIT_USAGE;
+}
+
+/* A value that only strtod reads as a number, and reads as not finite: nan, inf, infinity
+ * (the netlist's expressions have no such words, so the evaluator would call it an unknown
+ * name). Numbers too large for a double are reported by the evaluator itself. */
+static int is_non_finite_word(const char *text)
+{
+	char *end;
+	double v = strtod(text, &end);
+	const char *p = text + (*text == '+' || *text == '-');
+	return end != text && !isfinite(v) && isalpha((unsigned char)*p) && !isalnum((unsigned char)*end)
+	       && *end != '_';
+}
+
+static int set_param(Options *opt, const char *spec)
 {
 	const char *eq = strchr(spec, '=');
 	if (!eq || eq == spec || !eq[1])
 		return usage_error("--param needs NAME=VALUE, got '%s'", spec);
-	if (opt->n_overrides == 64)
-		return usage_error("too many --param options (limit %s)", "64");
+	int cap = (int)sizeof opt->override_names[0] - 1, limit = (int)(sizeof opt->overrides / sizeof opt->overrides[0]);
+	if (eq - spec > cap)
+		return usage_error("--param %.*s...: the name is %d bytes long, more than the limit of %d",
+		                   32, spec, (int)(eq - spec), cap);
+	if (opt->n_overrides == limit)
+		return usage_error("--param %s: more than %d --param options", spec, limit);
+	if (is_non_finite_word(eq + 1))
+		return usage_error("--param %s: '%s' is not a finite number", spec, eq + 1);
 	char *name = opt->override_names[opt->n_overrides];
-	size_t cap = sizeof opt->override_names[0] - 1;
-	size_t len = (size_t)(eq - spec) < cap ? (size_t)(eq - spec) : cap;
-	memcpy(name, spec, len);
-	name[len] = '\0';
+	memcpy(name, spec, (size_t)(eq - spec));
+	name[eq - spec] = '\0';
 	opt->overrides[opt->n_overrides++] = (ParamOverride){name, eq + 1};
 	return 0;
 }
 
-static int parse_threads(Options *opt, const char *v)
+/* --vary NAME=START:STEP:STOP is read against the netlist later (cli_parse_vary); the values
+ * that are not numbers at all are refused here, as for --param. */
+static int set_vary(Options *opt, const char *spec)
+{
+	const char *eq = strchr(spec, '=');
+	for (const char *part = eq; part; part = strchr(part + 1, ':')) {
+		char text[64];
+		size_t len = strcspn(part + 1, ":");
+		snprintf(text, sizeof text, "%.*s", (int)(len < sizeof text ? len : sizeof text - 1), part + 1);
+		if (is_non_finite_word(text))
+			return usage_error("--vary %s: '%s' is not a finite number", spec, text);
+	}
+	opt->vary = spec;
+	return 0;
+}
+
+static int set_runtime_param(Options *opt, const char *value)
+{
+	int limit = (int)(sizeof opt->runtime_params / sizeof opt->runtime_params[0]);
+	if (opt->n_runtime_params == limit)
+		return usage_error("--runtime-param %s: more than %d --runtime-param options", value, limit);
+	opt->runtime_params[opt->n_runtime_params++] = value;
+	return 0;
+}
+
+static int set_threads(Options *opt, const char *v)
 {
 	char *end;
 	long n = strtol(v, &end, 10);
@@ -92,110 +259,154 @@ static int parse_threads(Options *opt, const char *v)
 	return 0;
 }
 
-static int parse_options(int argc, char **argv, Options *opt)
+enum { ARG_OPTION, ARG_WORD, ARG_UNKNOWN, ARG_NO_VALUE, ARG_FLAG_VALUE };
+
+/* What argv[*i] is: an option of the table (*def, *value; *i advanced past a separate
+ * value), a word (the command or a file), or a mistake. Prints nothing. */
+static int classify(int argc, char **argv, int *i, const OptionDef **def, const char **value)
+{
+	const char *a = argv[*i];
+	*def = NULL;
+	*value = NULL;
+	if (a[0] != '-' || a[1] == '\0')
+		return ARG_WORD;
+	for (int k = 1; k < N_OPTIONS; k++) {
+		size_t len = strlen(options[k].name);
+		if (strncmp(a, options[k].name, len) || (a[len] != '\0' && a[len] != '='))
+			continue;
+		*def = &options[k];
+		if (!options[k].metavar)
+			return a[len] ? ARG_FLAG_VALUE : ARG_OPTION;
+		if (a[len] == '=')
+			*value = a + len + 1;
+		else if (*i + 1 < argc)
+			*value = argv[++*i];
+		else
+			return ARG_NO_VALUE;
+		return ARG_OPTION;
+	}
+	return ARG_UNKNOWN;
+}
+
+static int not_taken(const Command *cmd, const OptionDef *def)
+{
+	fprintf(stderr, "portnet: '%s' does not take %s; its options:", cmd->name, def->name);
+	for (const CommandOption *o = cmd->options; o->id != OPT_END; o++)
+		fprintf(stderr, "%s %s", o == cmd->options ? "" : ",", options[o->id].name);
+	fprintf(stderr, "\n(portnet %s --help describes them)\n", cmd->name);
+	return EXIT_USAGE;
+}
+
+static int store(Options *opt, const OptionDef *def, const char *value)
+{
+	if (def->set)
+		return def->set(opt, value) ? EXIT_USAGE : 0;
+	char *field = (char *)opt + def->offset;
+	if (!def->metavar) {
+		*(int *)field = 1;
+		return 0;
+	}
+	if (*(const char **)field)
+		return usage_error("%s is given twice ('%s' and '%s')", def->name, *(const char **)field, value);
+	*(const char **)field = value;
+	return 0;
+}
+
+/* The words after the command are its files. */
+static int add_file(Options *opt, const Command *cmd, const char *word)
+{
+	if (!opt->file)
+		opt->file = word;
+	else if (cmd->n_files == 2 && !opt->file2)
+		opt->file2 = word;
+	else
+		return usage_error("unexpected argument '%s'", word);
+	return 0;
+}
+
+static int parse_options(int argc, char **argv, const Command *cmd, Options *opt)
 {
 	memset(opt, 0, sizeof *opt);
 	for (int i = 1; i < argc; i++) {
-		const char *a = argv[i], *v;
-		if ((v = option_value(argc, argv, &i, "--param"))) {
-			if (add_override(opt, v))
+		const OptionDef *def;
+		const char *value;
+		switch (classify(argc, argv, &i, &def, &value)) {
+		case ARG_WORD:
+			if (!opt->command)
+				opt->command = cmd->name;
+			else if (add_file(opt, cmd, argv[i]))
 				return EXIT_USAGE;
-		} else if ((v = option_value(argc, argv, &i, "--runtime-param"))) {
-			if (opt->n_runtime_params == 16)
-				return usage_error("too many --runtime-param options (limit %s)", "16");
-			opt->runtime_params[opt->n_runtime_params++] = v;
-		} else if ((v = option_value(argc, argv, &i, "--format")))
-			opt->format = v;
-		else if ((v = option_value(argc, argv, &i, "--from")))
-			opt->from = v;
-		else if ((v = option_value(argc, argv, &i, "--to")))
-			opt->to = v;
-		else if ((v = option_value(argc, argv, &i, "--freq")))
-			opt->freq = v;
-		else if ((v = option_value(argc, argv, &i, "--channel")))
-			opt->channel = v;
-		else if ((v = option_value(argc, argv, &i, "--band")))
-			opt->band = v;
-		else if ((v = option_value(argc, argv, &i, "--plot")))
-			opt->plot = v;
-		else if ((v = option_value(argc, argv, &i, "--analysis")))
-			opt->analysis = v;
-		else if ((v = option_value(argc, argv, &i, "--rtol")))
-			opt->rtol = v;
-		else if ((v = option_value(argc, argv, &i, "--atol")))
-			opt->atol = v;
-		else if ((v = option_value(argc, argv, &i, "--threads"))) {
-			if (parse_threads(opt, v))
+			break;
+		case ARG_UNKNOWN:
+			return usage_error("unknown option '%s'", argv[i]);
+		case ARG_NO_VALUE:
+			return usage_error("%s needs a value (%s %s)", def->name, def->name, def->metavar);
+		case ARG_FLAG_VALUE:
+			return usage_error("%s takes no value, got '%s'", def->name, argv[i]);
+		default:
+			if (!command_option(cmd, (int)(def - options)))
+				return not_taken(cmd, def);
+			if (store(opt, def, value))
 				return EXIT_USAGE;
-		} else if (!strcmp(a, "--sigma"))
-			opt->sigma = 1;
-		else if (!strcmp(a, "--peak"))
-			opt->peak = 1;
-		else if ((v = option_value(argc, argv, &i, "--vary")))
-			opt->vary = v;
-		else if (!strncmp(a, "--dump=", 7))
-			opt->dump = a + 7;
-		else if (!strcmp(a, "--force"))
-			opt->force = 1;
-		else if (!strcmp(a, "--json"))
-			opt->json = 1;
-		else if (!strcmp(a, "-o") && i + 1 < argc)
-			opt->output = argv[++i];
-		else if (a[0] == '-' && a[1] != '\0')
-			return usage_error("unknown option '%s'", a);
-		else if (!opt->command)
-			opt->command = a;
-		else if (!opt->file)
-			opt->file = a;
-		else if (!opt->file2 && !strcmp(opt->command, "compare"))
-			opt->file2 = a;
-		else
-			return usage_error("unexpected argument '%s'", a);
+		}
 	}
 	return 0;
 }
 
+/* Before parsing: the command word, and whether --help or --version comes first ('h', 'v'). */
+static const char *scan(int argc, char **argv, int *special)
+{
+	const char *command = NULL;
+	*special = 0;
+	for (int i = 1; i < argc; i++) {
+		const OptionDef *def;
+		const char *value;
+		if (!*special && (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")))
+			*special = 'h';
+		else if (!*special && !strcmp(argv[i], "--version"))
+			*special = 'v';
+		else if (classify(argc, argv, &i, &def, &value) == ARG_WORD && !command)
+			command = argv[i];
+	}
+	return command;
+}
+
 int main(int argc, char **argv)
 {
-	for (int i = 1; i < argc; i++) {
-		if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-			fputs(usage, stdout);
-			return 0;
-		}
-		if (!strcmp(argv[i], "--version")) {
-			puts("portnet " PN_VERSION);
-			return 0;
-		}
+	int special;
+	const char *name = scan(argc, argv, &special);
+	const Command *cmd = name ? find_command(name) : NULL;
+	if (special == 'v') {
+		puts("portnet " PN_VERSION);
+		return 0;
+	}
+	if (!name && special == 'h') {
+		print_usage(stdout);
+		return 0;
+	}
+	if (!name)
+		return usage_error("%s", "no command given");
+	if (!cmd)
+		return usage_error("unknown command '%s'", name);
+	if (special == 'h') {
+		print_command_usage(stdout, cmd);
+		return 0;
 	}
 	Options opt;
-	int status = parse_options(argc, argv, &opt);
+	int status = parse_options(argc, argv, cmd, &opt);
 	if (status)
 		return status;
-	if (!opt.command)
-		return usage_error("%s", "no command given");
-	static const struct {
-		const char *name;
-		int (*run)(const Options *, Arena *, Diag *);
-	} commands[] = {{"check", cli_check}, {"info", cli_info}, {"modes", cli_modes},
-	               {"emit-c", cli_emit_c}, {"sweep", cli_sweep}, {"campbell", cli_campbell},
-	               {"export", cli_export}, {"compare", cli_compare}, {"run", cli_run},
-	               {"pointing", cli_pointing}};
-	for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
-		if (strcmp(opt.command, commands[i].name))
-			continue;
-		if (!opt.file || (!strcmp(opt.command, "compare") && !opt.file2)) {
-			if (!strcmp(opt.command, "compare"))
-				return usage_error("'%s' needs two CSV files", opt.command);
-			return usage_error("'%s' needs a netlist file", opt.command);
-		}
-		Arena arena;
-		Diag diag;
-		arena_init(&arena);
-		diag_init(&diag, stderr);
-		status = commands[i].run(&opt, &arena, &diag);
-		diag_free(&diag);
-		arena_free(&arena);
-		return status;
+	if (!opt.file || (cmd->n_files == 2 && !opt.file2)) {
+		if (cmd->n_files == 2)
+			return usage_error("'%s' needs two CSV files", cmd->name);
+		return usage_error("'%s' needs a netlist file", cmd->name);
 	}
-	return usage_error("unknown command '%s'", opt.command);
+	Arena arena;
+	Diag diag;
+	arena_init(&arena);
+	diag_init(&diag, stderr);
+	status = cmd->run(&opt, &arena, &diag);
+	diag_free(&diag);
+	arena_free(&arena);
+	return status;
 }
