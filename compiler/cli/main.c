@@ -330,7 +330,10 @@ static int parse_options(int argc, char **argv, const Command *cmd, Options *opt
 	for (int i = 1; i < argc; i++) {
 		const OptionDef *def;
 		const char *value;
-		switch (classify(argc, argv, &i, &def, &value)) {
+		int kind = classify(argc, argv, &i, &def, &value);
+		if (def && !command_option(cmd, (int)(def - options)))
+			return not_taken(cmd, def);
+		switch (kind) {
 		case ARG_WORD:
 			if (!opt->command)
 				opt->command = cmd->name;
@@ -344,8 +347,6 @@ static int parse_options(int argc, char **argv, const Command *cmd, Options *opt
 		case ARG_FLAG_VALUE:
 			return usage_error("%s takes no value, got '%s'", def->name, argv[i]);
 		default:
-			if (!command_option(cmd, (int)(def - options)))
-				return not_taken(cmd, def);
 			if (store(opt, def, value))
 				return EXIT_USAGE;
 		}

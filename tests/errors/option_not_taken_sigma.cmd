@@ -1,0 +1,1 @@
+campbell --vary Omega=0:1:2 --sigma

@@ -1,0 +1,1 @@
+pointing --threads 2
