@@ -1,0 +1,1 @@
+modes --vary Omega=0Hz:1Hz:infinity
