@@ -1,11 +1,36 @@
 /* portnet.h — libportnet, the numerical runtime: linear state-space algebra and analyses.
  *
  * Numbers only: no netlist, no printing, no exit. Every function returns an int status:
- * 0 ok, < 0 bad argument (PN_EARG), > 0 numerical failure; pn_strerror() names it.
+ * 0 ok, < 0 bad argument (PN_EARG), > 0 a failure that is not the caller's: out of memory
+ * (PN_ENOMEM) or numerical; pn_strerror() names it.
  * Matrices are column-major doubles (LAPACK_COL_MAJOR), leading dimension = row count.
  * Ownership: a pn_ss made by pn_ss_create owns its four arrays and is released with
  * pn_ss_destroy; every other buffer passed in is the caller's, and every result is written
- * into a caller-supplied pn_ss or array. */
+ * into a caller-supplied pn_ss or array.
+ *
+ * Threads. The library keeps no global mutable state: a call works on its arguments alone.
+ * These calls use LAPACK (through LAPACKE, and so BLAS): pn_ss_invert_channels and
+ * pn_ss_interconnect (dgetrf, dgecon, dgetrs), pn_modes, pn_modes_vectors and
+ * pn_campbell_step (dgeev), pn_fr_create (dgebal, dgebak, dgehrd, dorghr, dgeev, zgetrf,
+ * zgetri), pn_fr_dense (zgetrf, zgecon, zgetrs) and pn_sigma (zgesvd), with the norms
+ * dlange and zlange beside them; pn_sweep and pn_sweep_peak too, but only on the calling
+ * thread (the workspaces, the poles): their worker threads run plain C. Every other call is
+ * plain C (pn_ss_create, _copy, _append, pn_fr_copy, pn_fr_eval, pn_sigma_small,
+ * pn_sigma_max, pn_mac, pn_whirl_ratio, ...).
+ * The serial OpenBLAS that Debian ships (libopenblas0-serial; 0.3.21 in Debian 12 reports
+ * "SINGLE_THREADED" and imports no pthread function: it is built without locking, and its
+ * buffer pool is shared) must not be entered by two threads at once: call the functions of
+ * the LAPACK list, pn_sweep and pn_sweep_peak included, from one thread at a time. A pthreads
+ * OpenBLAS (libopenblas0-pthread) locks its shared state, so they may run on several threads
+ * at once, each call then perhaps starting OpenBLAS's own threads as well (OpenBLAS advises
+ * OPENBLAS_NUM_THREADS=1 in a program with threads of its own). The plain-C calls may run on
+ * any number of threads at once, each on its own objects. Sharing: a pn_ss that nobody
+ * writes may be read by any number of threads (models are taken as const); a pn_fr is one
+ * thread's at a time (pn_fr_eval and pn_fr_set_path write it), so give each thread its own
+ * with pn_fr_copy, which reads only what pn_fr_eval never writes and may therefore copy a
+ * workspace in use (pn_fr_create, the LAPACK part, runs once); a pn_campbell is stepped by
+ * one thread at a time; pn_sigma_small and pn_sigma_max take a work array per thread (or
+ * NULL: their own). */
 #ifndef PORTNET_H
 #define PORTNET_H
 
