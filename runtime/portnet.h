@@ -330,6 +330,42 @@ int pn_sweep_peak(int n_models, const pn_ss *models, int n_freq, const double *o
                   const pn_sweep_peak_opts *opts, double *w_peak, double *g_peak, int *bad_model,
                   double *bad_omega);
 
+/* ---- extrema of functions of one variable (extremum.c) ------------------------------------
+ * For results that must be the true extremum, not a sample of it: the caller samples on a
+ * grid that resolves the shape (augmented with pn_resonance_points where it knows the
+ * poles), and every local maximum of the samples is refined between its neighbours. */
+
+/* f at x into values[0 .. n_values-1]; returns 0, or a status that stops the search and is
+ * returned as it is. A value that is not finite stops it too (PN_EARG). */
+typedef int (*pn_extremum_fn)(void *ctx, double x, double *values);
+
+typedef struct {
+	int n_values;    /* functions of x (all computed by one call), each maximised on its own */
+	int log_x;       /* 1: refine on log x (a positive grid), 0: on x */
+	double xtol;     /* the final bracket, relative to x (log_x) or to the band's largest |x|,
+	                    on top of sqrt(eps) |u| in the search variable u; 0 is allowed */
+	int max_evals;   /* calls per refinement at most; 0: 200 */
+} pn_extremum_opts;
+
+enum { PN_EXTREMUM_INTERIOR = 0, PN_EXTREMUM_LOWER_EDGE = 1, PN_EXTREMUM_UPPER_EDGE = 2 };
+
+/* The largest value of each function over [grid[0], grid[n-1]], from the caller's samples
+ * values[n_values k + j] = f_j(grid[k]) (grid ascending; ties allowed): every interior local
+ * maximum of the samples is refined by Brent's method between its two neighbours, each edge
+ * between itself and its neighbour; the largest result is x_max[j], f_max[j] (n_values each),
+ * and where[j] (may be NULL) says whether it is a band edge's own value (PN_EXTREMUM_*).
+ * work holds n_values doubles. Accuracy: see extremum.c. */
+int pn_extremum_max(pn_extremum_fn f, void *ctx, const pn_extremum_opts *opts, int n,
+                    const double *grid, const double *values, double *work, double *x_max,
+                    double *f_max, int *where);
+
+/* Points that resolve a resonance at its own scale: center + k half_width for
+ * k = 0, +-1/4, +-1/2, +-1, +-2, +-4, those strictly inside (lo, hi), into points
+ * (PN_RESONANCE_POINTS at most); returns how many. For a pole lambda of a frequency
+ * response: center Im lambda, half_width |Re lambda|. */
+#define PN_RESONANCE_POINTS 11
+int pn_resonance_points(double center, double half_width, double lo, double hi, double *points);
+
 #ifdef __cplusplus
 }
 #endif
