@@ -4,6 +4,7 @@
  * and W_RPE's closed form, both as the report computes it and as the rpe_filter block
  * realises it. */
 #include <complex.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "assert_close.h"
@@ -187,6 +188,270 @@ static void test_rpe_filter_block(void **s)
 	arena_free(&arena);
 }
 
+/* ---- extrema against an independent dense search -------------------------------------------
+ * The margins and the worst speeds `portnet pointing` prints are found by Brent's method on
+ * a grid augmented at every pole (cli_pointing.c). Here the same extrema by brute force: a
+ * dense log grid over the band, 801 (121 on the paper's loop) points across +-20 half-widths
+ * of every pole, and the best
+ * samples polished by zooming grids (41 points, ten times narrower each round, down to 1e-14
+ * of the frequency). Agreement asked: 1e-9 relative on the value (the target is 1e-6;
+ * measured 4e-16 on the oscillators), 1e-7 on where it is. */
+typedef double (*Curve)(void *ctx, double x);
+
+static double zoom(Curve f, void *ctx, double x, double h, double *fx)
+{
+	double best = f(ctx, x);
+	for (; h > 1e-14 * fabs(x); h /= 10) {
+		double x0 = x;
+		for (int k = -20; k <= 20; k++) {
+			double v = f(ctx, x0 + k * h / 10);
+			if (v > best)
+				best = v, x = x0 + k * h / 10;
+		}
+	}
+	*fx = best;
+	return x;
+}
+
+/* The largest value of f on [lo, hi] (log grid n points) and on the windows
+ * [c - 20 w, c + 20 w] around each (c, w) in centers; the five best local samples polished. */
+static double dense_max(Curve f, void *ctx, double lo, double hi, int n, const double *centers, int n_centers, int half,
+                        double *at)
+{
+	int cap = n + (2 * half + 1) * n_centers, m = 0;
+	double *x = malloc(sizeof(double) * (size_t)cap), *v = malloc(sizeof(double) * (size_t)cap);
+	assert_non_null(x);
+	assert_non_null(v);
+	for (int k = 0; k < n; k++)
+		x[m++] = lo * pow(hi / lo, (double)k / (n - 1));
+	for (int c = 0; c < n_centers; c++)
+		for (int k = -half; k <= half; k++) {
+			double xk = centers[2 * c] + k * centers[2 * c + 1] * 20 / half;
+			if (xk > lo && xk < hi)
+				x[m++] = xk;
+		}
+	for (int i = 1; i < m; i++)   /* insertion sort: the windows go in among the grid */
+		for (int j = i; j > 0 && x[j] < x[j - 1]; j--) {
+			double t = x[j];
+			x[j] = x[j - 1];
+			x[j - 1] = t;
+		}
+	for (int k = 0; k < m; k++)
+		v[k] = f(ctx, x[k]);
+	double best = -1;
+	for (int round = 0; round < 5; round++) {   /* the five largest local maxima */
+		int top = -1;
+		for (int k = 0; k < m; k++) {
+			int local = (k == 0 || v[k] >= v[k - 1]) && (k == m - 1 || v[k] >= v[k + 1]);
+			if (local && v[k] >= 0 && (top < 0 || v[k] > v[top]))
+				top = k;
+		}
+		if (top < 0)
+			break;
+		double h = fmax(top > 0 ? x[top] - x[top - 1] : 0, top + 1 < m ? x[top + 1] - x[top] : 0), fx;
+		double xp = zoom(f, ctx, x[top], h, &fx);
+		if (xp >= lo && xp <= hi && fx > best)
+			best = fx, *at = xp;
+		if (x[top] == lo || x[top] == hi)   /* an edge: its own value when nothing inside beats it */
+			if (f(ctx, x[top]) >= best)
+				best = f(ctx, x[top]), *at = x[top];
+		v[top] = -2;
+	}
+	free(x);
+	free(v);
+	return best;
+}
+
+/* The oscillators of tests/unit/data/sdof_pointing.pn, in closed form. */
+typedef struct {
+	int axis;                  /* 0, 1, 2 */
+	int envelope;
+	double speed;              /* rad/s: the fixed normalisation's, and Omega in wy */
+} Sdof;
+
+static const double sdof_coef[5] = {7.85e-6, 7.85e-6, 8e-7, 3.24e-8, 3.24e-8};
+static const double sdof_zeta[3] = {1e-4, 1e-3, 1e-4};
+
+static double sdof_wn(int axis, double omega)
+{
+	return axis == 0 ? 23.247785636564 : axis == 1 ? 75.398223686155 + 0.3 * omega : 251.32741228718;
+}
+
+static double complex sdof_h(int axis, double omega, double w)
+{
+	double wn = sdof_wn(axis, omega);
+	return 1 / (wn * wn - w * w + 2 * I * sdof_zeta[axis] * wn * w);
+}
+
+/* sigma / requirement at hz: the reciprocal of the margin. */
+static double sdof_ratio(void *ctx, double hz)
+{
+	const Sdof *c = ctx;
+	double w = TWO_PI * hz, rate = c->envelope ? w : c->speed;
+	double gain = c->axis == 0 ? sdof_coef[0] : c->axis == 1 ? sdof_coef[3] : hypot(sdof_coef[2], sdof_coef[4]);
+	return gain * rate * rate * cabs(sdof_h(c->axis, c->speed, w)) * cabs(rpe_closed_form(0.1, w)) / 1e-8;
+}
+
+static const Block *block_named(const Netlist *net, const char *name)
+{
+	for (int i = 0; i < net->n_analyses; i++)
+		if (!strcmp(net->analyses[i]->name, name))
+			return net->analyses[i];
+	fail_msg("no analysis %s", name);
+	return NULL;
+}
+
+/* The 1000-point grid of the block: its smallest sampled margin (to show what it misses). */
+static double grid_margin(Curve f, void *ctx)
+{
+	double best = 0;
+	for (int k = 0; k < 1000; k++)
+		best = fmax(best, f(ctx, 0.01 * pow(1e5, k / 999.0)));
+	return 1 / best;
+}
+
+static void test_margins_of_oscillators(void **s)
+{
+	(void)s;
+	Compiled c;
+	compile_at(&c, "tests/unit/data/sdof_pointing.pn", "10 Hz");
+	static const char *const blocks[2] = {"fixed", "envelope"};
+	for (int e = 0; e < 2; e++) {
+		double margin[3], at[3];
+		int where[3];
+		assert_int_equal(cli_pointing_margins(&c.arena, &c.diag, &c.net, block_named(&c.net, blocks[e]), &c.model,
+		                                      TWO_PI * 10, margin, at, where), 0);
+		for (int a = 0; a < 3; a++) {
+			Sdof sd = {a, e, TWO_PI * 10};
+			double wn = sdof_wn(a, sd.speed) / TWO_PI, centre[2] = {wn, sdof_zeta[a] * wn}, x;
+			double want = 1 / dense_max(sdof_ratio, &sd, 0.01, 1000, 20001, centre, 1, 400, &x);
+			assert_close(margin[a], want, 1e-9, 0);
+			assert_close(at[a], x, 1e-7, 0);
+			assert_int_equal(where[a], PN_EXTREMUM_INTERIOR);
+			assert_true(grid_margin(sdof_ratio, &sd) > 3 * want);   /* the grid alone misses it */
+		}
+	}
+	release(&c);
+}
+
+/* The fundamental's amplitude against speed, the model re-made at each speed. */
+static double sdof_theta(void *ctx, double hz)
+{
+	const Sdof *c = ctx;
+	double W = TWO_PI * hz;
+	double gain = c->axis == 0 ? sdof_coef[0] : c->axis == 1 ? sdof_coef[3] : hypot(0.2 * sdof_coef[0], sdof_coef[3]);
+	return gain * W * W * cabs(sdof_h(c->axis, W, W));
+}
+
+/* x and z in closed form: the peak of W^2 |H(jW)| is 1 / (2 zeta sqrt(1 - zeta^2)) at
+ * W = wn / sqrt(1 - 2 zeta^2); y, whose mode the speed stiffens, by the dense search. */
+static void test_worst_speed_of_oscillators(void **s)
+{
+	(void)s;
+	Compiled c;
+	compile_at(&c, "tests/unit/data/sdof_pointing.pn", "10 Hz");
+	Options opt = {0};
+	opt.file = "tests/unit/data/sdof_pointing.pn";
+	double worst[3], at[3];
+	int where[3];
+	assert_int_equal(cli_pointing_harmonic_worst(&opt, &c.arena, &c.diag, &c.net, block_named(&c.net, "speeds"), worst,
+	                                             at, where), 0);
+	for (int a = 0; a < 3; a += 2) {
+		double z = sdof_zeta[a], gain = a == 0 ? sdof_coef[0] : hypot(0.2 * sdof_coef[0], sdof_coef[3]);
+		assert_close(worst[a], gain / (2 * z * sqrt(1 - z * z)), 1e-9, 0);
+		assert_close(at[a], sdof_wn(a, 0) / sqrt(1 - 2 * z * z), 1e-7, 0);
+	}
+	Sdof sd = {1, 0, 0};
+	double crossing = 75.398223686155 / 0.7 / TWO_PI, centre[2] = {crossing, 1e-3 * crossing / 0.7}, x;
+	double want = dense_max(sdof_theta, &sd, 1, 50, 20001, centre, 1, 400, &x);
+	assert_close(worst[1], want, 1e-9, 0);
+	assert_close(at[1] / TWO_PI, x, 1e-7, 0);
+	for (int a = 0; a < 3; a++)
+		assert_int_equal(where[a], PN_EXTREMUM_INTERIOR);
+	release(&c);
+}
+
+/* The paper's loop (netlists/pointing.pn at Omega = 10 Hz): sigma_a / requirement from
+ * portnet's frequency response (the direct path), searched by brute force. */
+typedef struct {
+	pn_fr *fr;
+	const Model *m;
+	const SignalGroup *d, *theta;
+	int axis, envelope;
+	double speed, G[2 * 64 * 64];
+} Loop;
+
+static const double paper_coef[5] = {7.85e-6, 7.85e-6, 8e-7, 3.24e-8, 3.24e-8};
+
+static double loop_ratio(void *ctx, double hz)
+{
+	Loop *l = ctx;
+	double w = TWO_PI * hz, rate = l->envelope ? w : l->speed, s2 = 0, rcond;
+	assert_int_equal(pn_fr_eval(l->fr, w, l->G, &rcond), 0);
+	for (int j = 0; j < 5; j++) {
+		size_t k = 2 * ((size_t)(l->theta->offset + l->axis) + (size_t)l->m->sys.ny * (size_t)(l->d->offset + j));
+		double g = paper_coef[j] * rate * rate * hypot(l->G[k], l->G[k + 1]);
+		s2 += g * g;
+	}
+	return sqrt(s2) * cabs(rpe_closed_form(0.1, w)) / 1e-8;
+}
+
+/* Every pole inside the band as (Im lambda, |Re lambda|) in Hz. */
+static int pole_windows(const Model *m, double lo, double hi, double *centers)
+{
+	pn_mode modes[128];
+	int count, n = 0;
+	assert_int_equal(pn_modes(&m->sys, modes, &count), 0);
+	for (int i = 0; i < count; i++)
+		if (modes[i].im > 0 && modes[i].im / TWO_PI > lo && modes[i].im / TWO_PI < hi) {
+			centers[2 * n] = modes[i].im / TWO_PI;
+			centers[2 * n + 1] = fabs(modes[i].re) / TWO_PI;
+			n++;
+		}
+	return n;
+}
+
+/* The issue's case: axis z's smallest margin is at the 3.76 Hz antenna mode (damping 1e-3,
+ * 0.008 Hz wide), where the 1000-point grid has 0.04 Hz between points: 7.13, not the grid's
+ * 25.25 at 221 Hz. Both normalisations, all three axes, against the dense search (measured:
+ * within 9e-16 of it). */
+static void test_margins_of_paper_loop(void **s)
+{
+	(void)s;
+	Compiled c;
+	compile_at(&c, "netlists/pointing.pn", "10 Hz");
+	double centers[2 * 128];
+	int n_centers = pole_windows(&c.model, 0.01, 1000, centers);
+	static const char *const blocks[2] = {"rpe_fixed", "rpe"};
+	Loop *l = calloc(1, sizeof *l);
+	assert_non_null(l);
+	l->m = &c.model;
+	l->d = group(c.model.inputs, c.model.n_inputs, "d");
+	l->theta = group(c.model.outputs, c.model.n_outputs, "theta");
+	l->speed = TWO_PI * 10;
+	assert_int_equal(pn_fr_create(&l->fr, &c.model.sys), 0);
+	assert_int_equal(pn_fr_set_path(l->fr, PN_FR_PATH_DIRECT), 0);
+	for (int e = 0; e < 2; e++) {
+		double margin[3], at[3];
+		int where[3];
+		assert_int_equal(cli_pointing_margins(&c.arena, &c.diag, &c.net, block_named(&c.net, blocks[e]), &c.model,
+		                                      l->speed, margin, at, where), 0);
+		for (int a = 0; a < 3; a++) {
+			l->axis = a;
+			l->envelope = e;
+			double x, want = 1 / dense_max(loop_ratio, l, 0.01, 1000, 4001, centers, n_centers, 60, &x);
+			assert_close(margin[a], want, 1e-9, 0);
+			assert_close(at[a], x, 1e-6, 0);
+			assert_int_equal(where[a], x == 0.01 ? PN_EXTREMUM_LOWER_EDGE : PN_EXTREMUM_INTERIOR);
+		}
+		if (e)
+			assert_close(margin[2], 7.13, 1e-3, 0);
+	}
+	pn_fr_destroy(l->fr);
+	free(l);
+	release(&c);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -195,6 +460,9 @@ int main(void)
 		cmocka_unit_test(test_stable_over_wheel_speeds),
 		cmocka_unit_test(test_rpe_gain),
 		cmocka_unit_test(test_rpe_filter_block),
+		cmocka_unit_test(test_margins_of_oscillators),
+		cmocka_unit_test(test_worst_speed_of_oscillators),
+		cmocka_unit_test(test_margins_of_paper_loop),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
