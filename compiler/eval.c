@@ -94,6 +94,11 @@ static int eval_unit(EvalEnv *env, const Expr *e, Value *out)
 	int status = units_parse(e->text, &scale, &dim, bad, sizeof bad);
 	if (status == -2)
 		return fail(env, &e->loc, "unit exponent out of range in '%s' (limit 20)", bad);
+	if (status == -3) {
+		diag_error(env->diag, &e->loc, "a dimension exponent of this unit would exceed %d",
+		           DIM_MAX_EXPONENT);
+		return -1;
+	}
 	if (status)
 		return fail(env, &e->loc, "unknown unit '%s'", bad);
 	*out = value_scalar(env->arena, scale, dim);
@@ -122,12 +127,24 @@ static int add_sub(EvalEnv *env, const Expr *e, const Value *a, const Value *b, 
 	return 0;
 }
 
-static void scale_by(const Value *s, const Value *m, int divide, Value *out)
+/* The diagnostic for a product whose dimension would leave the exponent range. */
+static int exponent_range(EvalEnv *env, const Loc *loc, const char *op)
+{
+	diag_error(env->diag, loc, "'%s': a dimension exponent of the result would exceed %d",
+	           op, DIM_MAX_EXPONENT);
+	return -1;
+}
+
+static int scale_by(EvalEnv *env, const Loc *loc, const char *op, const Value *s, const Value *m,
+                    int divide, Value *out)
 {
 	for (int i = 0; i < count(m); i++) {
 		out->v[i] = divide ? m->v[i] / s->v[0] : m->v[i] * s->v[0];
-		out->dim[i] = divide ? dim_div(m->dim[i], s->dim[0]) : dim_mul(m->dim[i], s->dim[0]);
+		if (!(divide ? dim_div(m->dim[i], s->dim[0], &out->dim[i])
+		             : dim_mul(m->dim[i], s->dim[0], &out->dim[i])))
+			return exponent_range(env, loc, op);
 	}
+	return 0;
 }
 
 /* Matrix product; each term of an entry must agree in dimension. */
@@ -147,7 +164,9 @@ static int mat_mul(EvalEnv *env, const Expr *e, const Value *a, const Value *b, 
 				double x = a->v[r * a->cols + k], y = b->v[k * b->cols + c];
 				if (x == 0.0 || y == 0.0)
 					continue;
-				Dim dk = dim_mul(a->dim[r * a->cols + k], b->dim[k * b->cols + c]);
+				Dim dk;
+				if (!dim_mul(a->dim[r * a->cols + k], b->dim[k * b->cols + c], &dk))
+					return exponent_range(env, &e->loc, "*");
 				if (have && !dim_equal(d, dk))
 					return fail(env, &e->loc, "%s: the terms of a matrix product mix dimensions", "'*'");
 				d = dk;
@@ -170,8 +189,10 @@ static int power(EvalEnv *env, const Expr *e, const Value *a, const Value *b, Va
 	Dim d = dim_none;
 	if (!dim_is_none(a->dim[0])) {
 		double twice = 2 * p;
-		if (twice != floor(twice) || !dim_pow(a->dim[0], (int)twice, 2, &d))
+		if (twice != floor(twice))
 			return fail(env, &e->loc, "%s: a dimensioned value can only be raised to a multiple of 1/2", "'^'");
+		if (fabs(twice) > DIM_MAX_HALF || !dim_pow(a->dim[0], (int)twice, 2, &d))
+			return exponent_range(env, &e->loc, "^");
 	}
 	*out = value_scalar(env->arena, pow(a->v[0], p), d);
 	return 0;
@@ -192,8 +213,7 @@ static int binop(EvalEnv *env, const Expr *e, Value *out)
 		if (value_is_scalar(&a) || value_is_scalar(&b)) {
 			const Value *s = value_is_scalar(&a) ? &a : &b, *m = value_is_scalar(&a) ? &b : &a;
 			*out = value_matrix(env->arena, m->rows, m->cols);
-			scale_by(s, m, 0, out);
-			return 0;
+			return scale_by(env, &e->loc, "*", s, m, 0, out);
 		}
 		return mat_mul(env, e, &a, &b, out);
 	case '/':
@@ -202,8 +222,7 @@ static int binop(EvalEnv *env, const Expr *e, Value *out)
 		if (b.v[0] == 0.0)
 			return fail(env, &e->loc, "%s", "division by zero");
 		*out = value_matrix(env->arena, a.rows, a.cols);
-		scale_by(&b, &a, 1, out);
-		return 0;
+		return scale_by(env, &e->loc, "/", &b, &a, 1, out);
 	}
 	die("unknown operator '%c'", e->op);
 }
@@ -245,8 +264,7 @@ static int eval_with_unit(EvalEnv *env, const Expr *e, Value *out)
 	if (eval_expr(env, e->a[0], &x) || eval_unit(env, e->a[1], &u))
 		return -1;
 	*out = value_matrix(env->arena, x.rows, x.cols);
-	scale_by(&u, &x, 0, out);
-	return 0;
+	return scale_by(env, &e->a[1]->loc, "*", &u, &x, 0, out);
 }
 
 static int args_scalar(EvalEnv *env, const Expr *e, int n, Value *args)

@@ -34,28 +34,33 @@ static const UnitDef unit_table[] = {
 int dim_equal(Dim a, Dim b) { return memcmp(a.half, b.half, sizeof a.half) == 0; }
 int dim_is_none(Dim a) { return dim_equal(a, dim_none); }
 
-Dim dim_mul(Dim a, Dim b)
+/* a + sign * b exponent by exponent, refused if any leaves the range. */
+static int combine(Dim a, Dim b, int sign, Dim *out)
 {
-	for (int i = 0; i < DIM_N; i++)
-		a.half[i] = (signed char)(a.half[i] + b.half[i]);
-	return a;
+	Dim r;
+	for (int i = 0; i < DIM_N; i++) {
+		int h = a.half[i] + sign * b.half[i];
+		if (h > DIM_MAX_HALF || h < -DIM_MAX_HALF)
+			return 0;
+		r.half[i] = (signed char)h;
+	}
+	*out = r;
+	return 1;
 }
 
-Dim dim_div(Dim a, Dim b)
-{
-	for (int i = 0; i < DIM_N; i++)
-		a.half[i] = (signed char)(a.half[i] - b.half[i]);
-	return a;
-}
+int dim_mul(Dim a, Dim b, Dim *out) { return combine(a, b, 1, out); }
+int dim_div(Dim a, Dim b, Dim *out) { return combine(a, b, -1, out); }
 
 int dim_pow(Dim a, int num, int den, Dim *out)
 {
+	Dim r;
 	for (int i = 0; i < DIM_N; i++) {
 		long h = (long)a.half[i] * num;
-		if (h % den != 0 || labs(h / den) > 100)
+		if (h % den != 0 || labs(h / den) > DIM_MAX_HALF)
 			return 0;
-		out->half[i] = (signed char)(h / den);
+		r.half[i] = (signed char)(h / den);
 	}
+	*out = r;
 	return 1;
 }
 
@@ -132,13 +137,11 @@ int units_parse(const char *text, double *scale, Dim *dim, char *bad, int bad_si
 		int status = parse_atom(&p, &s, &d, bad, bad_size);
 		if (status)
 			return status;
-		if (op == '*') {
-			*scale *= s;
-			*dim = dim_mul(*dim, d);
-		} else {
-			*scale /= s;
-			*dim = dim_div(*dim, d);
+		if (!(op == '*' ? dim_mul(*dim, d, dim) : dim_div(*dim, d, dim))) {
+			snprintf(bad, (size_t)bad_size, "%s", text);
+			return -3;
 		}
+		*scale = op == '*' ? *scale * s : *scale / s;
 		if (!*p)
 			return 0;
 		op = *p++;

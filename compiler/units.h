@@ -15,21 +15,28 @@ typedef struct {
 	signed char half[DIM_N];   /* exponent * 2 */
 } Dim;
 
+/* Every exponent of every dimension stays within +-DIM_MAX_EXPONENT, so that a product of
+ * dimensions can never wrap around the signed char and come out as another dimension. */
+enum { DIM_MAX_EXPONENT = 60, DIM_MAX_HALF = 2 * DIM_MAX_EXPONENT };
+
 extern const Dim dim_none;
 
 int dim_equal(Dim a, Dim b);
 int dim_is_none(Dim a);
-Dim dim_mul(Dim a, Dim b);
-Dim dim_div(Dim a, Dim b);
+/* a*b and a/b into *out; return 0 (out untouched) if an exponent would leave
+ * +-DIM_MAX_EXPONENT. */
+int dim_mul(Dim a, Dim b, Dim *out);
+int dim_div(Dim a, Dim b, Dim *out);
 /* a^(num/den) with den 1 or 2; returns 0 if an exponent would not be a multiple of 1/2
- * or would overflow. */
+ * or would leave +-DIM_MAX_EXPONENT. */
 int dim_pow(Dim a, int num, int den, Dim *out);
 /* Readable form in base units, e.g. "kg*m^2*s^-2", "1" for dimensionless. buf >= 64. */
 const char *dim_format(Dim a, char *buf, int size);
 
 /* Parses a unit expression as lexed ("N*m/rad", "g*m^2", "rpm", "s^-1") into its SI scale
  * and dimension. Returns 0, or with the offending atom copied to bad (size >= 32) -1 for an
- * unknown unit and -2 for an exponent beyond +-20. */
+ * unknown unit, -2 for an atom's exponent beyond +-20 and -3 for a product whose
+ * exponent leaves +-DIM_MAX_EXPONENT. */
 int units_parse(const char *text, double *scale, Dim *dim, char *bad, int bad_size);
 
 /* A dimension given by a unit text, for field tables ("N/m"); dies on a bad table entry. */
