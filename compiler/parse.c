@@ -3,9 +3,12 @@
 #include "ast.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "ast_build.h"
 #include "parser.h"
@@ -54,10 +57,40 @@ static int parse_text(Arena *arena, Diag *diag, const char *name, const char *te
 	return status == 0 && diag->errors == errors ? 0 : -1;
 }
 
-/* Reads the whole file into a malloc'd buffer; NULL with errno set on failure. */
-static char *read_file(const char *path, size_t *len)
+/* Opens path for reading if it is a regular file. O_NONBLOCK first, so that a FIFO nobody
+ * writes to cannot block the open; *type names what else it is (errno EINVAL then). */
+static FILE *open_regular(const char *path, const char **type)
 {
-	FILE *f = fopen(path, "rb");
+	*type = NULL;
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+	if (fd < 0)
+		return NULL;
+	struct stat st;
+	if (fstat(fd, &st) == 0 && !S_ISREG(st.st_mode)) {
+		*type = S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device"
+		        : S_ISDIR(st.st_mode) ? "a directory" : S_ISBLK(st.st_mode) ? "a block device" : "a socket";
+		close(fd);
+		errno = EINVAL;
+		return NULL;
+	}
+	int flags = fcntl(fd, F_GETFL);
+	if (flags < 0 || fcntl(fd, F_SETFL, flags & ~O_NONBLOCK)) {
+		int saved = errno;
+		close(fd);
+		errno = saved;
+		return NULL;
+	}
+	FILE *f = fdopen(fd, "rb");
+	if (!f)
+		close(fd);
+	return f;
+}
+
+/* Reads the whole file into a malloc'd buffer; NULL with errno set on failure (*type set when
+ * path is not a regular file). */
+static char *read_file(const char *path, size_t *len, const char **type)
+{
+	FILE *f = open_regular(path, type);
 	if (!f)
 		return NULL;
 	size_t cap = 1 << 16, n = 0;
@@ -93,9 +126,12 @@ int parse_file(Arena *arena, Diag *diag, const char *path, const Loc *from_loc, 
 {
 	size_t len;
 	errno = 0;
-	char *text = read_file(path, &len);
+	const char *type;
+	char *text = read_file(path, &len, &type);
 	if (!text) {
-		if (errno == EFBIG)
+		if (type)
+			diag_error(diag, from_loc, "cannot read '%s': it is %s, not a regular file", path, type);
+		else if (errno == EFBIG)
 			diag_error(diag, from_loc, "cannot read '%s': more than %d MB, too large for a netlist", path,
 			           PARSE_MAX_FILE_BYTES >> 20);
 		else

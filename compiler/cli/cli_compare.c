@@ -8,10 +8,13 @@
  * both. The worst cell (the largest |a − b| / tolerance) is printed with its line and
  * column, on success as on failure. Exit 0 when everything agrees, 1 otherwise. */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -21,14 +24,35 @@ typedef struct {
 	char **line;        /* each line, without its end of line */
 } CsvFile;
 
+/* path opened for reading if it is a regular file: O_NONBLOCK first, so that a FIFO nobody
+ * writes to cannot block the open (nor /dev/zero be read for ever); NULL after a message. */
+static FILE *open_regular(const char *path)
+{
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+	struct stat st;
+	if (fd >= 0 && fstat(fd, &st) == 0 && !S_ISREG(st.st_mode)) {
+		fprintf(stderr, "portnet: error: cannot read '%s': it is %s, not a regular file\n", path,
+		        S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device"
+		        : S_ISDIR(st.st_mode) ? "a directory" : "not a file to read");
+		close(fd);
+		return NULL;
+	}
+	int flags = fd >= 0 ? fcntl(fd, F_GETFL) : -1;
+	FILE *fp = flags >= 0 && fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == 0 ? fdopen(fd, "rb") : NULL;
+	if (!fp) {
+		fprintf(stderr, "portnet: error: cannot read '%s': %s\n", path, strerror(errno));
+		if (fd >= 0)
+			close(fd);
+	}
+	return fp;
+}
+
 /* The whole file into the arena (NUL-terminated); *len its size. */
 static char *slurp(Arena *arena, const char *path, size_t *len)
 {
-	FILE *fp = fopen(path, "rb");
-	if (!fp) {
-		fprintf(stderr, "portnet: error: cannot read '%s': %s\n", path, strerror(errno));
+	FILE *fp = open_regular(path);
+	if (!fp)
 		return NULL;
-	}
 	size_t cap = 1 << 16, n;
 	char *buf = malloc(cap);
 	*len = 0;

@@ -384,7 +384,7 @@ static void test_unreadable_file(void **state)
 		"main.pn:2:9: error: cannot read '/nonexistent/x.pn': No such file or directory\n"
 		"    2 | include \"/nonexistent/x.pn\";\n"
 		"      |         ^~~~~~~~~~~~~~~~~~~\n"
-		"portnet: error: cannot read '/tmp': Is a directory\n");
+		"portnet: error: cannot read '/tmp': it is a directory, not a regular file\n");
 	assert_int_equal(fx->unit.n_stmts, 0);
 }
 
