@@ -83,6 +83,14 @@ void diag_add_source(Diag *diag, const char *file, const char *text, size_t len)
 	diag->sources = s;
 }
 
+const char *diag_source_file(const Diag *diag, int i)
+{
+	const DiagSource *s = diag->sources;
+	while (s && i-- > 0)
+		s = s->next;
+	return s ? s->file : NULL;
+}
+
 static const DiagSource *find_source(const Diag *diag, const char *file)
 {
 	for (const DiagSource *s = diag->sources; s; s = s->next)

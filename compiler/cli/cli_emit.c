@@ -205,6 +205,8 @@ static int write_pair(Arena *arena, const char *stem, const EmitC *e)
 	OutFile h, c;
 	const char *path_h = arena_printf(arena, "%s.h", stem), *path_c = arena_printf(arena, "%s.c", stem);
 	const char *backup = arena_printf(arena, "%s.h.old.%ld", stem, (long)getpid());
+	outfile_name(path_h, "-o", NULL);
+	outfile_name(path_c, "-o", NULL);
 	if (outfile_open(&h, path_h))
 		return -1;
 	if (outfile_open(&c, path_c)) {

@@ -313,13 +313,16 @@ static int selected(const Options *opt, const Block *b)
 	return !opt->analysis || !strcmp(opt->analysis, b->name);
 }
 
-/* The text of a block's plot field (no diagnostics: files() reports a bad one). */
-static const char *plot_text(Arena *arena, const Block *b)
+/* The text of a block's file field, output or plot, and where it is (no diagnostics: files()
+ * reports a bad one). */
+static const char *field_text(Arena *arena, const Block *b, const char *name, const Loc **loc)
 {
 	for (int i = 0; i < b->n_items; i++) {
 		const Item *it = b->items[i];
-		if (it->kind != IT_FIELD || strcmp(it->name, "plot"))
+		if (it->kind != IT_FIELD || strcmp(it->name, name))
 			continue;
+		if (loc)
+			*loc = &it->value->loc;
 		if (it->value->kind == EX_STRING)
 			return it->value->text;
 		if (it->value->kind == EX_NAME) {
@@ -330,6 +333,30 @@ static const char *plot_text(Arena *arena, const Block *b)
 		}
 	}
 	return NULL;
+}
+
+static const char *plot_text(Arena *arena, const Block *b)
+{
+	return field_text(arena, b, "plot", NULL);
+}
+
+int cli_run_name_outputs(Arena *arena, const Options *opt, const Netlist *net)
+{
+	for (int i = 0; i < net->n_analyses; i++) {
+		const Block *b = net->analyses[i];
+		if (!selected(opt, b))
+			continue;
+		const Loc *loc = &b->name_loc;
+		const char *csv = opt->output ? NULL : field_text(arena, b, "output", &loc);
+		int tabular = !strcmp(b->keyword, "sweep") || !strcmp(b->keyword, "campbell");
+		if (!csv && !opt->output && tabular)
+			outfile_name(arena_printf(arena, "%s.csv", b->name), "the default output", loc);
+		else
+			outfile_name(csv, "output", loc);
+		const char *svg = opt->plot ? NULL : field_text(arena, b, "plot", &loc);
+		outfile_name(svg, "plot", loc);
+	}
+	return outfile_check_named();
 }
 
 /* Legends name the analysis only when its picture holds other analyses too. */
@@ -519,6 +546,8 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag)
 		        opt->file, n_selected);
 		return EXIT_USAGE;
 	}
+	if (cli_run_name_outputs(arena, opt, &net))
+		return EXIT_MODEL;   /* nothing is written when one output would replace an input */
 	Run *run = calloc(1, sizeof *run);
 	if (!run)
 		die("out of memory");

@@ -406,6 +406,11 @@ int main(int argc, char **argv)
 	Diag diag;
 	arena_init(&arena);
 	diag_init(&diag, stderr);
+	outfile_guard(&diag);
+	/* emit-c's -o is a stem, DIR/NAME, not a file: cli_emit_c names its two files */
+	if (strcmp(cmd->name, "emit-c"))
+		outfile_name(opt.output, "-o", NULL);
+	outfile_name(opt.plot, "--plot", NULL);
 	status = cmd->run(&opt, &arena, &diag);
 	diag_free(&diag);
 	arena_free(&arena);
