@@ -48,6 +48,8 @@ struct pn_campbell {
 	double *vec, *lvec, *part; /* right, left eigenvectors (2 nx each), participation (nx) */
 	int *cluster;          /* per mode: the lowest index of its repeated-eigenvalue cluster */
 	double *score, *cost, *small;
+	double *gscore;        /* per degenerate group and mode: its projector's correlation */
+	int *pivot;            /* the interchanges of the group's factored LᴴR */
 	double *hu, *hv, *minv;
 	int *hp, *way, *members;
 	unsigned char *used;
@@ -61,7 +63,7 @@ void pn_campbell_destroy(pn_campbell *cb)
 	if (!cb)
 		return;
 	void *all[] = {cb->id, cb->group, cb->ref, cb->refl, cb->last_freq, cb->modes, cb->vec,
-	               cb->lvec, cb->part, cb->cluster, cb->score, cb->cost, cb->small, cb->hu,
+	               cb->lvec, cb->part, cb->cluster, cb->score, cb->cost, cb->small, cb->gscore, cb->pivot, cb->hu,
 	               cb->hv, cb->minv, cb->hp, cb->way, cb->members, cb->used, cb->match,
 	               cb->new_id, cb->new_group, cb->new_ref, cb->new_refl, cb->new_freq};
 	for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
@@ -101,6 +103,8 @@ int pn_campbell_create(pn_campbell **out, int nx)
 	cb->score = take(count(nx, nx), sizeof(double), &f);
 	cb->cost = take(count(n1, n1), sizeof(double), &f);
 	cb->small = take(2 * count(nx, nx + 1), sizeof(double), &f);
+	cb->gscore = take(count(nx, nx), sizeof(double), &f);
+	cb->pivot = take((size_t)n1, sizeof(int), &f);
 	cb->hu = take((size_t)n1, sizeof(double), &f);
 	cb->hv = take((size_t)n1, sizeof(double), &f);
 	cb->minv = take((size_t)n1, sizeof(double), &f);
@@ -221,37 +225,54 @@ static double mac_lr(int n, const double *la, const double *ra, const double *lb
 	return hypot(r1, i1) * hypot(r2, i2);   /* both pairs are scaled to lᴴr = 1 */
 }
 
-/* Solves the g x g complex system M y = u in place (interleaved, column-major M; y in u),
- * Gaussian elimination with partial pivoting. Returns -1 when M is singular. */
-static int small_solve(int g, double *M, double *u)
+/* LU factorisation of the g x g complex M in place (interleaved, column-major), partial
+ * pivoting: the multiplier of row i at step k is left in M[i, k] and the interchange in
+ * pivot[k]. Columns left of k are not swapped, so that small_solve replays the elimination
+ * on a right-hand side in exactly the order it was done. Returns -1 when M is singular. */
+static int small_factor(int g, double *M, int *pivot)
 {
 	for (int k = 0; k < g; k++) {
 		int p = k;
 		for (int i = k + 1; i < g; i++)
 			if (hypot(M[2 * (i + g * k)], M[2 * (i + g * k) + 1]) > hypot(M[2 * (p + g * k)], M[2 * (p + g * k) + 1]))
 				p = i;
-		for (int j = 0; p != k && j < g; j++)
+		pivot[k] = p;
+		for (int j = k; p != k && j < g; j++)
 			for (int c = 0; c < 2; c++) {
 				double t = M[2 * (k + g * j) + c];
 				M[2 * (k + g * j) + c] = M[2 * (p + g * j) + c];
 				M[2 * (p + g * j) + c] = t;
 			}
-		for (int c = 0; p != k && c < 2; c++) {
-			double t = u[2 * k + c];
-			u[2 * k + c] = u[2 * p + c];
-			u[2 * p + c] = t;
-		}
 		double pr = M[2 * (k + g * k)], pi = M[2 * (k + g * k) + 1], d = pr * pr + pi * pi;
 		if (!(d > 0.0))
 			return -1;
 		for (int i = k + 1; i < g; i++) {
 			double ar = M[2 * (i + g * k)], ai = M[2 * (i + g * k) + 1];
 			double fr = (ar * pr + ai * pi) / d, fi = (ai * pr - ar * pi) / d;   /* a / p */
-			for (int j = k; j < g; j++) {
+			for (int j = k + 1; j < g; j++) {
 				double br = M[2 * (k + g * j)], bi = M[2 * (k + g * j) + 1];
 				M[2 * (i + g * j)] -= fr * br - fi * bi;
 				M[2 * (i + g * j) + 1] -= fr * bi + fi * br;
 			}
+			M[2 * (i + g * k)] = fr;
+			M[2 * (i + g * k) + 1] = fi;
+		}
+	}
+	return 0;
+}
+
+/* Solves M y = u in place (y in u) with the factors of small_factor: O(g²). */
+static void small_solve(int g, const double *M, const int *pivot, double *u)
+{
+	for (int k = 0; k < g; k++) {
+		int p = pivot[k];
+		for (int c = 0; p != k && c < 2; c++) {
+			double t = u[2 * k + c];
+			u[2 * k + c] = u[2 * p + c];
+			u[2 * p + c] = t;
+		}
+		for (int i = k + 1; i < g; i++) {
+			double fr = M[2 * (i + g * k)], fi = M[2 * (i + g * k) + 1];
 			u[2 * i] -= fr * u[2 * k] - fi * u[2 * k + 1];
 			u[2 * i + 1] -= fr * u[2 * k + 1] + fi * u[2 * k];
 		}
@@ -266,24 +287,19 @@ static int small_solve(int g, double *M, double *u)
 		u[2 * k] = (sr * pr + si * pi) / d;
 		u[2 * k + 1] = (si * pr - sr * pi) / d;
 	}
-	return 0;
 }
 
-/* |l_bᴴ P r_b| with P = R (LᴴR)⁻¹ Lᴴ the spectral projector of the g tracks in members. */
-static double group_score(const pn_campbell *cb, int g, const int *members, int b, double *work)
+/* |l_bᴴ P r_b| with P = R (LᴴR)⁻¹ Lᴴ the spectral projector of the g tracks in members,
+ * M = LᴴR already factored: O(g n) for the two sets of products, O(g²) for the solve. */
+static double group_score(const pn_campbell *cb, int g, const int *members, const double *M,
+                          const int *pivot, int b, double *u)
 {
 	int n = cb->nx;
 	size_t vn = 2 * (size_t)n;
-	double *M = work, *u = work + 2 * (size_t)g * (size_t)g;
 	const double *rb = cb->vec + vn * (size_t)b, *lb = cb->lvec + vn * (size_t)b;
-	for (int p = 0; p < g; p++) {
-		const double *lp = cb->refl + vn * (size_t)members[p];
-		for (int q = 0; q < g; q++)
-			dot(n, lp, cb->ref + vn * (size_t)members[q], &M[2 * (p + g * q)], &M[2 * (p + g * q) + 1]);
-		dot(n, lp, rb, &u[2 * p], &u[2 * p + 1]);
-	}
-	if (small_solve(g, M, u))
-		return -1.0;
+	for (int p = 0; p < g; p++)
+		dot(n, cb->refl + vn * (size_t)members[p], rb, &u[2 * p], &u[2 * p + 1]);
+	small_solve(g, M, pivot, u);
 	double tr = 0.0, ti = 0.0;
 	for (int q = 0; q < g; q++) {
 		double vr, vi;
@@ -294,27 +310,52 @@ static double group_score(const pn_campbell *cb, int g, const int *members, int 
 	return hypot(tr, ti);
 }
 
-/* Correlation of live track a with mode b (see the top of the file), clamped to [0, 1]. */
-static double correlation(pn_campbell *cb, int a, int b)
+/* gscore[G m + b]: the correlation of group G with mode b, or -1 where the projector is
+ * unusable (a member's or b's left eigenvector, or a singular LᴴR). The projector depends on
+ * the group only, so it is factored once per group and step: tracking costs O(n³) per step
+ * whatever the multiplicity, where a projector per (track, mode) pair cost O(n⁵) (ten identical
+ * oscillators, nx = 120: seconds per step; forty: hours). */
+static void score_groups(pn_campbell *cb, int m)
+{
+	int n = cb->nx, n_groups = 0;
+	size_t vn = 2 * (size_t)n;
+	for (int t = 0; t < cb->n_tracks; t++)
+		if (cb->group[t] >= n_groups)
+			n_groups = cb->group[t] + 1;
+	for (int G = 0; G < n_groups; G++) {
+		int g = 0, usable = 1;
+		for (int t = 0; t < cb->n_tracks; t++)
+			if (cb->group[t] == G) {
+				cb->members[g++] = t;
+				usable = usable && left_ok(n, cb->refl + vn * (size_t)t, cb->ref + vn * (size_t)t);
+			}
+		double *M = cb->small, *u = cb->small + 2 * (size_t)g * (size_t)g;
+		for (int p = 0; usable && p < g; p++)
+			for (int q = 0; q < g; q++)
+				dot(n, cb->refl + vn * (size_t)cb->members[p], cb->ref + vn * (size_t)cb->members[q],
+				    &M[2 * (p + g * q)], &M[2 * (p + g * q) + 1]);
+		usable = usable && g > 0 && small_factor(g, M, cb->pivot) == 0;
+		for (int b = 0; b < m; b++) {
+			int ok = usable && left_ok(n, cb->lvec + vn * (size_t)b, cb->vec + vn * (size_t)b);
+			cb->gscore[(size_t)G * (size_t)m + (size_t)b] =
+			    ok ? group_score(cb, g, cb->members, M, cb->pivot, b, u) : -1.0;
+		}
+	}
+}
+
+/* Correlation of live track a with mode b (see the top of the file), clamped to [0, 1];
+ * score_groups has run for this step. */
+static double correlation(pn_campbell *cb, int m, int a, int b)
 {
 	int n = cb->nx;
 	size_t vn = 2 * (size_t)n;
 	const double *ra = cb->ref + vn * (size_t)a, *la = cb->refl + vn * (size_t)a;
 	const double *rb = cb->vec + vn * (size_t)b, *lb = cb->lvec + vn * (size_t)b;
-	int usable = left_ok(n, la, ra) && left_ok(n, lb, rb);
 	double s = -1.0;
-	if (usable && cb->group[a] >= 0) {
-		int g = 0;
-		for (int t = 0; t < cb->n_tracks; t++)
-			if (cb->group[t] == cb->group[a])
-				cb->members[g++] = t;
-		for (int t = 0; t < g && usable; t++)
-			usable = left_ok(n, cb->refl + vn * (size_t)cb->members[t], cb->ref + vn * (size_t)cb->members[t]);
-		if (usable)
-			s = group_score(cb, g, cb->members, b, cb->small);
-	} else if (usable) {
+	if (cb->group[a] >= 0)
+		s = cb->gscore[(size_t)cb->group[a] * (size_t)m + (size_t)b];
+	else if (left_ok(n, la, ra) && left_ok(n, lb, rb))
 		s = mac_lr(n, la, ra, lb, rb);
-	}
 	if (s < 0.0)
 		s = pn_mac(n, ra, rb);
 	return s < 1.0 ? s : 1.0;
@@ -326,9 +367,10 @@ static double correlation(pn_campbell *cb, int a, int b)
 
 static void fill_costs(pn_campbell *cb, int m, int size)
 {
+	score_groups(cb, m);
 	for (int a = 0; a < cb->n_tracks; a++)
 		for (int i = 0; i < m; i++)
-			cb->score[(size_t)a * (size_t)cb->nx + (size_t)i] = correlation(cb, a, i);
+			cb->score[(size_t)a * (size_t)cb->nx + (size_t)i] = correlation(cb, m, a, i);
 	for (int a = 0; a < size; a++)
 		for (int i = 0; i < size; i++) {
 			double c = 1.0;   /* padding: no track or no mode */
