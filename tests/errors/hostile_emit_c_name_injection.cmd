@@ -1,0 +1,1 @@
+emit-c -o /nonexistent/x;int/**/pwned=1;
