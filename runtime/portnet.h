@@ -354,7 +354,8 @@ enum { PN_EXTREMUM_INTERIOR = 0, PN_EXTREMUM_LOWER_EDGE = 1, PN_EXTREMUM_UPPER_E
  * maximum of the samples is refined by Brent's method between its two neighbours, each edge
  * between itself and its neighbour; the largest result is x_max[j], f_max[j] (n_values each),
  * and where[j] (may be NULL) says whether it is a band edge's own value (PN_EXTREMUM_*).
- * work holds n_values doubles. Accuracy: see extremum.c. */
+ * work holds n_values doubles. Accuracy: see extremum.c. Plain C; f is called on the
+ * calling thread, one call at a time. */
 int pn_extremum_max(pn_extremum_fn f, void *ctx, const pn_extremum_opts *opts, int n,
                     const double *grid, const double *values, double *work, double *x_max,
                     double *f_max, int *where);

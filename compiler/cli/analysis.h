@@ -28,6 +28,8 @@ typedef struct {
 	const char *from, *to;     /* input and output group names */
 	int channel_in, channel_out; /* 1-based within the groups; 0: singular values */
 	int peak;                  /* one row per parameter value: the refined peak gain */
+	int worst;                 /* with peak and vary: one more row, the worst value of the
+	                              param, found between the steps (cli_sweep_worst.c) */
 	FreqGrid freq;
 	const Vary *vary;          /* NULL: a single model */
 	const Options *opt;        /* --param overrides (plus the block's `set` items), threads */
@@ -50,6 +52,19 @@ typedef struct {
  * (0, EXIT_MODEL) after printing any diagnostic. */
 int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig);
 int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig);
+
+/* The worst value of a --peak sweep's param: where the peak gain over the band is largest,
+ * found between the steps (cli_sweep_worst.c; docs/ANALYSES.md). steps are the step models'
+ * subsystems, omega the job's grid (rad/s), step_gain their refined peaks. Returns 0, or
+ * EXIT_MODEL after a diagnostic. */
+typedef struct {
+	double param, declared;    /* the worst value: SI, and in the param's declared unit */
+	double peak_hz, peak_gain; /* the peak there */
+	int where;                 /* PN_EXTREMUM_*: an end of the param's range, or inside */
+	int n_crossings;           /* crossings of two modes that seeded the search */
+} SweepWorst;
+int cli_sweep_worst(const SweepJob *job, Arena *arena, Diag *diag, const pn_ss *steps, const double *omega,
+                    const double *step_gain, SweepWorst *w);
 
 /* ---- helpers shared by the analysis commands (analysis.c) ----------------------------- */
 

@@ -23,7 +23,7 @@ typedef struct {
 	const char *plot;            /* --plot FILE.svg */
 	const char *analysis;        /* --analysis NAME: run only that analysis block */
 	const char *rtol, *atol;     /* compare tolerances, as typed */
-	int sigma, peak;             /* --sigma, --peak */
+	int sigma, peak, worst;      /* --sigma, --peak, --worst */
 	int threads;                 /* --threads N; 0: one per online processor */
 	int json;
 	int force;                   /* --force: past the soft limits on sweep sizes */

@@ -8,7 +8,8 @@
  *   --channel  [PARAM,]freq_hz,re,im,mag,phase_deg
  *   --peak     [PARAM,]peak_freq_hz,peak_gain          (σ̄, or |G_IJ| with --channel)
  * PARAM is the --vary name, its values in the param's declared unit; rows go parameter
- * value by parameter value, frequencies ascending. Numbers %.12e. */
+ * value by parameter value, frequencies ascending. Numbers %.12e. With --peak --vary
+ * --worst, one more row last: the worst value of PARAM, found between the steps. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -107,6 +108,7 @@ typedef struct {
 	int width;              /* doubles per point */
 	double *values;         /* n_models * n_freq * width */
 	double *peak_hz, *peak_gain;
+	SweepWorst worst;       /* job->worst */
 } Results;
 
 static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Steps *st, Results *r)
@@ -128,7 +130,9 @@ static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Steps *s
 		                       &bad_omega);
 		for (int m = 0; !status && m < nm; m++)
 			r->peak_hz[m] /= two_pi;
-		return status ? report_failure(job, arena, diag, status, bad_model, bad_omega / two_pi) : 0;
+		if (status)
+			return report_failure(job, arena, diag, status, bad_model, bad_omega / two_pi);
+		return job->worst ? cli_sweep_worst(job, arena, diag, st->sys, r->omega, r->peak_gain, &r->worst) : 0;
 	}
 	pn_sweep_opts o = {job->channel_in ? PN_SWEEP_RESPONSE : PN_SWEEP_SIGMA, 0, threads};
 	r->width = pn_sweep_width(o.what, st->sys[0].ny, st->sys[0].nu);
@@ -167,6 +171,8 @@ static void write_rows(FILE *fp, const SweepJob *job, const Steps *st, const Res
 			if (job->vary)
 				fprintf(fp, "%.12e,", job->vary->declared[m]);
 			fprintf(fp, "%.12e,%.12e\n", r->peak_hz[m], r->peak_gain[m]);
+			if (job->worst && m == st->n - 1)
+				fprintf(fp, "%.12e,%.12e,%.12e\n", r->worst.declared, r->worst.peak_hz, r->worst.peak_gain);
 			continue;
 		}
 		for (int k = 0; k < nf; k++) {
@@ -291,6 +297,11 @@ static void peak_figure(Arena *arena, const SweepJob *job, const Steps *st, cons
 	PlotCurve c = {job->name ? job->name : gain, st->n, x, r->peak_gain, 1, fig->n_colors, 1, 0};
 	plot_add_curve(arena, p, &c);
 	fig->n_colors++;
+	if (job->worst) {   /* the worst value, found between the steps: a point of its own */
+		PlotCurve w = {arena_printf(arena, "worst %s = %.7g", job->vary->name, r->worst.declared), 1, &r->worst.declared,
+		               &r->worst.peak_gain, 1, fig->n_colors++, 1, 0};
+		plot_add_curve(arena, p, &w);
+	}
 }
 
 static int same_kind(const SweepJob *job, Diag *diag, const Figure *fig, const char *kind)
@@ -365,11 +376,14 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 		return usage("sweep needs --freq START:STOP:N[:log|:lin] (Hz)");
 	if (opt->sigma && opt->channel)
 		return usage("--sigma and --channel exclude each other");
+	if (opt->worst && (!opt->peak || !opt->vary))
+		return usage("--worst needs --peak and --vary (it is the worst value of the varied param)");
 	SweepJob job = {0};
 	job.file = opt->file;
 	job.from = opt->from;
 	job.to = opt->to;
 	job.peak = opt->peak;
+	job.worst = opt->worst;
 	job.opt = opt;
 	job.output = opt->output;
 	if (analysis_freq_grid_parse(opt->freq, &job.freq))

@@ -22,7 +22,7 @@
 enum {
 	OPT_END, OPT_PARAM, OPT_OUTPUT, OPT_PLOT, OPT_VARY, OPT_FORCE, OPT_THREADS, OPT_FORMAT,
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
-	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, N_OPTIONS
+	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, N_OPTIONS
 };
 
 typedef struct {
@@ -58,6 +58,8 @@ static const OptionDef options[N_OPTIONS] = {
 	[OPT_SIGMA] = {"--sigma", NULL, "the singular values (the default)", NULL, FIELD(sigma)},
 	[OPT_CHANNEL] = {"--channel", "I,J", "one channel: input I of IN to output J of OUT (1-based)", NULL, FIELD(channel)},
 	[OPT_PEAK] = {"--peak", NULL, "one row per param value: the peak gain, refined around every peak", NULL, FIELD(peak)},
+	[OPT_WORST] = {"--worst", NULL, "with --peak --vary: a last row, the worst param value, found between the steps",
+	               NULL, FIELD(worst)},
 	[OPT_BAND] = {"--band", "FMIN:FMAX", "only the modes in this band (Hz unless a unit is given)", NULL, FIELD(band)},
 	[OPT_ANALYSIS] = {"--analysis", "NAME", "only the analysis block NAME", NULL, FIELD(analysis)},
 	[OPT_RTOL] = {"--rtol", "R", "relative tolerance (default 1e-9)", NULL, FIELD(rtol)},
@@ -98,7 +100,8 @@ static const Command commands[] = {
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"sweep", cli_sweep, 1, "FILE", "frequency response (Hz): singular values, one channel, or the peak gain",
 	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_SIGMA, 0, NULL, NULL},
-	  {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_VARY, 0, NULL, "one curve per value of the top-level param P"},
+	  {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_WORST, 0, NULL, NULL},
+	  {OPT_VARY, 0, NULL, "one curve per value of the top-level param P"},
 	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
 	{"campbell", cli_campbell, 1, "FILE", "modes against a parameter, tracked from value to value; whirl sense",

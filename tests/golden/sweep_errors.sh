@@ -25,6 +25,10 @@ done
 [ $? -eq 2 ] || fail "--sigma with --channel must exit 2"
 "$PORTNET" sweep $net --from F --freq 1:2:3 2> /dev/null
 [ $? -eq 2 ] || fail "a sweep without --to must exit 2"
+"$PORTNET" sweep $net --from F --to acc --freq 1:2:3 --peak --worst 2> "$dir/err"
+[ $? -eq 2 ] && grep -q "worst needs --peak and --vary" "$dir/err" || fail "--worst without --vary must exit 2: $(cat "$dir/err")"
+"$PORTNET" sweep $net --from F --to acc --freq 1:2:3 --vary c=0.2:0.1:0.4 --worst 2> /dev/null
+[ $? -eq 2 ] || fail "--worst without --peak must exit 2"
 "$PORTNET" campbell $net 2> /dev/null
 [ $? -eq 2 ] || fail "campbell without --vary must exit 2"
 "$PORTNET" sweep $net --from F --to acc --freq 1:2:3 --threads 0 2> /dev/null
