@@ -569,7 +569,9 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
  * The amplitude against speed peaks where the fundamental, at the wheel speed W itself, meets
  * a mode whose damped frequency Im lambda(W) moves with W (gyroscopic stiffening): the
  * crossings W = Im lambda(W). Each is seeded by a pole of a grid speed's model that lies
- * between that speed's neighbours, and solved by the secant method on W - Im lambda(W),
+ * between that speed's neighbours (which catches every crossing of a mode that moves no faster
+ * than the speed, |dIm lambda/dW| <= 1: one of the two grid speeds around the crossing then
+ * has the pole within a step of itself), and solved by the secant method on W - Im lambda(W),
  * re-compiling the model at each trial speed and following the pole nearest the last one.
  * The grid of speeds is augmented with the points that resolve each crossing at its own width
  * in W, |Re lambda| / |1 - dIm lambda/dW| (pn_resonance_points), and every local maximum is
