@@ -269,13 +269,20 @@ int outfile_open(OutFile *out, const char *path)
 		if (status <= 0)
 			return status;
 	}
-	if (strlen(path) + 32 > sizeof out->tmp)   /* room for ".tmp.PID.COUNTER" */
+	/* through a symbolic link, the file it leads to is replaced, not the link (-o /dev/stdout
+	 * with standard output redirected to a file replaces that file, not the link in /dev) */
+	struct stat lst;
+	char *real = lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode) ? realpath(path, NULL) : NULL;
+	snprintf(out->target, sizeof out->target, "%s", real ? real : path);
+	int too_long = strlen(real ? real : path) >= sizeof out->target;
+	free(real);
+	if (too_long)
 		return cannot(path, "the path is too long");
 	out->path = path;
-	int fd = open_nameless(path);
+	int fd = open_nameless(out->target);
 	out->nameless = fd >= 0;
 	if (fd < 0)
-		fd = open_named(out, path);
+		fd = open_named(out, out->target);
 	if (fd < 0 || !(out->fp = fdopen(fd, "w"))) {
 		int saved = errno;
 		if (fd >= 0)
@@ -293,7 +300,7 @@ int outfile_open(OutFile *out, const char *path)
 /* Copies the nameless file fd into a named temporary (where it cannot be linked: no /proc). */
 static int copy_to_named(OutFile *out, int fd)
 {
-	int to = open_named(out, out->path);
+	int to = open_named(out, out->target);
 	if (to < 0)
 		return -1;
 	char buf[1 << 16];
@@ -318,7 +325,7 @@ static int name_nameless(OutFile *out, int fd)
 	char proc[64];
 	snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
 	for (int attempt = 0; attempt < 100; attempt++) {
-		snprintf(out->tmp, sizeof out->tmp, "%s.tmp.%ld.%u", out->path, (long)getpid(), counter++);
+		snprintf(out->tmp, sizeof out->tmp, "%s.tmp.%ld.%u", out->target, (long)getpid(), counter++);
 		sigset_t old;
 		hold_signals(&old);
 		out->slot = temp_add(out->tmp);
@@ -360,7 +367,7 @@ int outfile_commit(OutFile *out)
 			fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(saved));
 		return failed ? -1 : 0;
 	}
-	if (failed || rename(out->tmp, out->path)) {
+	if (failed || rename(out->tmp, out->target)) {
 		fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(failed ? saved : errno));
 		if (out->tmp[0])
 			unlink(out->tmp);

@@ -9,7 +9,8 @@
  * temporary, leaves a file "PATH.tmp.*" behind. The environment variable PORTNET_NAMED_TEMPS
  * (any value) makes every temporary named, so that tests reach that path on any filesystem.
  *
- * The path "-" (or NULL) is standard output. A character device (/dev/null, /dev/full) is
+ * The path "-" (or NULL) is standard output. A symbolic link is followed: the file it leads
+ * to is replaced, and the link stays. A character device (/dev/null, /dev/full) is
  * written in place, as is a FIFO that a process is reading (a FIFO nobody reads would block
  * forever: refused); a directory, a block device or a socket is refused.
  *
@@ -29,8 +30,9 @@
 
 typedef struct {
 	FILE *fp;
-	const char *path;      /* final path, NULL for stdout */
-	char tmp[4096];        /* the temporary's name, once it has one */
+	const char *path;      /* final path as given, NULL for stdout */
+	char target[4096];     /* the file replaced: path, or where its symbolic link leads */
+	char tmp[4096 + 64];   /* the temporary's name (target + ".tmp.PID.N"), once it has one */
 	int direct;            /* writing straight to a device or a pipe */
 	int nameless;          /* an O_TMPFILE: linked to tmp only at the commit */
 	int slot;              /* its entry in the list the signal handler removes, or -1 */

@@ -48,6 +48,14 @@ echo keep > protected.csv
 chmod 444 protected.csv
 refused "'protected.csv' is write-protected" modes rwa.pn --format csv -o protected.csv
 [ "$(cat protected.csv)" = keep ] || fail "the write-protected output was replaced"
+# through a symbolic link the file it leads to is replaced and the link stays (as -o
+# /dev/stdout with standard output redirected to a file must leave /dev alone)
+echo old > target.csv
+ln -s ../target.csv sub/link.csv
+"$PORTNET" modes rwa.pn --format csv -o sub/link.csv 2> err || fail "-o through a link failed: $(cat err)"
+[ -L sub/link.csv ] && [ "$(readlink sub/link.csv)" = ../target.csv ] || fail "the link was replaced"
+grep -q '^mode,freq_hz' target.csv || fail "the file the link leads to was not written"
+rm sub/link.csv target.csv
 # FIFOs: as the netlist, as an include, as a compare input: refused without waiting for a
 # writer; as an output nobody reads: refused without waiting for a reader
 mkfifo fifo.pn fifo.csv
