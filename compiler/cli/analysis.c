@@ -84,8 +84,12 @@ int analysis_freq_grid_parse(const char *text, FreqGrid *g)
 	long count = strtol(part[2], &end, 10);
 	if (parse_frequency(part[0], &g->start) || parse_frequency(part[1], &g->stop))
 		return grid_usage(text, "START and STOP must be frequencies");
-	if (*end || end == part[2] || count < 1)
-		return grid_usage(text, "N must be a whole number of points, at least 1");
+	if (*end || end == part[2] || count < 1) {
+		double written = strtod(part[2], &end);   /* 1e12: a count that strtol stops reading at 'e' */
+		int over = !*end && end != part[2] && written > MAX_GRID_POINTS;
+		return grid_usage(text, over ? "N is more than the limit of 10000000 points"
+		                             : "N must be a whole number of points, at least 1");
+	}
 	if (count > MAX_GRID_POINTS)
 		return grid_usage(text, "N is more than the limit of 10000000 points");
 	g->n = (int)count;
