@@ -43,8 +43,45 @@ static const ParamOverride *find_override(Resolver *r, const char *name)
 	return NULL;
 }
 
+/* Names for the dimensions a param commonly has, and the unit to suggest writing. */
+static const struct {
+	signed char half[DIM_N];     /* m, kg, s, rad, times two */
+	const char *name, *suggest;
+} quantities[] = {
+	{{0, 0, -2, 2}, "a frequency", "Hz"},        {{0, 0, 2, 0}, "a time", "s"},
+	{{2, 0, 0, 0}, "a length", "m"},             {{0, 2, 0, 0}, "a mass", "kg"},
+	{{0, 0, 0, 2}, "an angle", "deg"},           {{2, 2, -4, 0}, "a force", "N"},
+	{{4, 2, -4, 0}, "a torque", "N*m"},          {{0, 2, -4, 0}, "a stiffness", "N/m"},
+	{{4, 2, -4, -2}, "an angular stiffness", "N*m/rad"}, {{0, 2, -2, 0}, "a damping", "N*s/m"},
+	{{4, 2, 0, 0}, "an inertia", "kg*m^2"},      {{2, 0, -2, 0}, "a velocity", "m/s"},
+	{{2, 0, -4, 0}, "an acceleration", "m/s^2"},
+};
+
+/* "--param Omega1=20: 'Omega1' is a frequency (rad/s) declared without a unit; write the
+ * unit, e.g. Omega1=20Hz": a bare number for such a param would silently be SI. */
+static void refuse_bare_number(Resolver *r, const Param *p, const char *option, const char *text)
+{
+	char buf[64];
+	const char *si = units_si_text(p->value.dim[0], buf, sizeof buf);
+	const char *name = NULL, *suggest = si;
+	for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++)
+		if (!memcmp(quantities[i].half, p->value.dim[0].half, sizeof quantities[i].half)) {
+			name = quantities[i].name;
+			suggest = quantities[i].suggest;
+		}
+	if (!si)
+		si = dim_format(p->value.dim[0], buf, sizeof buf);   /* a half power: no unit to write */
+	const char *what = name ? arena_printf(r->arena, "%s (%s)", name, si) : arena_printf(r->arena, "a quantity in %s", si);
+	const char *example = suggest ? arena_printf(r->arena, ", e.g. %s=%s%s", p->name, text, suggest) : "";
+	diag_error(r->diag, NULL, "%s %s=%s: '%s' is %s declared without a unit; write the unit%s", option, p->name,
+	           text, p->name, what, example);
+	if (p->loc.file)
+		diag_note(r->diag, &p->loc, "'%s' is declared here", p->name);
+}
+
 /* VALUE text as typed on the command line, parsed as an expression in scope s; a bare
- * number is read in the unit p was declared with. */
+ * number is read in the unit p was declared with, and refused if p has a dimension but was
+ * declared without a unit (0 is 0 in every unit). */
 static int value_from_text(Resolver *r, Scope *s, const Param *p, const char *option, const char *text,
                            Value *out)
 {
@@ -61,6 +98,10 @@ static int value_from_text(Resolver *r, Scope *s, const Param *p, const char *op
 		return -1;
 	if (value_is_scalar(&v) && dim_is_none(v.dim[0]) && value_is_scalar(&p->value) &&
 	    !dim_is_none(p->value.dim[0])) {
+		if (!p->unit && v.v[0] != 0.0) {
+			refuse_bare_number(r, p, option, text);
+			return -1;
+		}
 		v.v[0] *= p->unit_scale;
 		v.dim[0] = p->value.dim[0];
 	}
@@ -95,6 +136,13 @@ int resolve_option_text(Arena *arena, Diag *diag, const char *option, const Para
 		return -1;
 	*si = v.v[0];
 	return 0;
+}
+
+const char *resolve_value_text(Arena *arena, const Param *p, double si)
+{
+	char buf[64];
+	const char *unit = p->unit ? p->unit : units_si_text(p->value.dim[0], buf, sizeof buf);
+	return arena_printf(arena, "%.17g%s%s", si / p->unit_scale, unit && *unit ? " " : "", unit ? unit : "");
 }
 
 int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si)

@@ -23,6 +23,10 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 /* A scalar param's value from command-line text ("40", "2400rpm", "30 Hz"): a bare number is
  * in the unit the param was declared with. Result in SI. Returns 0, or -1 with a diagnostic. */
 int resolve_param_text(Arena *arena, Diag *diag, const Param *p, const char *text, double *si);
+/* The text that resolve_param_text reads back as si for p (%.17g): in p's declared unit, else
+ * with p's SI unit written out ("125.66 rad/s"), bare only for a dimensionless p. For values
+ * portnet passes on itself (a --vary step, an analysis block's set, an emit-c sample). */
+const char *resolve_value_text(Arena *arena, const Param *p, double si);
 /* The same for another option naming a param (--vary): messages name that option. */
 int resolve_option_text(Arena *arena, Diag *diag, const char *option, const Param *p, const char *text,
                         double *si);

@@ -157,3 +157,28 @@ Dim units_dim(const char *text)
 		die("bad unit '%s' in a field table", text);
 	return dim;
 }
+
+/* "rad/s", "kg*m^2", "kg/s^2/rad": base units, those with positive exponents first, each
+ * negative one after a '/' (units_parse reads '/' left to right, so a/b/c is a*b^-1*c^-1). */
+const char *units_si_text(Dim a, char *buf, int size)
+{
+	static const char *const base[DIM_N] = {"kg", "m", "s", "rad"};
+	static const int order[DIM_N] = {DIM_KG, DIM_M, DIM_S, DIM_RAD};
+	int len = 0, any_positive = 0;
+	buf[0] = '\0';
+	for (int k = 0; k < DIM_N; k++) {
+		if (a.half[order[k]] % 2 || abs(a.half[order[k]]) > 40)   /* a half, or past units_parse's ^20 */
+			return NULL;
+		any_positive |= a.half[order[k]] > 0;
+	}
+	for (int sign = 1; sign >= -1; sign -= 2)
+		for (int k = 0; k < DIM_N && len < size; k++) {
+			int e = a.half[order[k]] / 2 * sign;
+			if (e <= 0)
+				continue;
+			const char *sep = sign < 0 && any_positive ? "/" : len ? "*" : "";
+			int shown = sign < 0 && !any_positive ? -e : e;
+			len += snprintf(buf + len, (size_t)(size - len), shown == 1 ? "%s%s" : "%s%s^%d", sep, base[k], shown);
+		}
+	return len < size ? buf : NULL;
+}

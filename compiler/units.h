@@ -33,6 +33,11 @@ int dim_pow(Dim a, int num, int den, Dim *out);
 /* Readable form in base units, e.g. "kg*m^2*s^-2", "1" for dimensionless. buf >= 64. */
 const char *dim_format(Dim a, char *buf, int size);
 
+/* The SI unit of a as text that units_parse and the lexer read back ("rad/s", "kg*m^2/s^2"),
+ * "" for dimensionless; NULL when an exponent is a half (sqrt(kg)) or beyond +-20, or buf is
+ * too small. */
+const char *units_si_text(Dim a, char *buf, int size);
+
 /* Parses a unit expression as lexed ("N*m/rad", "g*m^2", "rpm", "s^-1") into its SI scale
  * and dimension. Returns 0, or with the offending atom copied to bad (size >= 32) -1 for an
  * unknown unit, -2 for an atom's exponent beyond +-20 and -3 for a product whose

@@ -38,6 +38,7 @@ typedef struct {
 typedef struct {
 	const char *name;
 	const char *unit;            /* declared unit text or NULL */
+	const Param *param;          /* the netlist's param (its dimension; same arena as unit) */
 	int n;
 	double *si, *declared;
 } Vary;

@@ -92,8 +92,8 @@ static int compile_at(Arena *arena, Diag *diag, const Options *opt, const EmitPa
 	int n = overrides_with(arena, opt, names, texts, k, &ov);
 	if (compile_file(arena, diag, opt->file, ov, n, model)) {
 		for (int j = 0; j < k; j++)
-			diag_note(diag, &ps[j]->param->loc, "while compiling at %s = %s%s%s to check that it enters the model affinely",
-			          names[j], texts[j], ps[j]->param->unit ? " " : "", ps[j]->param->unit ? ps[j]->param->unit : "");
+			diag_note(diag, &ps[j]->param->loc, "while compiling at %s = %s to check that it enters the model affinely",
+			          names[j], texts[j]);
 		return -1;
 	}
 	return 0;
@@ -105,7 +105,7 @@ static int compile_at(Arena *arena, Diag *diag, const Options *opt, const EmitPa
 static int sample(Arena *arena, Diag *diag, EmitParam *ep, int k, double si)
 {
 	const Param *p = ep->param;
-	ep->texts[k] = arena_printf(arena, "%.17g", si / p->unit_scale);
+	ep->texts[k] = resolve_value_text(arena, p, si);
 	if (isfinite(si) && !resolve_param_text(arena, diag, p, ep->texts[k], &ep->samples[k]))
 		return 0;
 	diag_error(diag, &p->loc, "runtime param '%s': cannot compile at %.17g (SI) to check that it enters the model affinely",

@@ -62,6 +62,7 @@ int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spe
 	}
 	vary->n = (int)count;
 	vary->unit = p->unit;
+	vary->param = p;
 	vary->si = arena_alloc(arena, sizeof(double) * (size_t)vary->n);
 	vary->declared = arena_alloc(arena, sizeof(double) * (size_t)vary->n);
 	for (int k = 0; k < vary->n; k++) {
@@ -94,8 +95,7 @@ int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k
 	ParamOverride *ov = arena_alloc(arena, sizeof *ov * (size_t)(n + 1));
 	memcpy(ov, opt->overrides, sizeof *ov * (size_t)n);
 	ov[n].name = vary->name;
-	ov[n].value = vary->unit ? arena_printf(arena, "%.17g %s", vary->declared[k], vary->unit)
-	                         : arena_printf(arena, "%.17g", vary->declared[k]);
+	ov[n].value = resolve_value_text(arena, vary->param, vary->si[k]);
 	*out = ov;
 	return n + 1;
 }

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "escape.h"
 #include "resolve.h"
+#include "units.h"
 
 static void print_vec(FILE *fp, const double v[3])
 {
@@ -97,8 +98,11 @@ static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const ch
 	        net->n_clamps, net->n_clamps == 1 ? "" : "s");
 	for (int i = 0; i < net->n_params; i++) {
 		const Param *p = &net->params[i];
+		char buf[64];
+		const char *si = units_si_text(p->value.dim[0], buf, sizeof buf);   /* "": dimensionless */
+		const char *unit = p->unit ? p->unit : si ? si : "(SI)";
 		if (value_is_scalar(&p->value))
-			fprintf(fp, "param  %s = %.10g %s\n", p->name, p->value.v[0] / p->unit_scale, p->unit ? p->unit : "(SI)");
+			fprintf(fp, "param  %s = %.10g%s%s\n", p->name, p->value.v[0] / p->unit_scale, *unit ? " " : "", unit);
 	}
 	for (int i = 0; i < net->n_elements; i++)
 		print_element(fp, &net->elements[i]);

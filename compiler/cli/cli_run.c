@@ -215,8 +215,7 @@ static const char *param_value_text(Reader *r, const Param *p, const Expr *e)
 		value_check_dim(r->diag, &e->loc, p->name, &v, p->value.dim[0], want);
 		return NULL;
 	}
-	double x = v.v[0] / p->unit_scale;
-	return p->unit ? arena_printf(r->arena, "%.17g %s", x, p->unit) : arena_printf(r->arena, "%.17g", x);
+	return resolve_value_text(r->arena, p, v.v[0]);
 }
 
 static const Item *qualified(const Block *b, const char *qualifier, int nth)

@@ -12,6 +12,7 @@
 
 #include "assert_close.h"
 #include "ast.h"
+#include "units.h"
 
 /* ---- printing the tree -------------------------------------------------------------
  * Numbers print as written, units in brackets ([N*m/rad]), paths dotted, blocks in braces,
@@ -269,6 +270,39 @@ static void test_units_are_one_token(void **state)
 	assert_string_equal(expr(fx, "g*mm"), "[g*mm]");
 	assert_string_equal(expr(fx, "mass*m"), "(* mass [m])");
 	assert_string_equal(expr(fx, "m^2*kg*x"), "(* [m^2*kg] x)");
+}
+
+/* units_si_text (the unit portnet writes for a param declared without one) reads back as one
+ * unit token with the same dimension and an SI scale of exactly 1. */
+static void test_si_unit_text_reads_back(void **state)
+{
+	Fixture *fx = *state;
+	static const char *const from[] = {"Hz", "N/m", "N*m/rad", "kg*m^2", "s^-1", "m/s/kg", "rad^-1*s^-2", "mN*s/m"};
+	static const char *const want[] = {"rad/s", "kg/s^2", "kg*m^2/s^2/rad", "kg*m^2", "s^-1", "m/kg/s", "s^-2*rad^-1", "kg/s"};
+	for (size_t i = 0; i < sizeof from / sizeof from[0]; i++) {
+		double scale;
+		Dim dim, back;
+		char bad[32], buf[64], lexed[96];
+		assert_int_equal(units_parse(from[i], &scale, &dim, bad, sizeof bad), 0);
+		const char *si = units_si_text(dim, buf, sizeof buf);
+		assert_non_null(si);
+		assert_string_equal(si, want[i]);
+		assert_int_equal(units_parse(si, &scale, &back, bad, sizeof bad), 0);
+		assert_true(dim_equal(dim, back));
+		assert_true(scale == 1.0);
+		snprintf(lexed, sizeof lexed, "2 %s", si);
+		char expected[96];
+		snprintf(expected, sizeof expected, "(unit 2 [%s])", si);
+		assert_string_equal(expr(fx, lexed), expected);
+	}
+	char buf[64];
+	assert_string_equal(units_si_text(dim_none, buf, sizeof buf), "");
+	Dim root_kg = dim_none;
+	root_kg.half[DIM_KG] = 1;   /* sqrt(kg): no unit text for it */
+	assert_null(units_si_text(root_kg, buf, sizeof buf));
+	assert_null(units_si_text((Dim){{42, 0, 0, 0}}, buf, sizeof buf));   /* m^21: units_parse stops at ^20 */
+	assert_non_null(units_si_text((Dim){{40, 0, 0, 0}}, buf, sizeof buf));
+	assert_null(units_si_text((Dim){{4, 2, -4, -2}}, buf, 8));   /* too small a buffer */
 }
 
 static void test_unit_location(void **state)
@@ -610,6 +644,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(test_numbers, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_units_are_one_token, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_si_unit_text_reads_back, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_unit_location, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_comments_and_whitespace, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_empty_input, setup, teardown),

@@ -1,0 +1,1 @@
+check --param Omega1=20

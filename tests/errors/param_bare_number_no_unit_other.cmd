@@ -1,0 +1,1 @@
+check --param rate=3

@@ -1,0 +1,1 @@
+modes --vary Omega1=10:10:30
