@@ -7,6 +7,7 @@
 #include "outfile.h"
 
 enum { EXIT_MODEL = 1, EXIT_USAGE = 2 };
+enum { CLI_MAX_OVERRIDES = 64, CLI_MAX_NAME = 128 };   /* --param options, bytes of a name + 1 */
 
 typedef struct {
 	const char *command;
@@ -28,8 +29,8 @@ typedef struct {
 	int json;
 	int force;                   /* --force: past the soft limits on sweep sizes */
 	int n_overrides;
-	ParamOverride overrides[64];
-	char override_names[64][128];
+	ParamOverride overrides[CLI_MAX_OVERRIDES];
+	char override_names[CLI_MAX_OVERRIDES][CLI_MAX_NAME];
 	int n_runtime_params;        /* emit-c --runtime-param NAME (repeatable) */
 	const char *runtime_params[16];
 } Options;

@@ -268,8 +268,10 @@ static int options_for(Reader *r, const char *vary_name, Options *out)
 		const Item *it = qualified(r->b, "set", k);
 		const Param *p = find_param(r, it->name, &it->name_loc);
 		const char *text = p ? param_value_text(r, p, it->value) : NULL;
-		if (!text || out->n_overrides == 64)
+		if (!text)
 			return -1;
+		if (out->n_overrides == CLI_MAX_OVERRIDES)
+			return expect(r, &it->name_loc, arena_printf(r->arena, "more than %d params set in one analysis", CLI_MAX_OVERRIDES));
 		for (int j = 0; j < out->n_overrides; j++)
 			if (!strcmp(out->overrides[j].name, it->name))
 				return expect(r, &it->name_loc, arena_printf(r->arena, "'set %s' is given twice", it->name));
@@ -277,11 +279,14 @@ static int options_for(Reader *r, const char *vary_name, Options *out)
 			return expect(r, &it->name_loc, arena_printf(r->arena, "'%s' is varied: it cannot also be set", it->name));
 		out->overrides[out->n_overrides++] = (ParamOverride){p->name, text};
 	}
-	for (int i = 0; i < r->opt->n_overrides && out->n_overrides < 64; i++) {
+	for (int i = 0; i < r->opt->n_overrides; i++) {
 		const char *name = r->opt->overrides[i].name;
 		int shadowed = vary_name && !strcmp(vary_name, name);
 		for (int j = 0; j < out->n_overrides; j++)
 			shadowed |= !strcmp(out->overrides[j].name, name);
+		if (!shadowed && out->n_overrides == CLI_MAX_OVERRIDES)
+			return expect(r, &r->b->name_loc, arena_printf(r->arena, "analysis '%s': its set items and the --param "
+			              "options come to more than %d params", r->b->name, CLI_MAX_OVERRIDES));
 		if (!shadowed)
 			out->overrides[out->n_overrides++] = r->opt->overrides[i];
 	}
