@@ -1,5 +1,5 @@
 /* assemble_lft.c — the dense route: every element in its causality form, stacked, and closed
- * by one linear-fractional interconnection (MODEL.md §5, runtime pn_ss_interconnect).
+ * by one linear-fractional interconnection (docs/MODEL.md §5, runtime pn_ss_interconnect).
  * Cubic in the number of signals: the tests use it as an independent check of the tree
  * route (assemble_tree.c), which is what the compiler runs.
  *

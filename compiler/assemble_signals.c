@@ -3,7 +3,7 @@
  * The mechanism is assembled as a plant whose inputs are every mechanical source that an
  * input or a wire feeds, and whose outputs are every probe that an output or a wire reads.
  * The plant and the control blocks are stacked and closed by one linear-fractional
- * interconnection (MODEL.md §5, pn_ss_interconnect): wires give M, top-level inputs N, top-level
+ * interconnection (docs/MODEL.md §5, pn_ss_interconnect): wires give M, top-level inputs N, top-level
  * outputs P. Its well-posedness check covers algebraic loops through feed-through blocks
  * (a PD on accelerations, say) together with the plant's own feed-through. */
 #include <stdlib.h>

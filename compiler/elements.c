@@ -1,4 +1,4 @@
-/* elements.c — element port models (MODEL.md §2-4, §8) in the signal convention of
+/* elements.c — element port models (docs/MODEL.md §2-4, §8) in the signal convention of
  * elements.h: direct TITOP models built from the element data, other forms by inversion. */
 #include "elements.h"
 

@@ -5,9 +5,9 @@
  * port's acceleration q'' (input) and gives the wrench W (output); a port in role WRENCH
  * takes W and gives q''. W is always the wrench applied TO the element at that port by what
  * it is connected to, reduced at the port point; q'' = [linear; angular] inertial acceleration
- * of the port point; global axes (MODEL.md §0).
+ * of the port point; global axes (docs/MODEL.md §0).
  * Every form is obtained from the element's direct TITOP model (one ACC port, the parent) by
- * channel inversion (MODEL.md §1), never written by hand. */
+ * channel inversion (docs/MODEL.md §1), never written by hand. */
 #ifndef PORTNET_ELEMENTS_H
 #define PORTNET_ELEMENTS_H
 

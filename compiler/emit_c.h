@@ -3,7 +3,7 @@
  * DESIGN.md "Generated C", docs/CODEGEN.md).
  *
  * A runtime parameter p stays live in the generated code as
- *     M(p) = M(p0) + (p - p0) M_p          for M = A, B, C, D (MODEL.md §5: Omega enters
+ *     M(p) = M(p0) + (p - p0) M_p          for M = A, B, C, D (docs/MODEL.md §5: Omega enters
  * A and B affinely), p0 the netlist's value, so that at p = p0 the generated matrices are the
  * compiler's bit for bit. emit_c_slope derives M_p from compilations at three values and
  * measures how far the model is from affine. Nothing here allocates outside the caller's

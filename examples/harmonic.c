@@ -1,4 +1,4 @@
-/* harmonic.c — the fundamental harmonic of the wheel's disturbance (MODEL.md §7, eq. 18)
+/* harmonic.c — the fundamental harmonic of the wheel's disturbance (docs/MODEL.md §7, eq. 18)
  * through a generated model of the isolated reaction wheel on the flexible spacecraft
  * (netlists/rwa_isolator_on_spacecraft.pn, emitted as rwa_sc with Omega live): prints the
  * RMS angular acceleration of the spacecraft about each axis. README.md shows the build.
@@ -19,7 +19,7 @@ static const double pi = 3.14159265358979323846;
 static const double dt = 1e-4;                     /* s: 300 steps per period at 30 Hz */
 
 /* Eq. 18, fundamental only, phases 0: static imbalance Us and dynamic imbalance Ud are the
- * harmonic coefficients a1 and a4 of MODEL.md §7 in SI, alpha_z = 0.2 as in the text. */
+ * harmonic coefficients a1 and a4 of docs/MODEL.md §7 in SI, alpha_z = 0.2 as in the text. */
 static const double Us = 7.85e-6, Ud = 3.24e-8, alpha_z = 0.2;
 
 static void disturbance(double omega, double t, double d[5])

@@ -12,7 +12,7 @@
  * It is 1 for the same mode and 0 for two modes of one system (bi-orthogonality), and unlike
  * the plain MAC |r_aᴴ r_b|² / (|r_a|² |r_b|²) it does not depend on the units of the states
  * (x = S z changes r into S⁻¹r and l into Sᴴl). That matters here: a flywheel's states are
- * Jz Ω θ̇ (MODEL.md §4), so they grow with the wheel speed being swept and would swamp a
+ * Jz Ω θ̇ (docs/MODEL.md §4), so they grow with the wheel speed being swept and would swamp a
  * plain MAC between two speeds. Where a left eigenvector is unusable (a defective eigenvalue,
  * lᴴr = 0) the plain MAC is used.
  *

@@ -1,12 +1,12 @@
 /* modes.c — pn_modes and pn_modes_vectors: the eigenvalues of A as modes (frequency,
  * damping, dominant states), by dgeev with left and right eigenvectors.
- * MODEL.md §0 fixes f_n = |λ|/2π and ζ = −Re λ/|λ|.
+ * docs/MODEL.md §0 fixes f_n = |λ|/2π and ζ = −Re λ/|λ|.
  *
  * Dominant states are ranked by modal participation factors (Pérez-Arriaga, Verghese and
  * Schweppe 1982): with r the right and l the left eigenvector of λ (lᴴA = λlᴴ),
  * p_i = conj(l_i) r_i / (lᴴr). Under a change of state units x = S z, r becomes S⁻¹r and l
  * becomes S l, so |p_i| does not change: a gyroscopic state measured in large units (the
- * wheel's x1 = Jz Ω θ̇y, MODEL.md §4) no longer looks dominant merely because its numbers
+ * wheel's x1 = Jz Ω θ̇y, docs/MODEL.md §4) no longer looks dominant merely because its numbers
  * are big, as it did when states were ranked by the modulus of r alone. */
 #include "portnet.h"
 #include "storage.h"

@@ -77,7 +77,7 @@ int pn_ss_copy(pn_ss *dst, const pn_ss *src);
  * is not a or b); when that fails (PN_ENOMEM) it is zeroed and owns nothing. */
 int pn_ss_append(pn_ss *out, const pn_ss *a, const pn_ss *b);
 
-/* Partial channel inversion (MODEL.md §1). The channel is formed by inputs in_idx[0..k-1]
+/* Partial channel inversion (docs/MODEL.md §1). The channel is formed by inputs in_idx[0..k-1]
  * and outputs out_idx[0..k-1] (0-based, distinct); the input in_idx[i] swaps place with the
  * output out_idx[i], keeping the positions of every signal in the input and output vectors.
  * D22 = D(out_idx, in_idx) must be invertible: its reciprocal condition number (1-norm,
@@ -87,7 +87,7 @@ int pn_ss_append(pn_ss *out, const pn_ss *a, const pn_ss *b);
 int pn_ss_invert_channels(const pn_ss *sys, const int *in_idx, const int *out_idx, int k,
                           pn_ss *out, double *rcond);
 
-/* Linear-fractional closure (MODEL.md §5): the stacked blocks sys are wired by
+/* Linear-fractional closure (docs/MODEL.md §5): the stacked blocks sys are wired by
  * u = M y + N w and observed by z = P y + Q w, with w the nw external inputs and z the nz
  * external outputs. M is nu*ny, N nu*nw, P nz*ny, Q nz*nw (column-major; NULL when empty).
  * The loop is well posed when E = I - D M is invertible. *rcond (may be NULL) receives
@@ -143,7 +143,7 @@ double pn_mac(int n, const double *a, const double *b);
 /* Whirl coordinates of one rotor: x and y are the state indices of two components of its
  * motion along axes e1, e2 of the plane normal to the spin axis n = e1 x e2 (two
  * translations, or two rotations, of one point; or any pair obtained from those by a fixed
- * rotation in that plane, such as a flywheel's x1, x2 of MODEL.md §4); sense is the sign of
+ * rotation in that plane, such as a flywheel's x1, x2 of docs/MODEL.md §4); sense is the sign of
  * the spin about n (+1, -1; 0 for a rotor at rest, which is then left out). */
 typedef struct {
 	int x, y;

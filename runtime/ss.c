@@ -1,6 +1,6 @@
 /* ss.c — state-space containers and algebra: create/destroy/copy, block-diagonal append,
- * partial channel inversion (MODEL.md §1) and the linear-fractional closure of a block
- * diagram (MODEL.md §5). Dense products are small loops (cblas is not guaranteed);
+ * partial channel inversion (docs/MODEL.md §1) and the linear-fractional closure of a block
+ * diagram (docs/MODEL.md §5). Dense products are small loops (cblas is not guaranteed);
  * factorisations and condition numbers are LAPACKE (dgetrf, dgecon, dgetrs). */
 #include "portnet.h"
 #include "storage.h"
@@ -289,7 +289,7 @@ static int loop_factor(int ny, const double *DM, double *E, lapack_int *ipiv, do
 	return status;
 }
 
-/* The closed-loop matrices once Y = (I - D M)^-1 [C, D N] is known (MODEL.md §5);
+/* The closed-loop matrices once Y = (I - D M)^-1 [C, D N] is known (docs/MODEL.md §5);
  * BM (nx x ny) is workspace for B M. */
 static void close_loop(const pn_ss *sys, const double *M, const double *N, const double *P,
                        const double *Q, int nw, int nz, const double *Y, double *BM,

@@ -8,7 +8,7 @@ say() { printf '\n== %s\n' "$*"; }
 say "The RWA netlist, resolved (portnet check netlists/rwa.pn)"
 $PORTNET check netlists/rwa.pn
 
-say "The flexible spacecraft alone: rigid totals (MODEL.md §12: 5240.3 kg, CoM at O_SC)"
+say "The flexible spacecraft alone: rigid totals (docs/MODEL.md §12: 5240.3 kg, CoM at O_SC)"
 $PORTNET check netlists/spacecraft.pn | sed -n '/rigid totals/,$p'
 
 say "How portnet assembled the RWA on the spacecraft (portnet info)"
@@ -29,5 +29,5 @@ $PORTNET sweep netlists/rwa_on_spacecraft.pn --from d --to acc --freq 50:250:9:l
 $PORTNET sweep netlists/rwa_isolator_on_spacecraft.pn --from d --to acc --freq 50:250:9:lin --sigma > build/demo_iso.csv
 paste -d, build/demo_bare.csv build/demo_iso.csv | awk -F, 'NR > 1 { printf "%-14.6g %-22.4e %.4e\n", $1, $2, $8 }'
 
-say "Pointing budget at 30 Hz (envelope normalisation, MODEL.md §13)"
+say "Pointing budget at 30 Hz (envelope normalisation, docs/MODEL.md §13)"
 $PORTNET pointing netlists/pointing.pn --analysis rpe | sed -n '/30 Hz/,/axis z/p'

@@ -10,7 +10,7 @@
  *             every mode at zero spin)
  * Rows: parameter value by parameter value, mode_id ascending; only modes inside --band.
  *
- * Whirl coordinates: for every flywheel, its two gyroscopic states x1, x2 (MODEL.md §4:
+ * Whirl coordinates: for every flywheel, its two gyroscopic states x1, x2 (docs/MODEL.md §4:
  * e1·g and e2·g with g = −Jz Ω n × θ̇, a fixed rotation of the wheel's tilt rate in the
  * plane normal to its axis n), with the sign of its speed as the sense. */
 #include <math.h>

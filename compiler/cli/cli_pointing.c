@@ -1,4 +1,4 @@
-/* cli_pointing.c — `portnet pointing`: the relative pointing error budget of MODEL.md §10,
+/* cli_pointing.c — `portnet pointing`: the relative pointing error budget of docs/MODEL.md §10,
  * §13 (Figs. 20–22), and the harmonic response to the fundamental of eq. 18.
  *
  *   analysis pointing NAME { from = d; to = theta; freq = log(0.01 Hz, 1 kHz, 1000);

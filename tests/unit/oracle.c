@@ -3,7 +3,7 @@
  * Recipe (Lagrange, small motions about the nominal spin):
  *   1. choose generalised coordinates q = [q_O; eta; dq_S; dq_B] (oracle.h);
  *   2. write each body's 6-DOF motion at its CoM as a linear map of q by rigid transport
- *      (MODEL.md §0: q_X = tau_XY q_Y), inverting the definitions of the relative motions;
+ *      (docs/MODEL.md §0: q_X = tau_XY q_Y), inverting the definitions of the relative motions;
  *   3. M = sum of map' D_G map over the rigid bodies, plus the Craig-Bampton spacecraft block;
  *      K and C are the spring and damper matrices on their own relative coordinates;
  *      G = map' G_w map from the wheel's w x h; B = map' (applied wrench) by virtual work.
@@ -16,7 +16,7 @@
 #include <stdbool.h>
 #include <string.h>
 
-/* ---- Data: MODEL.md §11 (Table 1, geometry) and §12 (spacecraft) ------------------------ */
+/* ---- Data: docs/MODEL.md §11 (Table 1, geometry) and §12 (spacecraft) ------------------- */
 
 typedef struct {
 	double mass;
@@ -110,7 +110,7 @@ static void add_congruence(int n, double *M, const double *T, const double *D)
 		M[i] += TtDT[i];
 }
 
-/* tau_XY = [I [XY]x; 0 I], XY = r_Y - r_X: q_X = tau_XY q_Y (MODEL.md §0, eq. 4). */
+/* tau_XY = [I [XY]x; 0 I], XY = r_Y - r_X: q_X = tau_XY q_Y (docs/MODEL.md §0, eq. 4). */
 static void transport(const double r_x[3], const double r_y[3], double tau[36])
 {
 	double v[3] = {r_y[0] - r_x[0], r_y[1] - r_x[1], r_y[2] - r_x[2]};
@@ -135,7 +135,7 @@ static void transport_map(int n, const double r_x[3], const double r_y[3], const
 	matmul(6, 6, n, tau, false, map, out);
 }
 
-/* D_G = blkdiag(m I3, J_G) (MODEL.md §0, eq. 3). */
+/* D_G = blkdiag(m I3, J_G) (docs/MODEL.md §0, eq. 3). */
 static void rigid_mass_at_com(const RigidBody *body, double D[36])
 {
 	memset(D, 0, 36 * sizeof *D);
@@ -175,7 +175,7 @@ static int geometry_of(OracleConfig config, Geometry *geo)
 	default: return -1;
 	}
 	memcpy(geo->r_O, geo->hub == HUB_SPACECRAFT ? spacecraft_reference : origin, sizeof geo->r_O);
-	/* The port (Op, or Ok with the isolator) sits at O with R = I (MODEL.md §8, §12). */
+	/* The port (Op, or Ok with the isolator) sits at O with R = I (docs/MODEL.md §8, §12). */
 	double op_height = geo->isolated ? -height_base : 0.0;
 	memcpy(geo->r_Op, geo->r_O, sizeof geo->r_Op);
 	geo->r_Op[2] += op_height;
@@ -220,7 +220,7 @@ static void select_block(int n, int offset, double *map)
 		map[i + 6 * (offset + i)] = 1.0;
 }
 
-/* Inverts the relative-motion definitions (MODEL.md §3, eq. 9):
+/* Inverts the relative-motion definitions (docs/MODEL.md §3, eq. 9):
  *   dq_S = tau_{S,Op} q_Op - tau_{S,Ok} q_Ok  =>  q_Op = tau_{Op,S} (dq_S + tau_{S,Ok} q_Ok)
  *   dq_B = tau_{B,Ow} q_Ow - tau_{B,Op} q_Op  =>  q_Ow = tau_{Ow,B} (dq_B + tau_{B,Op} q_Op)
  * and the base (clamp or hub) moves as q_O at the port. */
@@ -258,7 +258,7 @@ static void add_rigid_body(OracleModel *model, const double *map, const RigidBod
 	add_congruence(model->n, model->M, map, D);
 }
 
-/* Appendage i cantilevered at its root (MODEL.md §8): with q_root = tau_{root,O} q_O,
+/* Appendage i cantilevered at its root (docs/MODEL.md §8): with q_root = tau_{root,O} q_O,
  * the Craig-Bampton kinetic energy of [q_root; eta] is [D_root L'; L I], so in [q_O; eta]
  * the hub block gets tau' D_root tau (= the rigid body moved to O), the coupling is
  * L' = L tau_{root,O}, and eta has unit modal mass. */
@@ -302,7 +302,7 @@ static void add_hub(OracleModel *model, const Geometry *geo)
 			add_appendage(model, geo, i);
 }
 
-/* Wheel spinning at Omega about z (MODEL.md §4, eqs. 11-13): T = J theta'' + w x h with
+/* Wheel spinning at Omega about z (docs/MODEL.md §4, eqs. 11-13): T = J theta'' + w x h with
  * h = Jz Omega z, i.e. Tx = Jr theta_x'' + h theta_y', Ty = Jr theta_y'' - h theta_x'. */
 static void add_wheel(OracleModel *model, const Kinematics *kin, double wheel_speed)
 {
@@ -318,7 +318,7 @@ static void add_wheel(OracleModel *model, const Kinematics *kin, double wheel_sp
 /* ---- Inputs and outputs --------------------------------------------------------------- */
 
 /* Virtual work: a wrench W applied where the motion is map gives the generalised force
- * map' W. Tm: +Tm z on the wheel, -Tm z on the plate (MODEL.md §5); d at the wheel CoM. */
+ * map' W. Tm: +Tm z on the wheel, -Tm z on the plate (docs/MODEL.md §5); d at the wheel CoM. */
 static void add_inputs(OracleModel *model, const Kinematics *kin)
 {
 	int n = model->n;
@@ -330,7 +330,7 @@ static void add_inputs(OracleModel *model, const Kinematics *kin)
 }
 
 /* Y (6 x n) = tau_{G,P}' K_G (selector of the spring's coordinates): the wrench a
- * spring-damper at G applies to its parent body, reduced at P (MODEL.md §3, eq. 10). */
+ * spring-damper at G applies to its parent body, reduced at P (docs/MODEL.md §3, eq. 10). */
 static void spring_wrench_on_parent(int n, int offset, const double r_g[3], const double r_p[3],
                                     const double diag[6], double *Y)
 {
@@ -349,7 +349,7 @@ static void diagonal_of(const DiagonalRates *rates, double diag[6])
 	diag[5] = rates->spin;
 }
 
-/* Diagonal spring-damper acting on its own relative coordinates (MODEL.md §3, eq. 9). */
+/* Diagonal spring-damper acting on its own relative coordinates (docs/MODEL.md §3, eq. 9). */
 static void add_spring_damper(OracleModel *model, int offset, const SpringDamper *sd)
 {
 	double k[6], c[6];

@@ -9,16 +9,16 @@
  *
  * Generalised coordinates q, in this order, each present only where the configuration has it:
  *   q_O  (6)  motion of the hub's reference point O (free-floating configurations only);
- *   eta  (9)  appendage modal coordinates (spacecraft configurations, MODEL.md §8, §12);
- *   dq_S (6)  isolator relative motion at its elastic centre S (MODEL.md §6);
- *   dq_B (6)  bearing relative motion at B, wheel minus plate (MODEL.md §3, §5).
+ *   eta  (9)  appendage modal coordinates (spacecraft configurations, docs/MODEL.md §8, §12);
+ *   dq_S (6)  isolator relative motion at its elastic centre S (docs/MODEL.md §6);
+ *   dq_B (6)  bearing relative motion at B, wheel minus plate (docs/MODEL.md §3, §5).
  * Absolute body motions follow from these by rigid transport, so the free-floating
  * rigid-body positions never enter the stiffness: they, and the bearing's free spin angle,
  * are cyclic, and the first-order form keeps only the velocities of cyclic coordinates.
  * Its eigenvalues hold no Jordan block at 0, and the tiny gyroscopic pair stays accurate.
  *
  * Inputs  u = [Tm, dFx, dFy, dFz, dTx, dTy] (N, N*m): motor torque (+Tm about z on the wheel,
- *           -Tm on the plate) and the wheel disturbance wrench at the wheel CoM (MODEL.md §5).
+ *           -Tm on the plate) and the wheel disturbance wrench at the wheel CoM (docs/MODEL.md §5).
  * Outputs y = F   (clamped configurations): the wrench the RWA applies to the clamp, reduced at
  *               the clamp point (Op without isolator, Ok with), [Fx Fy Fz Tx Ty Tz];
  *           acc (free-floating configurations): inertial acceleration of the hub's reference

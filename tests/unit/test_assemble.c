@@ -1,6 +1,6 @@
 /* test_assemble.c — the assembled models against independent sources: the dense
  * linear-fractional route (a second algorithm), hand-lumped rigid bodies, the rigid totals of
- * `check`, the gyrostat formula, and the paper's published modes (MODEL.md §11). */
+ * `check`, the gyrostat formula, and the paper's published modes (docs/MODEL.md §11). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

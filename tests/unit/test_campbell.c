@@ -7,7 +7,7 @@
  *    would swap them;
  *  - a spinning rotor (J θ̈x + H θ̇y + k θx = 0, J θ̈y − H θ̇x + k θy = 0, H = p) whose backward
  *    branch crosses an independent oscillator: identities kept, the branch that rises is
- *    labelled forward and the one that falls backward (MODEL.md §4 signs), the oscillator
+ *    labelled forward and the one that falls backward (docs/MODEL.md §4 signs), the oscillator
  *    and the rotor at rest (p = 0) are not labelled;
  *  - pn_whirl_ratio on circular, planar and elliptic orbits, and pn_mac.
  * Frequencies are compared with rtol 1e-9 (simple eigenvalues of 4..6-state systems). */

@@ -1,5 +1,5 @@
 /* test_elements.c — each element model of compiler/elements.c against its closed form in
- * MODEL.md: the wheel's direct model (eq. 15) and its inverse (eq. 16), the rigid body's
+ * docs/MODEL.md: the wheel's direct model (eq. 15) and its inverse (eq. 16), the rigid body's
  * direct model (eq. 6) and free-free form, the spring-damper (eq. 10) and the cantilevered
  * appendage (§8). Signal convention of elements.h: W is the wrench applied to the element. */
 #include <string.h>

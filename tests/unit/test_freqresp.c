@@ -415,7 +415,7 @@ static void test_balancing_permutation_matches_dense(void **state)
 }
 
 /* States (q, q', θ, θ'): a mass-spring-damper, and a free double integrator (a Jordan block
- * at 0, driven but unobservable like the bearing spin axis of MODEL.md §3). The transfer from
+ * at 0, driven but unobservable like the bearing spin axis of docs/MODEL.md §3). The transfer from
  * force to q is 1/(m s² + c s + k) whatever the Jordan block does. */
 static void test_mass_spring_damper_closed_form(void **state)
 {

@@ -1,6 +1,6 @@
 /* test_oracle.c — the hand-written second-order oracle (oracle.h), in two groups:
  *
- *   A. self-checks against MODEL.md's published numbers and exact identities (always built);
+ *   A. self-checks against docs/MODEL.md's published numbers and exact identities (always built);
  *   B. the compiler's assembled models against the oracle: eigenvalues and frequency
  *      responses (built with -DORACLE_WITH_COMPILER, linked with libpncompiler/libportnet).
  *
@@ -155,7 +155,7 @@ static int analysis_frequencies(OracleConfig config, double wheel_speed, double 
 }
 
 /* =========================================================================================
- * Group A — the oracle against MODEL.md
+ * Group A — the oracle against docs/MODEL.md
  * ========================================================================================= */
 
 static const OracleConfig all_configs[] = {ORACLE_RWA_CLAMPED, ORACLE_RWA_ISOLATOR_CLAMPED,
@@ -163,7 +163,7 @@ static const OracleConfig all_configs[] = {ORACLE_RWA_CLAMPED, ORACLE_RWA_ISOLAT
                                            ORACLE_RIGID_HUB_RWA};
 enum { N_CONFIGS = sizeof all_configs / sizeof all_configs[0] };
 
-/* Table 1 (MODEL.md §11), repeated here for the hand computations. */
+/* Table 1 (docs/MODEL.md §11), repeated here for the hand computations. */
 static const double wheel_mass = 5.9, wheel_jr = 63e-3, wheel_jz = 75e-3;
 static const double bearing_k = 7.861e6, bearing_ktheta = 3.7e4;
 static const double isolator_k = 1.013e5, isolator_kthetaz = 4.052e3;
@@ -194,7 +194,7 @@ static void test_matrix_structure(void **state)
 	}
 }
 
-/* Config 1, Omega = 0 (MODEL.md §11): double whirl modes near 100.25 Hz and 223.5 Hz (within
+/* Config 1, Omega = 0 (docs/MODEL.md §11): double whirl modes near 100.25 Hz and 223.5 Hz (within
  * 0.01 Hz; the paper's "221 Hz" is a figure reading), and exact identities of the damped
  * 2-DOF rocking system (x, theta_y): |l1 l2|^2 = det K / det M = k ktheta / (m Jr) whatever
  * the bearing height; the axial mode |l|^2 = k / m. */
@@ -246,8 +246,8 @@ static void test_isolator_identities(void **state)
 	             isolator_k * bearing_k / (plate_mass * wheel_mass), 1e-12, 0.0);
 }
 
-/* Config 3 at Omega = 30 Hz (MODEL.md §11): bearing modes within 0.1 Hz of the paper's
- * 89.9, 111, 217.2, 231.9 Hz; axial mode within 0.5 Hz of 184 Hz; MODEL.md §8: the
+/* Config 3 at Omega = 30 Hz (docs/MODEL.md §11): bearing modes within 0.1 Hz of the paper's
+ * 89.9, 111, 217.2, 231.9 Hz; axial mode within 0.5 Hz of 184 Hz; docs/MODEL.md §8: the
  * gyroscopic pair at 7.7e-5 Hz (two digits). */
 static void test_spacecraft_bearing_modes(void **state)
 {
@@ -292,7 +292,7 @@ static double nutation_with_compliance(double h, const double jtot[2], const dou
 	return sqrt(w2);
 }
 
-/* Config 5 (MODEL.md §8): the gyroscopic pair at Jz Omega / sqrt(Jx,tot Jy,tot).
+/* Config 5 (docs/MODEL.md §8): the gyroscopic pair at Jz Omega / sqrt(Jx,tot Jy,tot).
  * That formula is the rigid-bearing limit: the bearing tilt lowers the pair by a relative
  * ~ (h^2 / ktheta)(1/Jx + 1/Jy)/2, 1.3e-7 at Omega = 0.5 Hz (checked at 1e-6) but 4.8e-4 at
  * 30 Hz (checked at 1e-3, and the compliant formula above at 1e-5). No pair at Omega = 0. */
@@ -332,7 +332,7 @@ static void add_rigid_at(double mass, const double J[3], const double com[3], co
 	}
 }
 
-/* MODEL.md §12 data, repeated for the hand computation: rigid mass of the whole spacecraft
+/* docs/MODEL.md §12 data, repeated for the hand computation: rigid mass of the whole spacecraft
  * with the RWA (plate at O_SC, wheel 6.94 cm above) at O_SC. */
 static void spacecraft_rigid_total(const double O[3], double D[36])
 {

@@ -1,4 +1,4 @@
-/* test_pointing.c — the closed AOCS loop of netlists/pointing.pn (MODEL.md §9, §13) and the
+/* test_pointing.c — the closed AOCS loop of netlists/pointing.pn (docs/MODEL.md §9, §13) and the
  * RPE window (eq. 21), against hand computations: the rigid-body poles the PD was designed
  * for, the static attitude error of a force on the wheel, stability over the wheel speeds,
  * and W_RPE's closed form, both as the report computes it and as the rpe_filter block

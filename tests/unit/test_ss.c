@@ -1,4 +1,4 @@
-/* test_ss.c — state-space algebra against hand derivations: channel inversion (MODEL.md §1)
+/* test_ss.c — state-space algebra against hand derivations: channel inversion (docs/MODEL.md §1)
  * on the rigid body (eqs. 6-8) and the wheel (eqs. 15-16), append, the LFT closure (§5) of a
  * mass and a spring, and the failure statuses.
  * Tolerances: results that are a few flops away from exact numbers of order 1 are compared
@@ -75,7 +75,7 @@ static void fill_random(double *m, size_t n, unsigned long long *state)
 		m[i] = rnd(state);
 }
 
-/* ---- rigid body (MODEL.md §0, §2) ---------------------------------------------------- */
+/* ---- rigid body (docs/MODEL.md §0, §2) ----------------------------------------------- */
 
 /* τ_XY = [I3 [XY]x; 0 I3] with XY = r_Y - r_X. */
 static void tau(const double X[3], const double Y[3], double t[36])
@@ -262,7 +262,7 @@ static void test_invert_twice_is_identity(void **state)
 	pn_ss_destroy(&twice);
 }
 
-/* One scalar channel, input 1 with output 0 (d = D(0,1)): by MODEL.md §1, with u1 = u0,
+/* One scalar channel, input 1 with output 0 (d = D(0,1)): by docs/MODEL.md §1, with u1 = u0,
  * y1 = y1, the new input 1 is y0 and the new output 0 is u1 = (y0 − C0 x − D00 u0)/d. */
 static void test_invert_scalar_channel_positions(void **state)
 {
@@ -289,7 +289,7 @@ static void test_invert_scalar_channel_positions(void **state)
 	pn_ss_destroy(&inv);
 }
 
-/* ---- spinning wheel (MODEL.md §4) ------------------------------------------------------ */
+/* ---- spinning wheel (docs/MODEL.md §4) ------------------------------------------------- */
 
 static const double wheel_mass = 5.9, wheel_Jr = 63e-3, wheel_Jz = 75e-3;
 static const double wheel_speed = 2.0 * 3.14159265358979323846 * 30.0;   /* 30 Hz in rad/s */
@@ -385,7 +385,7 @@ static void test_create_copy_destroy(void **state)
 	pn_ss_destroy(NULL);
 }
 
-/* ---- interconnection (MODEL.md §5) ------------------------------------------------------- */
+/* ---- interconnection (docs/MODEL.md §5) -------------------------------------------------- */
 
 /* Mass m (static: acc = F/m) wired to a spring-damper (states Δq, Δq'; input acc; output
  * force −kΔq − cΔq'). Stacked inputs [F; acc_in], outputs [acc; force]; wiring F = force +
