@@ -258,3 +258,48 @@ const char *analysis_step_text(Arena *arena, const Vary *vary, int k)
 	return arena_printf(arena, "%s = %.6g%s%s", vary->name, vary->declared[k], vary->unit ? " " : "",
 	                    vary->unit ? vary->unit : "");
 }
+
+/* ---- the files an analysis block writes (analysis.h) ----------------------------------- */
+int analysis_selected(const Options *opt, const Block *b)
+{
+	return !opt->analysis || !strcmp(opt->analysis, b->name);
+}
+
+const char *analysis_field_text(Arena *arena, const Block *b, const char *name, const Loc **loc)
+{
+	for (int i = 0; i < b->n_items; i++) {
+		const Item *it = b->items[i];
+		if (it->kind != IT_FIELD || strcmp(it->name, name))
+			continue;
+		if (loc)
+			*loc = &it->value->loc;
+		if (it->value->kind == EX_STRING)
+			return it->value->text;
+		if (it->value->kind == EX_NAME) {
+			const char *text = "";
+			for (int k = 0; k < it->value->path->n; k++)
+				text = arena_printf(arena, "%s%s%s", text, k ? "." : "", it->value->path->names[k]);
+			return text;
+		}
+	}
+	return NULL;
+}
+
+int analysis_name_outputs(Arena *arena, const Options *opt, const Netlist *net)
+{
+	for (int i = 0; i < net->n_analyses; i++) {
+		const Block *b = net->analyses[i];
+		if (!analysis_selected(opt, b))
+			continue;
+		const Loc *loc = &b->name_loc;
+		const char *csv = opt->output ? NULL : analysis_field_text(arena, b, "output", &loc);
+		int tabular = !strcmp(b->keyword, "sweep") || !strcmp(b->keyword, "campbell");
+		if (!csv && !opt->output && tabular)
+			outfile_name(arena_printf(arena, "%s.csv", b->name), "the default output", loc);
+		else
+			outfile_name(csv, "output", loc);
+		const char *svg = opt->plot ? NULL : analysis_field_text(arena, b, "plot", &loc);
+		outfile_name(svg, "plot", loc);
+	}
+	return outfile_check_named();
+}

@@ -109,4 +109,14 @@ int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k
 /* "Omega = 30 Hz" for labels and messages ("" when vary is NULL). */
 const char *analysis_step_text(Arena *arena, const Vary *vary, int k);
 
+/* 1 when --analysis is not given or names block b. */
+int analysis_selected(const Options *opt, const Block *b);
+/* The text of block b's file field `name` (output, plot) and, when loc is not NULL, where it
+ * is; NULL when b has none. No diagnostics: the reader of the block reports a bad one. */
+const char *analysis_field_text(Arena *arena, const Block *b, const char *name, const Loc **loc);
+/* Names to the output guard (outfile.h) the files that the blocks selected by --analysis
+ * (all without it) will write, where -o and --plot do not replace them, and checks them:
+ * 0, or -1 after a message at the field. Run and pointing call it before any block runs. */
+int analysis_name_outputs(Arena *arena, const Options *opt, const Netlist *net);
+
 #endif

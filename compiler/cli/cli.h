@@ -64,10 +64,6 @@ int cli_compare(const Options *opt, Arena *arena, Diag *diag);
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
-/* Names to the output guard (outfile.h) the files that the blocks selected by --analysis
- * (all without it) will write, where -o and --plot do not replace them, and checks them:
- * 0, or -1 after a message at the field. */
-int cli_run_name_outputs(Arena *arena, const Options *opt, const Netlist *net);
 /* Reads every analysis block of net without running any (for check); 0 if all are valid. */
 int cli_run_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net);
 /* Reads a pointing or harmonic analysis block without running it (for check); 0 if valid. */

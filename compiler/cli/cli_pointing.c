@@ -890,7 +890,7 @@ int cli_pointing(const Options *opt, Arena *arena, Diag *diag)
 	Netlist net;
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
-	if (cli_run_name_outputs(arena, opt, &net))
+	if (analysis_name_outputs(arena, opt, &net))
 		return EXIT_MODEL;
 	Run run = {opt, arena, diag, {0}, 0, {0}};
 	int found = 0;

@@ -312,55 +312,9 @@ typedef struct {
 	NamedFigure figs[64];
 } Run;
 
-static int selected(const Options *opt, const Block *b)
-{
-	return !opt->analysis || !strcmp(opt->analysis, b->name);
-}
-
-/* The text of a block's file field, output or plot, and where it is (no diagnostics: files()
- * reports a bad one). */
-static const char *field_text(Arena *arena, const Block *b, const char *name, const Loc **loc)
-{
-	for (int i = 0; i < b->n_items; i++) {
-		const Item *it = b->items[i];
-		if (it->kind != IT_FIELD || strcmp(it->name, name))
-			continue;
-		if (loc)
-			*loc = &it->value->loc;
-		if (it->value->kind == EX_STRING)
-			return it->value->text;
-		if (it->value->kind == EX_NAME) {
-			const char *text = "";
-			for (int k = 0; k < it->value->path->n; k++)
-				text = arena_printf(arena, "%s%s%s", text, k ? "." : "", it->value->path->names[k]);
-			return text;
-		}
-	}
-	return NULL;
-}
-
 static const char *plot_text(Arena *arena, const Block *b)
 {
-	return field_text(arena, b, "plot", NULL);
-}
-
-int cli_run_name_outputs(Arena *arena, const Options *opt, const Netlist *net)
-{
-	for (int i = 0; i < net->n_analyses; i++) {
-		const Block *b = net->analyses[i];
-		if (!selected(opt, b))
-			continue;
-		const Loc *loc = &b->name_loc;
-		const char *csv = opt->output ? NULL : field_text(arena, b, "output", &loc);
-		int tabular = !strcmp(b->keyword, "sweep") || !strcmp(b->keyword, "campbell");
-		if (!csv && !opt->output && tabular)
-			outfile_name(arena_printf(arena, "%s.csv", b->name), "the default output", loc);
-		else
-			outfile_name(csv, "output", loc);
-		const char *svg = opt->plot ? NULL : field_text(arena, b, "plot", &loc);
-		outfile_name(svg, "plot", loc);
-	}
-	return outfile_check_named();
+	return analysis_field_text(arena, b, "plot", NULL);
 }
 
 /* Legends name the analysis only when its picture holds other analyses too. */
@@ -370,7 +324,7 @@ static const char *legend_name(const Run *run, const Block *b)
 	int sharing = 0;
 	for (int i = 0; mine && !run->single && i < run->net->n_analyses; i++) {
 		const char *other = plot_text(run->arena, run->net->analyses[i]);
-		sharing += selected(run->opt, run->net->analyses[i]) && other && !strcmp(other, mine);
+		sharing += analysis_selected(run->opt, run->net->analyses[i]) && other && !strcmp(other, mine);
 	}
 	return sharing > 1 ? b->name : NULL;
 }
@@ -537,7 +491,7 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag)
 		return EXIT_MODEL;
 	int n_selected = 0;
 	for (int i = 0; i < net.n_analyses; i++)
-		n_selected += selected(opt, net.analyses[i]);
+		n_selected += analysis_selected(opt, net.analyses[i]);
 	if (!n_selected) {
 		if (opt->analysis)
 			fprintf(stderr, "portnet: error: %s has no analysis '%s'\n", opt->file, opt->analysis);
@@ -550,7 +504,7 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag)
 		        opt->file, n_selected);
 		return EXIT_USAGE;
 	}
-	if (cli_run_name_outputs(arena, opt, &net))
+	if (analysis_name_outputs(arena, opt, &net))
 		return EXIT_MODEL;   /* nothing is written when one output would replace an input */
 	Run *run = calloc(1, sizeof *run);
 	if (!run)
@@ -559,7 +513,7 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag)
 	int failed = 0;
 	for (int i = 0; i < net.n_analyses; i++) {
 		const Block *b = net.analyses[i];
-		if (!selected(opt, b))
+		if (!analysis_selected(opt, b))
 			continue;
 		Reader r = {arena, diag, &net, b, opt};
 		int status;
