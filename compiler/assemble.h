@@ -19,6 +19,10 @@ int assemble_model(Arena *arena, Diag *diag, const Netlist *net, const Causality
 const char *assemble_source_channel(Arena *arena, const char *group, const Source *src, int ch);
 const char *assemble_probe_channel(Arena *arena, const char *group, const Probe *pr, int ch);
 
+/* Every input's load acts on an element that can take one (a body or a flywheel): the part of
+ * assembly that needs no numbers, run by `portnet check` too. Returns 0 or -1. */
+int assemble_check_sources(Diag *diag, const Netlist *net);
+
 int assemble_model_lft(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model);
 
 #endif

@@ -81,16 +81,15 @@ void assemble_count_signals(AsmCommon *a)
 	a->nz = 6 * net->n_outputs;
 }
 
-int assemble_check_sources(AsmCommon *a)
+int assemble_check_sources(Diag *diag, const Netlist *net)
 {
-	const Netlist *net = a->net;
 	double map[36];
 	int status = 0;
 	for (int i = 0; i < net->n_inputs; i++) {
 		const Source *src = &net->sources[net->inputs[i].source];
 		for (int e = 0; e < net->n_elements; e++)
 			if (elements_source_load_map(net, src, e, map) && !element_has_load(&net->elements[e])) {
-				diag_error(a->diag, &net->inputs[i].loc, "input '%s': a load needs a body or flywheel, and '%s' is a %s",
+				diag_error(diag, &net->inputs[i].loc, "input '%s': a load needs a body or flywheel, and '%s' is a %s",
 				           net->inputs[i].name, net->elements[e].path, net->elements[e].kind_name);
 				status = -1;
 			}

@@ -27,7 +27,6 @@ void assemble_free_models(AsmCommon *a);
 /* Input offsets, nw and nz from the netlist's top-level inputs and outputs. */
 void assemble_count_signals(AsmCommon *a);
 /* Checks that every source acts on elements that can take a load. Returns 0 or -1. */
-int assemble_check_sources(AsmCommon *a);
 /* Calls visit once per (top-level input, element it loads): p the element's load port,
  * input the first model input of the source, map its 6 x channels wrench map (elements.h). */
 typedef void (*LoadVisit)(void *ctx, int p, int input, const double *map, int channels);

@@ -120,7 +120,7 @@ int assemble_model_lft(Arena *arena, Diag *diag, const Netlist *net, const Causa
 	AsmCommon a = {arena, diag, net, c, model, c->role, NULL, NULL, NULL, 0, 0, 0, NULL, NULL};
 	Lft l = {&a, {0}, NULL, NULL, NULL, NULL, 6 * c->n_signal_ports};
 	assemble_count_signals(&a);
-	int status = assemble_check_sources(&a) || assemble_build_models(&a) || close_loop(&l) ? -1 : 0;
+	int status = assemble_check_sources(a.diag, net) || assemble_build_models(&a) || close_loop(&l) ? -1 : 0;
 	if (!status) {
 		a.descriptions = arena_alloc(arena, sizeof(char *) * (size_t)(net->n_elements + 1));
 		for (int e = 0; e < net->n_elements; e++)

@@ -478,7 +478,7 @@ int assemble_model(Arena *arena, Diag *diag, const Netlist *net, const Causality
 	Tree t = {0};
 	t.a = &a;
 	assemble_count_signals(&a);
-	int status = assemble_check_sources(&a) || run(&t) ? -1 : 0;
+	int status = assemble_check_sources(a.diag, net) || run(&t) ? -1 : 0;
 	acc_free(&t.acc_scratch);
 	assemble_free_models(&a);
 	if (status)

@@ -94,7 +94,8 @@ typedef enum {
 	ST_PORT,      /* port NAME = a;    (a module exports one of its ports) */
 	ST_INPUT,     /* input NAME [= a]; */
 	ST_OUTPUT,    /* output NAME = a; */
-	ST_WIRE       /* wire from -> to;  (signal side: from an output, to an input) */
+	ST_WIRE,      /* wire from -> to;  (signal side: from an output, to an input) */
+	ST_FREE       /* free a;  (a part meant to float free of the rest of the model) */
 } StmtKind;
 
 typedef struct {          /* a signal and the channels taken from it: acc, acc[4], acc[4:6] */

@@ -49,11 +49,35 @@ static void setup(Ctx *x)
 	}
 }
 
+/* A port connected more than once: one error at its second connection, with the others as
+ * notes. A port joins two elements; more meet at one point through a body with a port each. */
+static void report_connected_again(Ctx *x, int p, int second, const int *count)
+{
+	const Netlist *net = x->net;
+	const Connection *cn = &net->connections[second];
+	if (count[p] == 2)
+		diag_error(x->diag, &cn->loc, "port '%s' is connected twice", port_name(x, p));
+	else
+		diag_error(x->diag, &cn->loc,
+		           "port '%s' is connected %d times: a port joins two elements (to join more at one point, give a body a port for each)",
+		           port_name(x, p), count[p]);
+	diag_note(x->diag, &net->connections[x->c->link_connection[p]].loc, "first connected here");
+	for (int i = second + 1; i < net->n_connections; i++)
+		if (sp(x->c, net->connections[i].a) == p || sp(x->c, net->connections[i].b) == p)
+			diag_note(x->diag, &net->connections[i].loc, "and here");
+}
+
 static int link_ports(Ctx *x)
 {
 	const Netlist *net = x->net;
 	Causality *c = x->c;
 	int status = 0;
+	int *count = arena_alloc(x->arena, sizeof(int) * (size_t)(c->n_signal_ports + 1));
+	unsigned char *reported = arena_alloc(x->arena, (size_t)c->n_signal_ports + 1);
+	for (int i = 0; i < net->n_connections; i++) {
+		count[sp(c, net->connections[i].a)]++;
+		count[sp(c, net->connections[i].b)]++;
+	}
 	for (int i = 0; i < net->n_connections; i++) {
 		const Connection *cn = &net->connections[i];
 		int a = sp(c, cn->a), b = sp(c, cn->b);
@@ -62,9 +86,9 @@ static int link_ports(Ctx *x)
 			int p = ends[k];
 			if (c->link[p] == LINK_NONE)
 				continue;
-			diag_error(x->diag, &cn->loc, "port '%s' is connected twice", port_name(x, p));
-			if (c->link_connection[p] >= 0)
-				diag_note(x->diag, &net->connections[c->link_connection[p]].loc, "first connected here");
+			if (!reported[p])
+				report_connected_again(x, p, i, count);
+			reported[p] = 1;
 			status = -1;
 		}
 		if (status)
@@ -160,6 +184,33 @@ static int build_clusters(Ctx *x, int *uf)
 	return status;
 }
 
+/* A spring whose two ends are held by one rigid cluster (one body, rigidly joined bodies)
+ * or by two clamps never deflects: no wrench, states nothing can excite or see. */
+static int check_spring_ends(Ctx *x, int *uf)
+{
+	const Netlist *net = x->net;
+	Causality *c = x->c;
+	int status = 0;
+	for (int e = 0; e < net->n_elements; e++) {
+		const Element *el = &net->elements[e];
+		if (el->kind != EL_SPRING)
+			continue;
+		int p = c->link[c->port_offset[e]], q = c->link[c->port_offset[e] + 1];
+		if (p == LINK_CLAMP && q == LINK_CLAMP) {
+			diag_error(x->diag, &el->loc, "%s '%s' is clamped at both ports: it can never deflect (clamp one side of it, connect the other to a mass)",
+			           el->kind_name, el->path);
+			status = -1;
+		} else if (p >= 0 && q >= 0 && find_root(uf, x->owner[p]) == find_root(uf, x->owner[q])) {
+			int same = x->owner[p] == x->owner[q];
+			diag_error(x->diag, &el->loc, "%s '%s' joins '%s' and '%s', which are %s: it can never deflect (connect one side to another part)",
+			           el->kind_name, el->path, port_name(x, p), port_name(x, q),
+			           same ? "on one rigid element" : "rigidly connected");
+			status = -1;
+		}
+	}
+	return status;
+}
+
 /* Orients one cluster's tree away from its root: each child takes the acceleration at the
  * port facing its parent. */
 static void orient_from(Ctx *x, int root, int root_clamp_port)
@@ -246,7 +297,7 @@ int causality_assign(Arena *arena, Diag *diag, const Netlist *net, Causality *c)
 	int status = check_springs(&x);
 	int *uf = arena_alloc(arena, sizeof(int) * (size_t)(net->n_elements + 1));
 	status |= build_clusters(&x, uf);
-	if (status)
+	if (status || check_spring_ends(&x, uf))
 		return -1;
 	return assign_clusters(&x, uf);
 }

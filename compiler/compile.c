@@ -1,4 +1,4 @@
-/* compile.c — the pipeline in one call: parse -> resolve -> causality -> assemble.
+/* compile.c — the pipeline in one call: parse -> resolve -> wiring -> causality -> assemble.
  * The driver: it calls the passes, none of them calls it. */
 #include "compile.h"
 
@@ -7,11 +7,22 @@
 #include "assemble.h"
 #include "causality.h"
 #include "assemble_signals.h"
+#include "scales.h"
+#include "wiring.h"
+
+int compile_check(Arena *arena, Diag *diag, const Netlist *net, Causality *causality)
+{
+	if (wiring_check(arena, diag, net) | scales_check(diag, net))
+		return -1;
+	if (causality_assign(arena, diag, net, causality))
+		return -1;
+	return assemble_check_sources(diag, net);
+}
 
 int compile_netlist(Arena *arena, Diag *diag, const Netlist *net, Model *model)
 {
 	Causality causality;
-	if (causality_assign(arena, diag, net, &causality))
+	if (compile_check(arena, diag, net, &causality))
 		return -1;
 	if (net->n_blocks || net->n_wires)
 		return assemble_signals_close(arena, diag, net, &causality, model);

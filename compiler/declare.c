@@ -209,9 +209,13 @@ static int declare_spring(Resolver *r, const BlockValues *bv, Element *e, const 
  * it: for axis = z that is the frame's x axis, and e2 its y axis. */
 static void spin_frame(const double R[9], const double axis_local[3], Element *e)
 {
-	double len = sqrt(axis_local[0] * axis_local[0] + axis_local[1] * axis_local[1] +
-	                  axis_local[2] * axis_local[2]);
-	double a[3] = {axis_local[0] / len, axis_local[1] / len, axis_local[2] / len};
+	/* a direction: scaled by its largest entry first, so that neither (1e300, 1e300, 0)
+	 * overflows nor (1e-300, 0, 1e-300) underflows on the way to unit length */
+	double big = fmax(fabs(axis_local[0]), fmax(fabs(axis_local[1]), fabs(axis_local[2])));
+	double a[3] = {axis_local[0] / big, axis_local[1] / big, axis_local[2] / big};
+	double len = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+	for (int i = 0; i < 3; i++)
+		a[i] /= len;
 	int k = 0;
 	for (int i = 1; i < 3; i++)
 		if (fabs(a[i]) < fabs(a[k]))
@@ -229,6 +233,18 @@ static void spin_frame(const double R[9], const double axis_local[3], Element *e
 	memcpy(e->axis, n, sizeof n);
 	memcpy(e->e1, e1, sizeof e1);
 	memcpy(e->e2, e2, sizeof e2);
+}
+
+/* Jr, Jz > 0 (Jz = 0 would leave the spin without inertia). Jz > 2 Jr, which no rigid
+ * rotor has (a thin disc has Jz = 2 Jr), is taken as given, like the paper's plate with
+ * Jz > Jx + Jy: the linear model needs only positive moments (LANGUAGE.md, Degenerate models). */
+static int check_moments(Resolver *r, const BlockValues *bv, const Element *e)
+{
+	if (e->Jr > 0 && e->Jz > 0)
+		return 0;
+	const LocalField *bad = fields_get(bv, !(e->Jr > 0) ? "Jr" : "Jz");
+	diag_error(r->diag, &bad->loc, "%s: %s must be positive, found %g kg*m^2", bv->what, bad->name, bad->value.v[0]);
+	return -1;
 }
 
 static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, const Loc *loc)
@@ -258,10 +274,8 @@ static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, cons
 		e->n_ports = 1;
 		e->ports[0] = (Port){"P", {e->com[0], e->com[1], e->com[2]}, *loc};
 	}
-	if (!(e->Jr > 0) || !(e->Jz > 0)) {
-		diag_error(r->diag, loc, "%s: Jr and Jz must be positive", bv->what);
+	if (check_moments(r, bv, e))
 		return -1;
-	}
 	return check_mass(r, bv, loc, e->mass) || check_inertia(r, loc, bv->what, J) ? -1 : 0;
 }
 

@@ -136,7 +136,30 @@ typedef struct {
 typedef struct {           /* an exported port of an instance, for `info` */
 	const char *path;        /* "rw1.base" */
 	PortRef ref;
+	Loc loc;                 /* the `port` statement */
+	int top_level;           /* exported by the file itself, not by an instance */
 } ExportedPort;
+
+typedef struct {           /* `mate PORT on TARGET` of an instance, kept for the wiring check */
+	const char *instance;    /* "rw" */
+	const char *prefix;      /* its elements' path prefix: "rw." */
+	const char *port;        /* the instance's port as its caller names it: "rw.base" */
+	const char *target;      /* the target as written: "sc.O" */
+	PortRef own, onto;
+	Loc loc;                 /* the clause */
+} Mate;
+
+typedef struct {           /* an instance written at the top level: where to point at its parts */
+	const char *prefix;      /* "rw." */
+	Loc loc;                 /* the instance statement */
+} TopInstance;
+
+typedef struct {           /* `free PART;`: the mechanical assembly of PART may float free */
+	const char *path;        /* "rw" (an instance) or "rw.wheel" (an element) */
+	const char *prefix;      /* an instance: its elements' path prefix "rw."; an element: NULL */
+	int element;             /* an element: its index; an instance: -1 */
+	Loc loc;
+} FreePart;
 
 typedef struct Netlist {
 	int n_elements, n_connections, n_clamps, n_sources, n_probes;
@@ -150,6 +173,10 @@ typedef struct Netlist {
 	OutputDecl *outputs;     /* top-level outputs */
 	Param *params;           /* top-level params */
 	ExportedPort *exports;
+	int n_mates, n_free, n_top_instances;
+	Mate *mates;
+	FreePart *free_parts;
+	TopInstance *top_instances;
 	int n_analyses;
 	const Block **analyses;  /* parsed, checked later */
 	int n_blocks, n_wires;

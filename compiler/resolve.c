@@ -315,7 +315,50 @@ static int resolve_export_port(Resolver *r, Scope *s, const Stmt *st)
 	sym->port = ref;
 	Netlist *net = r->net;
 	ExportedPort *e = scope_push(r, (void **)&net->exports, &net->n_exports, &r->cap_exports, sizeof *e);
-	*e = (ExportedPort){arena_printf(r->arena, "%s%s", s->prefix, st->name), ref};
+	*e = (ExportedPort){arena_printf(r->arena, "%s%s", s->prefix, st->name), ref, st->loc, !s->prefix[0]};
+	return 0;
+}
+
+/* The dotted text of a path, as written. */
+static const char *path_as_written(Resolver *r, const Path *p)
+{
+	const char *text = p->names[0];
+	for (int i = 1; i < p->n; i++)
+		text = arena_printf(r->arena, "%s.%s", text, p->names[i]);
+	return text;
+}
+
+/* free PART;  PART is an instance (all its elements) or an element. */
+static int resolve_free(Resolver *r, Scope *s, const Stmt *st)
+{
+	const Path *p = st->a;
+	FreePart part = {arena_printf(r->arena, "%s%s", s->prefix, path_as_written(r, p)), NULL, -1, st->loc};
+	for (int i = 0; i < p->n; i++) {
+		Symbol *sym = scope_find_local(s, p->names[i]);
+		if (sym && sym->poisoned)
+			return -1;   /* its declaration failed and was reported */
+		if (sym && sym->kind == SYM_INSTANCE) {
+			s = sym->instance;
+			part.prefix = s->prefix;
+			if (i + 1 < p->n)
+				continue;
+		} else if (sym && sym->kind == SYM_ELEMENT && i + 1 == p->n) {
+			if (sym->index < 0)
+				return -1;
+			part.element = sym->index;
+			part.prefix = NULL;
+		} else if (!sym) {
+			scope_error_unknown(r, s, &p->locs[i], "instance or element", p->names[i]);
+			return -1;
+		} else {
+			diag_error(r->diag, &p->loc, "free: '%s' is not an instance or an element", part.path);
+			return -1;
+		}
+		break;
+	}
+	Netlist *net = r->net;
+	FreePart *slot = scope_push(r, (void **)&net->free_parts, &net->n_free, &r->cap_free, sizeof *slot);
+	*slot = part;
 	return 0;
 }
 
@@ -503,6 +546,16 @@ static int mate_instance(Resolver *r, Scope *caller, Scope *inner, const Stmt *s
 		if (scope_port(r, caller, pl->target, &target))
 			return -1;
 		Netlist *net = r->net;
+		if (target.element >= first_element) {
+			diag_error(r->diag, &pl->target->loc,
+			           "instance '%s' is mated on '%s', one of its own ports: the target moves with the instance (mate it on a port of another part)",
+			           st->name, path_as_written(r, pl->target));
+			return -1;
+		}
+		Mate *mate = scope_push(r, (void **)&net->mates, &net->n_mates, &r->cap_mates, sizeof *mate);
+		*mate = (Mate){arena_printf(r->arena, "%s%s", caller->prefix, st->name), inner->prefix,
+		               arena_printf(r->arena, "%s%s.%s", caller->prefix, st->name, pl->name),
+		               path_as_written(r, pl->target), own->port, target, pl->loc};
 		const double *from = net->elements[own->port.element].ports[own->port.port].pos;
 		const double *to = net->elements[target.element].ports[target.port].pos;
 		double shift[3] = {to[0] - from[0], to[1] - from[1], to[2] - from[2]};
@@ -547,6 +600,12 @@ static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
 	if (bind_arguments(r, s, inner, st, m))
 		return -1;
 	int first = r->net->n_elements, errors = r->diag->errors;
+	if (!s->prefix[0]) {
+		Netlist *net = r->net;
+		TopInstance *t = scope_push(r, (void **)&net->top_instances, &net->n_top_instances,
+		                            &r->cap_top_instances, sizeof *t);
+		*t = (TopInstance){inner->prefix, st->loc};
+	}
 	r->depth++;
 	int status = resolve_stmts(r, inner, m->stmts, m->n_stmts, 0);
 	r->depth--;
@@ -606,6 +665,8 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 		return resolve_output(r, s, st, top);
 	case ST_WIRE:
 		return declare_signals_wire(r, s, st);
+	case ST_FREE:
+		return resolve_free(r, s, st);
 	case ST_ANALYSIS: {
 		if (!top) {
 			diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
@@ -637,7 +698,7 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 static int is_wiring(StmtKind kind)
 {
 	return kind == ST_CONNECT || kind == ST_CLAMP || kind == ST_MOTOR || kind == ST_PORT ||
-	       kind == ST_INPUT || kind == ST_OUTPUT || kind == ST_WIRE;
+	       kind == ST_INPUT || kind == ST_OUTPUT || kind == ST_WIRE || kind == ST_FREE;
 }
 
 static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)
@@ -671,7 +732,7 @@ static void check_unused_modules(Resolver *r, Scope *top)
 		sr.net = &scratch;
 		sr.cap_elements = sr.cap_connections = sr.cap_clamps = sr.cap_sources = sr.cap_probes = 0;
 		sr.cap_inputs = sr.cap_outputs = sr.cap_params = sr.cap_exports = sr.cap_analyses = 0;
-		sr.cap_blocks = sr.cap_wires = 0;
+		sr.cap_blocks = sr.cap_wires = sr.cap_mates = sr.cap_free = sr.cap_top_instances = 0;
 		Scope *inner = arena_alloc(r->arena, sizeof *inner);
 		inner->lexical = top;
 		inner->prefix = arena_printf(r->arena, "%s.", sym->name);

@@ -52,6 +52,7 @@ typedef struct {
 	const char **files;        /* include stack, for cycle detection */
 	int cap_elements, cap_connections, cap_clamps, cap_sources, cap_probes;
 	int cap_inputs, cap_outputs, cap_params, cap_exports, cap_analyses, cap_blocks, cap_wires;
+	int cap_mates, cap_free, cap_top_instances;
 } Resolver;
 
 /* Finds name in s only (not its lexical parents). */

@@ -76,7 +76,7 @@ static int in_step(const ParseCtx *ctx)
 %token <str> PARAM "param" INCLUDE "include" MODULE "module" INSTANCE "instance"
 %token <str> CONNECT "connect" CLAMP "clamp" MOTOR "motor" PORT "port"
 %token <str> INPUT "input" OUTPUT "output" ANALYSIS "analysis" FRAME "frame"
-%token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on" WIRE "wire"
+%token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on" WIRE "wire" FREE "free"
 %token DASHDASH "--"
 %token ARROW "->"
 
@@ -123,6 +123,7 @@ stmt
 	| "clamp" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_CLAMP, $2, @2, $4, NULL); }
 	| "clamp" path ';'                         { $$ = ast_link(ctx, @$, ST_CLAMP, NULL, @$, $2, NULL); }
 	| "motor" IDENT ':' path "on" path ';'     { $$ = ast_link(ctx, @$, ST_MOTOR, $2, @2, $4, $6); }
+	| "free" path ';'                          { $$ = ast_link(ctx, @$, ST_FREE, NULL, @$, $2, NULL); }
 	| "port" IDENT '=' path ';'                { $$ = ast_link(ctx, @$, ST_PORT, $2, @2, $4, NULL); }
 	| "input" IDENT ';'                        { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, NULL, NULL); }
 	| "input" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, $4, NULL); }
@@ -296,7 +297,7 @@ static int is_statement_start(yysymbol_kind_t k)
 	case YYSYMBOL_PARAM: case YYSYMBOL_INCLUDE: case YYSYMBOL_MODULE: case YYSYMBOL_INSTANCE:
 	case YYSYMBOL_CONNECT: case YYSYMBOL_CLAMP: case YYSYMBOL_MOTOR: case YYSYMBOL_PORT:
 	case YYSYMBOL_INPUT: case YYSYMBOL_OUTPUT: case YYSYMBOL_ANALYSIS: case YYSYMBOL_FRAME:
-	case YYSYMBOL_WIRE: case YYSYMBOL_IDENT:
+	case YYSYMBOL_WIRE: case YYSYMBOL_FREE: case YYSYMBOL_IDENT:
 		return 1;
 	default:
 		return 0;
@@ -400,7 +401,7 @@ static void describe_expected(char *buf, size_t size, const yysymbol_kind_t *exp
 static void suggest_keyword(ParseCtx *ctx, const yysymbol_kind_t *exp, int n)
 {
 	static const char *const keywords[] = { "param", "include", "module", "instance", "connect", "wire",
-		"clamp", "motor", "port", "input", "output", "analysis", "frame" };
+		"clamp", "motor", "port", "input", "output", "analysis", "frame", "free" };
 	const LexToken *first = &ctx->tok[2], *second = &ctx->tok[1];
 	int in_block = ctx->n_open > 0 && ctx->open[ctx->n_open - 1].block;
 	if (n != 1 || !is(exp[0], "'{'") || in_block || first->kind != TOK_IDENT
