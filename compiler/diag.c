@@ -48,6 +48,9 @@ void diag_free(Diag *diag)
 		s = next;
 	}
 	diag->sources = NULL;
+	free(diag->warned);
+	diag->warned = NULL;
+	diag->n_warned = diag->cap_warned = 0;
 }
 
 static void *xmalloc(size_t n)
@@ -223,13 +226,53 @@ void diag_error(Diag *diag, const Loc *loc, const char *fmt, ...)
 	va_end(ap);
 }
 
+/* FNV-1a over the place and the text of a warning. */
+static unsigned long long warning_hash(const Loc *loc, const char *text)
+{
+	unsigned long long h = 1469598103934665603ull;
+	char place[64];
+	snprintf(place, sizeof place, ":%d:%d:", loc ? loc->line : 0, loc ? loc->col : 0);
+	const char *parts[3] = {loc && loc->file ? loc->file : "", place, text};
+	for (int k = 0; k < 3; k++)
+		for (const unsigned char *c = (const unsigned char *)parts[k]; *c; c++)
+			h = (h ^ *c) * 1099511628211ull;
+	return h;
+}
+
+/* Records the warning; returns 1 if the same one was printed before. */
+static int warned_before(Diag *diag, const Loc *loc, const char *fmt, va_list ap)
+{
+	char text[1024];
+	vsnprintf(text, sizeof text, fmt, ap);
+	unsigned long long h = warning_hash(loc, text);
+	for (int i = 0; i < diag->n_warned; i++)
+		if (diag->warned[i] == h)
+			return 1;
+	if (diag->n_warned == diag->cap_warned) {
+		diag->cap_warned = diag->cap_warned ? 2 * diag->cap_warned : 16;
+		unsigned long long *grown = realloc(diag->warned, sizeof *grown * (size_t)diag->cap_warned);
+		if (!grown)
+			die("out of memory (%d warnings)", diag->cap_warned);
+		diag->warned = grown;
+	}
+	diag->warned[diag->n_warned++] = h;
+	return 0;
+}
+
 void diag_warning(Diag *diag, const Loc *loc, const char *fmt, ...)
 {
+	va_list ap;
+	va_start(ap, fmt);
+	int again = warned_before(diag, loc, fmt, ap);
+	va_end(ap);
+	if (again) {
+		diag->muted = 1;
+		return;
+	}
 	diag->warnings++;
 	diag->muted = over_limit(diag);
 	if (diag->muted)
 		return;
-	va_list ap;
 	va_start(ap, fmt);
 	report(diag, "warning", loc, fmt, ap);
 	va_end(ap);

@@ -25,6 +25,9 @@ typedef struct {
 	int max_errors;      /* stop printing after this many (a final note says so); 0: no limit */
 	DiagSource *sources;
 	int muted;           /* the last error or warning was not printed, so neither are its notes */
+	unsigned long long *warned;   /* hashes of the warnings printed: a pass run again (once per
+	                               * --vary value) does not repeat them */
+	int n_warned, cap_warned;
 } Diag;
 
 void diag_init(Diag *diag, FILE *out);
@@ -36,6 +39,8 @@ void diag_add_source(Diag *diag, const char *file, const char *text, size_t len)
 const char *diag_source_file(const Diag *diag, int i);
 
 void diag_error(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* A warning identical to one already printed (same place, same text) is neither printed nor
+ * counted again, nor are its notes. */
 void diag_warning(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 /* A note attached to the previous diagnostic (e.g. "'body plate' opened here"). */
 void diag_note(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

@@ -1,0 +1,1 @@
+modes --vary k=1e5:1e5:3e5
