@@ -20,6 +20,8 @@ void assemble_visit_loads(const AsmCommon *a, LoadVisit visit, void *ctx)
 	const Netlist *net = a->net;
 	double map[36];
 	for (int i = 0; i < net->n_inputs; i++) {
+		if (net->inputs[i].source < 0)
+			continue;   /* it feeds a block */
 		const Source *src = &net->sources[net->inputs[i].source];
 		for (int e = 0; e < net->n_elements; e++)
 			if (elements_source_load_map(net, src, e, map))
@@ -86,6 +88,8 @@ int assemble_check_sources(Diag *diag, const Netlist *net)
 	double map[36];
 	int status = 0;
 	for (int i = 0; i < net->n_inputs; i++) {
+		if (net->inputs[i].source < 0)
+			continue;   /* it feeds a block */
 		const Source *src = &net->sources[net->inputs[i].source];
 		for (int e = 0; e < net->n_elements; e++)
 			if (elements_source_load_map(net, src, e, map) && !element_has_load(&net->elements[e])) {
@@ -93,6 +97,17 @@ int assemble_check_sources(Diag *diag, const Netlist *net)
 				           net->inputs[i].name, net->elements[e].path, net->elements[e].kind_name);
 				status = -1;
 			}
+	}
+	for (int k = 0; k < net->n_sources; k++) {   /* loads that a wire feeds */
+		const Source *src = &net->sources[k];
+		int named = 0;
+		for (int i = 0; i < net->n_inputs; i++)
+			named |= net->inputs[i].source == k;
+		const Element *e = &net->elements[src->element];
+		if (src->kind != SRC_LOAD || named || element_has_load(e))
+			continue;
+		diag_error(diag, &src->loc, "'%s': a load needs a body or flywheel, and '%s' is a %s", src->path, e->path, e->kind_name);
+		status = -1;
 	}
 	return status;
 }

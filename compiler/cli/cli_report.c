@@ -155,6 +155,9 @@ static void print_resolved(FILE *fp, Arena *arena, const Netlist *net)
 		        port_text(arena, net, net->connections[i].b));
 	for (int i = 0; i < net->n_clamps; i++)
 		fprintf(fp, "clamp %s;\n", port_text(arena, net, net->clamps[i].at));
+	for (int i = 0; i < net->n_free; i++)   /* read again, the netlist must still be accepted */
+		fprintf(fp, "free %s;\n", net->free_parts[i].element >= 0 ? net->elements[net->free_parts[i].element].path
+		                                                          : net->free_parts[i].path);
 }
 
 int cli_check(const Options *opt, Arena *arena, Diag *diag)
