@@ -9,11 +9,44 @@
 #include "fields.h"
 
 /* ---- scopes -------------------------------------------------------------------------- */
+/* Names are found through a hash per scope (FNV-1a, linear probing), so that a netlist of
+ * 100,000 params resolves in linear time; a scanned list made that quadratic (minutes). */
+static unsigned name_hash(const char *name)
+{
+	unsigned h = 2166136261u;
+	for (const unsigned char *c = (const unsigned char *)name; *c; c++)
+		h = (h ^ *c) * 16777619u;
+	return h;
+}
+
+static void slot_insert(Scope *s, int index)
+{
+	unsigned mask = (unsigned)s->n_slots - 1, i = name_hash(s->symbols[index].name) & mask;
+	while (s->slots[i])
+		i = (i + 1) & mask;
+	s->slots[i] = index + 1;
+}
+
+/* Keeps the table at most half full, rebuilt at twice the size from the symbols. */
+static void slots_reserve(Resolver *r, Scope *s)
+{
+	if (2 * (s->n_symbols + 1) <= s->n_slots)
+		return;
+	int n = s->n_slots ? 2 * s->n_slots : 16;
+	s->slots = arena_alloc(r->arena, sizeof(int) * (size_t)n);   /* zeroed: all empty */
+	s->n_slots = n;
+	for (int i = 0; i < s->n_symbols; i++)
+		slot_insert(s, i);
+}
+
 Symbol *scope_find_local(Scope *s, const char *name)
 {
-	for (int i = 0; i < s->n_symbols; i++)
-		if (!strcmp(s->symbols[i].name, name))
-			return &s->symbols[i];
+	if (!s->n_slots)
+		return NULL;
+	unsigned mask = (unsigned)s->n_slots - 1;
+	for (unsigned i = name_hash(name) & mask; s->slots[i]; i = (i + 1) & mask)
+		if (!strcmp(s->symbols[s->slots[i] - 1].name, name))
+			return &s->symbols[s->slots[i] - 1];
 	return NULL;
 }
 
@@ -48,10 +81,12 @@ Symbol *scope_add(Resolver *r, Scope *s, const char *name, SymbolKind kind, cons
 		diag_note(r->diag, &old->loc, "'%s' was defined here", name);
 		return NULL;
 	}
+	slots_reserve(r, s);
 	Symbol *sym = scope_push(r, (void **)&s->symbols, &s->n_symbols, &s->cap, sizeof *sym);
 	sym->name = name;
 	sym->kind = kind;
 	sym->loc = *loc;
+	slot_insert(s, s->n_symbols - 1);
 	return sym;
 }
 

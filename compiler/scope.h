@@ -36,6 +36,8 @@ struct Scope {
 	Transform frame;      /* the scope's coordinates -> global */
 	int n_symbols, cap;
 	Symbol *symbols;
+	int n_slots;          /* hash of the names: 0 (none yet) or a power of two */
+	int *slots;           /* symbol index + 1, 0 empty; open addressing, at most half full */
 };
 
 /* The state of one resolution (resolve_file), handed to every part of it: where nodes come
