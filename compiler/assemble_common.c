@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "assemble_internal.h"
+#include "finite.h"
 
 static const char *const wrench_names[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
 static const char *const disturbance_names[5] = {"Fx", "Fy", "Fz", "Tx", "Ty"};
@@ -54,6 +55,8 @@ int assemble_build_models(AsmCommon *a)
 			diag_error(a->diag, &el->loc, "model of %s '%s': %s", el->kind_name, el->path, pn_strerror(status));
 			return -1;
 		}
+		if (finite_element_model(a->diag, el, &a->models[e]))
+			return -1;
 		a->state_offset[e] = a->nx;
 		a->nx += a->models[e].nx;
 	}

@@ -1,0 +1,1 @@
+emit-c -o /nonexistent/finite_stiffness
