@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "assemble_internal.h"
+#include "budget.h"
 #include "finite.h"
 
 static const char *const wrench_names[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
@@ -61,6 +62,11 @@ int assemble_build_models(AsmCommon *a)
 		a->nx += a->models[e].nx;
 	}
 	a->state_offset[n] = a->nx;
+	if (a->nx > BUDGET_MAX_STATES || a->nw > BUDGET_MAX_CHANNELS || a->nz > BUDGET_MAX_CHANNELS) {
+		diag_error(a->diag, NULL, "the model would have %d states, %d inputs and %d outputs: the limits are %d states and %d inputs or outputs",
+		           a->nx, a->nw, a->nz, BUDGET_MAX_STATES, BUDGET_MAX_CHANNELS);
+		return -1;
+	}
 	return 0;
 }
 

@@ -11,6 +11,7 @@
 
 #include "assemble.h"
 #include "assemble_signals.h"
+#include "budget.h"
 
 typedef struct {
 	Arena *arena;
@@ -71,6 +72,23 @@ static void copy_block(double *dst, int ld, int r0, int c0, const double *src, i
 	for (int j = 0; j < cols; j++)
 		for (int i = 0; i < rows; i++)
 			dst[(size_t)(c0 + j) * (size_t)ld + (size_t)(r0 + i)] = src[(size_t)j * (size_t)rows + (size_t)i];
+}
+
+/* The size budget (budget.h) over the plant and every block together, before stacking them. */
+static int over_budget(Loop *l)
+{
+	const pn_ss *p = &l->plant.sys;
+	long nx = p->nx, nu = p->nu, ny = p->ny;
+	for (int b = 0; b < l->net->n_blocks; b++) {
+		nx += l->net->blocks[b].nx;
+		nu += l->net->blocks[b].nu;
+		ny += l->net->blocks[b].ny;
+	}
+	if (nx <= BUDGET_MAX_STATES && nu <= BUDGET_MAX_CHANNELS && ny <= BUDGET_MAX_CHANNELS)
+		return 0;
+	diag_error(l->diag, NULL, "the mechanism and the blocks together would have %ld states, %ld inputs and %ld outputs: the limits are %d states and %d inputs or outputs",
+	           nx, nu, ny, BUDGET_MAX_STATES, BUDGET_MAX_CHANNELS);
+	return 1;
 }
 
 static int stack(Loop *l)
@@ -234,7 +252,9 @@ int assemble_signals_close(Arena *arena, Diag *diag, const Netlist *net, const C
 	l.diag = diag;
 	l.net = net;
 	int status = assemble_plant(&l, c);
-	if (!status && (stack(&l) || wire_up(&l))) {
+	if (!status && over_budget(&l))
+		status = -1;
+	else if (!status && (stack(&l) || wire_up(&l))) {
 		diag_error(diag, NULL, "out of memory closing the signal loop");
 		status = -1;
 	}

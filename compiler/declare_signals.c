@@ -3,9 +3,11 @@
  * models on SI signals, and the wires between blocks and the mechanism. */
 #include "declare_signals.h"
 
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
+#include "budget.h"
 #include "fields.h"
 
 static const FieldSpec gain_fields[] = {{"value", "*", 0, 0, 1}, {"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
@@ -40,6 +42,11 @@ static int alloc_model(Build *b, int nx, int nu, int ny)
 {
 	SignalBlock *k = b->blk;
 	Arena *arena = b->r->arena;
+	if (nx > BUDGET_MAX_BLOCK_SIGNALS || nu > BUDGET_MAX_BLOCK_SIGNALS || ny > BUDGET_MAX_BLOCK_SIGNALS) {
+		diag_error(b->r->diag, b->loc, "%s would have %d states, %d inputs and %d outputs: a block has at most %d of each",
+		           b->bv->what, nx, nu, ny, BUDGET_MAX_BLOCK_SIGNALS);
+		return -1;
+	}
 	k->nx = nx;
 	k->nu = nu;
 	k->ny = ny;
@@ -102,7 +109,8 @@ static int build_gain(Build *b)
 		return -1;
 	int scalar = v->rows == 1 && v->cols == 1;
 	int ny = scalar ? n : v->rows, nu = scalar ? n : v->cols;
-	alloc_model(b, 0, nu, ny);
+	if (alloc_model(b, 0, nu, ny))
+		return -1;
 	for (int i = 0; i < ny; i++)
 		for (int j = 0; j < nu; j++)
 			b->blk->D[j * ny + i] = scalar ? (i == j ? v->v[0] : 0) : v->v[i * v->cols + j];
@@ -115,7 +123,8 @@ static int build_integrator(Build *b)
 	int n = channels(b);
 	if (n < 0)
 		return -1;
-	alloc_model(b, n, n, n);
+	if (alloc_model(b, n, n, n))
+		return -1;
 	for (int i = 0; i < n; i++) {
 		b->blk->B[i * n + i] = 1;
 		b->blk->C[i * n + i] = 1;
@@ -135,7 +144,8 @@ static int build_pd(Build *b)
 		diag_error(b->r->diag, b->loc, "%s: kp has %d entries and kd %d", b->bv->what, n, m);
 		return -1;
 	}
-	alloc_model(b, 0, 2 * n, n);
+	if (alloc_model(b, 0, 2 * n, n))
+		return -1;
 	for (int i = 0; i < n; i++) {
 		b->blk->D[i * n + i] = -kp[i];
 		b->blk->D[(n + i) * n + i] = -kd[i];
@@ -167,7 +177,8 @@ static int build_ss(Build *b)
 	const Value *A = &fields_get(b->bv, "A")->value, *B = &fields_get(b->bv, "B")->value,
 	            *C = &fields_get(b->bv, "C")->value;
 	int nx = A->rows, nu = B->cols, ny = C->rows;
-	alloc_model(b, nx, nu, ny);
+	if (alloc_model(b, nx, nu, ny))
+		return -1;
 	if (copy_matrix(b, "A", nx, nx, b->blk->A) || copy_matrix(b, "B", nx, nu, b->blk->B) ||
 	    copy_matrix(b, "C", ny, nx, b->blk->C) || copy_matrix(b, "D", ny, nu, b->blk->D))
 		return -1;
@@ -206,7 +217,8 @@ static int build_tf(Build *b)
 		           b->bv->what);
 		return -1;
 	}
-	alloc_model(b, nd - 1, 1, 1);
+	if (alloc_model(b, nd - 1, 1, 1))
+		return -1;
 	tf_realise(b->blk, 0, 0, num, nn, den, nd);
 	single_ports(b);
 	return 0;
@@ -224,7 +236,8 @@ static int build_rpe_filter(Build *b)
 		return -1;
 	}
 	double num[3] = {t * t, sqrt(12.0) * t, 0}, den[3] = {t * t, 6 * t, 12};
-	alloc_model(b, 2 * n, n, n);
+	if (alloc_model(b, 2 * n, n, n))
+		return -1;
 	for (int ch = 0; ch < n; ch++)
 		tf_realise(b->blk, 2 * ch, ch, num, 3, den, 3);
 	single_ports(b);
@@ -237,7 +250,8 @@ static int build_sum(Build *b)
 	int k = as_vector(b, "signs", &signs), n = channels(b);
 	if (k < 0 || n < 0)
 		return -1;
-	alloc_model(b, 0, k * n, n);
+	if (alloc_model(b, 0, (int)fmin((double)k * n, INT_MAX), n))
+		return -1;
 	const char **names = arena_alloc(b->r->arena, sizeof(char *) * (size_t)k);
 	int *counts = arena_alloc(b->r->arena, sizeof(int) * (size_t)k);
 	for (int i = 0; i < k; i++) {

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "budget.h"
 #include "declare.h"
 #include "declare_signals.h"
 #include "scope.h"
@@ -630,8 +631,30 @@ static int resolve_frame(Resolver *r, Scope *s, const Stmt *st)
 	return 0;
 }
 
+/* The size budget (budget.h): every statement resolved counts, a module's body once per
+ * instance, and elements count again. Past a limit, one diagnostic at the statement that
+ * crossed it; then every statement fails at once, so a fan-out of instances stops in time
+ * linear in its text instead of expanding to 2^32 elements. */
+static int over_budget(Resolver *r, const Stmt *st)
+{
+	if (r->over_budget)
+		return 1;
+	int element = st->kind == ST_ELEMENT && !declare_signals_is_block(st->block->keyword);
+	if (++r->n_statements > BUDGET_MAX_STATEMENTS)
+		diag_error(r->diag, &st->loc, "the netlist expands to more than %d statements (the limit; a module's body counts once per instance): is a module instantiated in a fan-out?",
+		           BUDGET_MAX_STATEMENTS);
+	else if (element && r->net->n_elements >= BUDGET_MAX_ELEMENTS)
+		diag_error(r->diag, &st->loc, "the netlist expands to more than %d elements (the limit)", BUDGET_MAX_ELEMENTS);
+	else
+		return 0;
+	r->over_budget = 1;
+	return 1;
+}
+
 static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 {
+	if (over_budget(r, st))
+		return -1;
 	switch (st->kind) {
 	case ST_PARAM:
 		return resolve_param(r, s, st, top);

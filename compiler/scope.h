@@ -50,6 +50,8 @@ typedef struct {
 	int n_overrides;
 	int *override_used;
 	int depth;                 /* module instantiation depth */
+	long n_statements;         /* resolved so far, module bodies once per instance (budget.h) */
+	int over_budget;           /* the budget was exceeded (reported): every statement fails */
 	int n_files;
 	const char **files;        /* include stack, for cycle detection */
 	int cap_elements, cap_connections, cap_clamps, cap_sources, cap_probes;
