@@ -242,6 +242,15 @@ static int read_job(Arena *arena, Diag *diag, const Netlist *net, const Block *b
 		diag_error(diag, &b->name_loc, "analysis '%s': the fixed normalisation needs the wheel speed: 'speed = Omega;' or a 'vary'", b->name);
 		status = -1;
 	}
+	/* the margin is eps_max / (|W_RPE| sigma): a zero requirement or window leaves none */
+	if (!status && !(job->eps_max > 0)) {
+		diag_error(diag, &item(b, "eps_max")->value->loc, "analysis '%s': eps_max must be positive", b->name);
+		status = -1;
+	}
+	if (!status && !(job->t_delta > 0)) {
+		diag_error(diag, &item(b, "t_delta")->value->loc, "analysis '%s': t_delta must be positive", b->name);
+		status = -1;
+	}
 	return status ? -1 : 0;
 }
 
