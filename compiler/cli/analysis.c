@@ -1,5 +1,6 @@
 /* analysis.c — helpers shared by the analysis commands (sweep, campbell, export, run):
- * frequency grids, signal groups and their units, subsystems, one compile per step. */
+ * frequency grids, signal groups and their units, subsystems, one compile per step, the
+ * soft limits on an analysis's size. */
 #include "analysis.h"
 
 #include <math.h>
@@ -234,29 +235,29 @@ int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOver
 	return 0;
 }
 
-int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k,
-                       ParamOverride **out)
-{
-	if (vary)
-		return cli_overrides_with(arena, opt, vary, k, out);
-	*out = (ParamOverride *)opt->overrides;
-	return opt->n_overrides;
-}
-
 int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Options *opt,
                           const Vary *vary, int k, Netlist *net, Model *model)
 {
 	ParamOverride *ov;
-	int n_ov = analysis_overrides(arena, opt, vary, k, &ov);
+	int n_ov = vary_overrides(arena, opt, vary, k, &ov);
 	return analysis_compile(arena, diag, file, ov, n_ov, net, model);
 }
 
-const char *analysis_step_text(Arena *arena, const Vary *vary, int k)
+int analysis_check_size(const Options *opt, const Vary *vary, int n_freq)
 {
-	if (!vary)
-		return "";
-	return arena_printf(arena, "%s = %.6g%s%s", vary->name, vary->declared[k], vary->unit ? " " : "",
-	                    vary->unit ? vary->unit : "");
+	if (opt->force)
+		return 0;
+	if (vary && vary->n > SOFT_VARY_VALUES) {
+		fprintf(stderr, "portnet: error: --vary %s: %d values is more than %d; add --force to run it anyway\n",
+		        vary->name, vary->n, SOFT_VARY_VALUES);
+		return EXIT_USAGE;
+	}
+	if (n_freq > SOFT_FREQ_POINTS) {
+		fprintf(stderr, "portnet: error: --freq: %d points is more than %d; add --force to run it anyway\n",
+		        n_freq, SOFT_FREQ_POINTS);
+		return EXIT_USAGE;
+	}
+	return 0;
 }
 
 /* ---- the files an analysis block writes (analysis.h) ----------------------------------- */

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "plot.h"
+#include "vary.h"
 
 typedef struct {          /* frequencies, in Hz */
 	double start, stop;
@@ -103,11 +104,12 @@ int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOver
  * NULL: step 0 of no variation). */
 int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Options *opt,
                           const Vary *vary, int k, Netlist *net, Model *model);
-/* Overrides for parameter step k (vary may be NULL: just the options' overrides). */
-int analysis_overrides(Arena *arena, const Options *opt, const Vary *vary, int k,
-                       ParamOverride **out);
-/* "Omega = 30 Hz" for labels and messages ("" when vary is NULL). */
-const char *analysis_step_text(Arena *arena, const Vary *vary, int k);
+
+/* Soft limits on the size of a command-line analysis, past which --force is needed (the hard
+ * limits stay: VARY_MAX_VALUES --vary values, 10^7 frequencies). Returns 0, or EXIT_USAGE
+ * after a message. n_freq 0: no frequency grid. */
+enum { SOFT_VARY_VALUES = 1000, SOFT_FREQ_POINTS = 100000 };
+int analysis_check_size(const Options *opt, const Vary *vary, int n_freq);
 
 /* 1 when --analysis is not given or names block b. */
 int analysis_selected(const Options *opt, const Block *b);

@@ -35,25 +35,6 @@ typedef struct {
 	const char *runtime_params[16];
 } Options;
 
-/* A --vary sweep: values of one top-level param, in SI and in its declared unit. */
-typedef struct {
-	const char *name;
-	const char *unit;            /* declared unit text or NULL */
-	const Param *param;          /* the netlist's param (its dimension; same arena as unit) */
-	int n;
-	double *si, *declared;
-} Vary;
-
-/* Parses --vary against the netlist's params; prints a diagnostic and returns -1 if bad. */
-int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spec, Vary *vary);
-/* Soft limits on the size of a command-line analysis, past which --force is needed (the hard
- * limits stay: 10000 --vary values, 10^7 frequencies). Returns 0, or EXIT_USAGE after a
- * message. n_freq 0: no frequency grid. */
-enum { SOFT_VARY_VALUES = 1000, SOFT_FREQ_POINTS = 100000 };
-int cli_check_size(const Options *opt, const Vary *vary, int n_freq);
-/* Overrides of opt plus NAME=value (SI, written with full precision in the declared unit). */
-int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out);
-
 int cli_check(const Options *opt, Arena *arena, Diag *diag);
 int cli_info(const Options *opt, Arena *arena, Diag *diag);
 int cli_modes(const Options *opt, Arena *arena, Diag *diag);

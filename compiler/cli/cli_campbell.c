@@ -66,10 +66,10 @@ static int step_model(const CampbellJob *job, Arena *arena, Diag *diag, int k, p
 	if (status == PN_EARG) {
 		diag_error(diag, job->locs.block, "the number of states changes along the sweep (at %s): "
 		           "a Campbell diagram needs the same model structure at every value",
-		           analysis_step_text(arena, job->vary, k));
+		           vary_step_text(arena, job->vary, k));
 	} else if (status) {
 		diag_error(diag, job->locs.block, "eigenvalues of the model at %s: %s",
-		           analysis_step_text(arena, job->vary, k), pn_strerror(status));
+		           vary_step_text(arena, job->vary, k), pn_strerror(status));
 	}
 	model_free(&model);
 	return status ? EXIT_MODEL : 0;
@@ -225,7 +225,7 @@ int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figur
 	if (!status && fig) {
 		Netlist net;
 		ParamOverride *ov;
-		int n_ov = analysis_overrides(arena, job->opt, NULL, 0, &ov);
+		int n_ov = vary_overrides(arena, job->opt, NULL, 0, &ov);
 		if (resolve_file(arena, diag, job->file, ov, n_ov, &net))
 			return EXIT_MODEL;
 		campbell_figure(job, arena, &net, steps, n_steps, ids, n_ids, fig);
@@ -254,10 +254,10 @@ int cli_campbell(const Options *opt, Arena *arena, Diag *diag)
 	Netlist net;
 	Vary vary;
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net)
-	    || cli_parse_vary(arena, diag, &net, opt->vary, &vary))
+	    || vary_parse(arena, diag, &net, opt->vary, &vary))
 		return EXIT_MODEL;
 	job.vary = &vary;
-	if (cli_check_size(opt, &vary, 0))
+	if (analysis_check_size(opt, &vary, 0))
 		return EXIT_USAGE;
 	Figure fig = {0};
 	int status = cli_campbell_job_run(&job, arena, diag, opt->plot ? &fig : NULL);

@@ -1,104 +1,11 @@
 /* cli_modes.c — `portnet modes`: eigenvalues of the assembled model as modes (frequency,
  * damping, dominant states), optionally for each value of a --vary sweep. */
-#include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "analysis.h"
 #include "escape.h"
 #include "cli.h"
 #include "resolve.h"
-
-enum { VARY_MAX_POINTS = 10000 };
-
-static const Param *find_param(const Netlist *net, const char *name)
-{
-	for (int i = 0; i < net->n_params; i++)
-		if (!strcmp(net->params[i].name, name))
-			return &net->params[i];
-	return NULL;
-}
-
-int cli_parse_vary(Arena *arena, Diag *diag, const Netlist *net, const char *spec, Vary *vary)
-{
-	memset(vary, 0, sizeof *vary);
-	const char *eq = strchr(spec, '=');
-	char *parts[3] = {0};
-	if (eq) {
-		char *rest = arena_strdup(arena, eq + 1);
-		for (int i = 0; i < 3 && rest; i++) {
-			parts[i] = rest;
-			rest = strchr(rest, ':');
-			if (rest)
-				*rest++ = '\0';
-			if (i == 2 && rest)
-				parts[2] = NULL;
-		}
-	}
-	if (!eq || !parts[2]) {
-		diag_error(diag, NULL, "--vary needs NAME=START:STEP:STOP, got '%s'", spec);
-		return -1;
-	}
-	vary->name = arena_strndup(arena, spec, (size_t)(eq - spec));
-	const Param *p = find_param(net, vary->name);
-	if (!p) {
-		diag_error(diag, NULL, "--vary %s: the netlist has no top-level param '%s'", vary->name, vary->name);
-		return -1;
-	}
-	double v[3];
-	for (int i = 0; i < 3; i++)
-		if (resolve_option_text(arena, diag, "--vary", p, parts[i], &v[i]))
-			return -1;
-	if (v[1] == 0 || (v[2] - v[0]) / v[1] < -1e-9) {
-		diag_error(diag, NULL, "--vary %s: the step must be non-zero and lead from START to STOP", vary->name);
-		return -1;
-	}
-	double count = floor((v[2] - v[0]) / v[1] + 1e-9) + 1;
-	if (count > VARY_MAX_POINTS) {
-		diag_error(diag, NULL, count < 1e15 ? "--vary %s: %.0f values is more than the limit of %d"
-		                                     : "--vary %s: %.3g values is more than the limit of %d",
-		           vary->name, count, VARY_MAX_POINTS);
-		return -1;
-	}
-	vary->n = (int)count;
-	vary->unit = p->unit;
-	vary->param = p;
-	vary->si = arena_alloc(arena, sizeof(double) * (size_t)vary->n);
-	vary->declared = arena_alloc(arena, sizeof(double) * (size_t)vary->n);
-	for (int k = 0; k < vary->n; k++) {
-		vary->si[k] = v[0] + k * v[1];
-		vary->declared[k] = vary->si[k] / p->unit_scale;
-	}
-	return 0;
-}
-
-int cli_check_size(const Options *opt, const Vary *vary, int n_freq)
-{
-	if (opt->force)
-		return 0;
-	if (vary && vary->n > SOFT_VARY_VALUES) {
-		fprintf(stderr, "portnet: error: --vary %s: %d values is more than %d; add --force to run it anyway\n",
-		        vary->name, vary->n, SOFT_VARY_VALUES);
-		return EXIT_USAGE;
-	}
-	if (n_freq > SOFT_FREQ_POINTS) {
-		fprintf(stderr, "portnet: error: --freq: %d points is more than %d; add --force to run it anyway\n",
-		        n_freq, SOFT_FREQ_POINTS);
-		return EXIT_USAGE;
-	}
-	return 0;
-}
-
-int cli_overrides_with(Arena *arena, const Options *opt, const Vary *vary, int k, ParamOverride **out)
-{
-	int n = opt->n_overrides;
-	ParamOverride *ov = arena_alloc(arena, sizeof *ov * (size_t)(n + 1));
-	memcpy(ov, opt->overrides, sizeof *ov * (size_t)n);
-	ov[n].name = vary->name;
-	ov[n].value = resolve_value_text(arena, vary->param, vary->si[k]);
-	*out = ov;
-	return n + 1;
-}
 
 static const char *dominant_text(Arena *arena, const Model *m, const pn_mode *md)
 {
@@ -169,17 +76,17 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 	if (opt->vary) {
 		Netlist net;
 		if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ||
-		    cli_parse_vary(arena, diag, &net, opt->vary, &vary))
+		    vary_parse(arena, diag, &net, opt->vary, &vary))
 			return EXIT_MODEL;
 		vp = &vary;
-		if (cli_check_size(opt, vp, 0))
+		if (analysis_check_size(opt, vp, 0))
 			return EXIT_USAGE;
 	}
 	OutFile out = {0};
 	int n_points = vp ? vp->n : 1;
 	for (int k = 0; k < n_points; k++) {
 		ParamOverride *ov;
-		int n_ov = analysis_overrides(arena, opt, vp, k, &ov);
+		int n_ov = vary_overrides(arena, opt, vp, k, &ov);
 		Model model;
 		pn_mode *modes;
 		int count;

@@ -533,7 +533,7 @@ static int vary_of(Run *run, const Job *job, const Netlist *net, Vary *vary)
 			return -1;
 	const char *spec = arena_printf(run->arena, "%s=%.17g rad/s:%.17g rad/s:%.17g rad/s", job->vary_name, v[0].v[0],
 	                                v[1].v[0], v[2].v[0]);
-	return cli_parse_vary(run->arena, run->diag, net, spec, vary) ? -1 : 1;
+	return vary_parse(run->arena, run->diag, net, spec, vary) ? -1 : 1;
 }
 
 static int run_pointing(Run *run, const Job *job, const Netlist *first)

@@ -26,10 +26,6 @@
 #include "resolve.h"
 #include "units.h"
 
-/* The most values a vary may take (the limit cli_parse_vary applies, checked here first so
- * that the message can point at the block). */
-enum { VARY_LIMIT = 10000 };
-
 typedef struct {
 	Arena *arena;
 	Diag *diag;
@@ -227,7 +223,8 @@ static const Item *qualified(const Block *b, const char *qualifier, int nth)
 }
 
 /* vary P = START : STEP : STOP, checked here (with locations), then made a Vary by
- * cli_parse_vary from its text. */
+ * vary_parse from its text (its limit, VARY_MAX_VALUES, is checked here first so that the
+ * message can point at the block). */
 static int vary_item(Reader *r, Vary *vary, int required, int *present)
 {
 	const Item *it = qualified(r->b, "vary", 0);
@@ -251,11 +248,11 @@ static int vary_item(Reader *r, Vary *vary, int required, int *present)
 		v[i] = strtod(t[i], NULL);
 	if (v[1] == 0.0 || (v[2] - v[0]) / v[1] < -1e-9)
 		return expect(r, &it->value->loc, "the step must be non-zero and lead from START to STOP");
-	if ((v[2] - v[0]) / v[1] + 1.0 > VARY_LIMIT)   /* said here with a location */
+	if ((v[2] - v[0]) / v[1] + 1.0 > VARY_MAX_VALUES)   /* said here with a location */
 		return expect(r, &it->value->loc, arena_printf(r->arena, "vary %s: %.3g values is more than the limit of %d",
-		                                                p->name, floor((v[2] - v[0]) / v[1] + 1e-9) + 1.0, VARY_LIMIT));
+		                                                p->name, floor((v[2] - v[0]) / v[1] + 1e-9) + 1.0, VARY_MAX_VALUES));
 	const char *spec = arena_printf(r->arena, "%s=%s:%s:%s", p->name, t[0], t[1], t[2]);
-	return cli_parse_vary(r->arena, r->diag, r->net, spec, vary);
+	return vary_parse(r->arena, r->diag, r->net, spec, vary);
 }
 
 /* The analysis's own options: its `set` items, then the command line's --param overrides

@@ -92,7 +92,7 @@ static int report_failure(const SweepJob *job, Arena *arena, Diag *diag, int sta
                           double hz)
 {
 	const Loc *loc = job->locs.freq ? job->locs.freq : job->locs.block;
-	const char *step = analysis_step_text(arena, job->vary, model);
+	const char *step = vary_step_text(arena, job->vary, model);
 	if (status == PN_EPOLE)
 		diag_error(diag, loc, "the frequency %.12e Hz lies on a pole of the model%s%s%s: "
 		           "j*omega*I - A is singular to working precision; move the grid off it",
@@ -214,7 +214,7 @@ static const char *file_base(const char *path)
 /* The legend entry of step m: the analysis name (when figures are merged) and the value. */
 static const char *curve_label(Arena *arena, const SweepJob *job, const Steps *st, int m)
 {
-	const char *step = analysis_step_text(arena, job->vary, m);
+	const char *step = vary_step_text(arena, job->vary, m);
 	if (job->name)
 		return *step ? arena_printf(arena, "%s, %s", job->name, step) : job->name;
 	return *step ? step : arena_printf(arena, "%s -> %s", st->in_label, st->out_label);
@@ -396,11 +396,11 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 	if (opt->vary) {
 		Netlist net;
 		if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net)
-		    || cli_parse_vary(arena, diag, &net, opt->vary, &vary))
+		    || vary_parse(arena, diag, &net, opt->vary, &vary))
 			return EXIT_MODEL;
 		job.vary = &vary;
 	}
-	if (cli_check_size(opt, job.vary, job.freq.n))
+	if (analysis_check_size(opt, job.vary, job.freq.n))
 		return EXIT_USAGE;
 	Figure fig = {0};
 	int status = cli_sweep_job_run(&job, arena, diag, opt->plot ? &fig : NULL);

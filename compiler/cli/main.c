@@ -227,7 +227,7 @@ static int set_param(Options *opt, const char *spec)
 	return 0;
 }
 
-/* --vary NAME=START:STEP:STOP is read against the netlist later (cli_parse_vary); the values
+/* --vary NAME=START:STEP:STOP is read against the netlist later (vary_parse); the values
  * that are not numbers at all are refused here, as for --param. */
 static int set_vary(Options *opt, const char *spec)
 {
