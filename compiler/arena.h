@@ -1,6 +1,7 @@
-/* arena.h — bump allocator for compiler objects: everything is freed at once at the end.
- * arena_alloc never returns NULL: running out of memory is fatal (die), because a compiler
- * that cannot allocate a few kilobytes of AST cannot report anything useful either. */
+/* arena.h — bump allocator for compiler objects: everything is freed at once at the end (of
+ * the run, or of one --vary step for a scratch arena). arena_alloc never returns NULL: running
+ * out of memory is fatal (die), because a compiler that cannot allocate a few kilobytes of
+ * AST cannot report anything useful either. */
 #ifndef PORTNET_ARENA_H
 #define PORTNET_ARENA_H
 
@@ -12,6 +13,8 @@ typedef struct {
 } Arena;
 
 void arena_init(Arena *arena);
+/* Frees every chunk; the arena is then empty and may be used again (a scratch arena for
+ * one --vary step is freed after the step and reused for the next). */
 void arena_free(Arena *arena);
 /* Zeroed, aligned for any type. */
 void *arena_alloc(Arena *arena, size_t size);

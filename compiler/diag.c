@@ -61,14 +61,17 @@ static void *xmalloc(size_t n)
 	return p;
 }
 
-/* The newest registration of a file wins (it is pushed in front). */
-void diag_add_source(Diag *diag, const char *file, const char *text, size_t len)
+static DiagSource *find_source(const Diag *diag, const char *file)
 {
-	if (!file)
-		return;
-	DiagSource *s = xmalloc(sizeof *s);
-	s->file = xmalloc(strlen(file) + 1);
-	strcpy(s->file, file);
+	for (DiagSource *s = diag->sources; s; s = s->next)
+		if (strcmp(s->file, file) == 0)
+			return s;
+	return NULL;
+}
+
+/* s's text becomes a copy of text[0 .. len-1], with its line index. */
+static void set_text(DiagSource *s, const char *text, size_t len)
+{
 	s->text = xmalloc(len + 1);
 	memcpy(s->text, text, len);
 	s->text[len] = '\0';
@@ -82,8 +85,29 @@ void diag_add_source(Diag *diag, const char *file, const char *text, size_t len)
 	for (size_t i = 0; i < len; i++)
 		if (text[i] == '\n')
 			s->line_start[s->n_lines++] = i + 1;
-	s->next = diag->sources;
-	diag->sources = s;
+}
+
+/* A file registered again replaces its text (one registration per name: a file is parsed
+ * once per --vary step, and an option's text such as "--param Omega" changes each step), so
+ * a Diag does not grow with the number of steps. The same text again is not copied. */
+void diag_add_source(Diag *diag, const char *file, const char *text, size_t len)
+{
+	if (!file)
+		return;
+	DiagSource *s = find_source(diag, file);
+	if (s && s->len == len && !memcmp(s->text, text, len))
+		return;
+	if (s) {
+		free(s->text);
+		free(s->line_start);
+	} else {
+		s = xmalloc(sizeof *s);
+		s->file = xmalloc(strlen(file) + 1);
+		strcpy(s->file, file);
+		s->next = diag->sources;
+		diag->sources = s;
+	}
+	set_text(s, text, len);
 }
 
 const char *diag_source_file(const Diag *diag, int i)
@@ -92,14 +116,6 @@ const char *diag_source_file(const Diag *diag, int i)
 	while (s && i-- > 0)
 		s = s->next;
 	return s ? s->file : NULL;
-}
-
-static const DiagSource *find_source(const Diag *diag, const char *file)
-{
-	for (const DiagSource *s = diag->sources; s; s = s->next)
-		if (strcmp(s->file, file) == 0)
-			return s;
-	return NULL;
 }
 
 /* Length of the character at s[i] (i < n): a whole valid UTF-8 sequence, else one byte.

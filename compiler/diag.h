@@ -34,7 +34,7 @@ void diag_init(Diag *diag, FILE *out);
 void diag_free(Diag *diag);
 /* Registers a file's text (copied) so that its lines can be quoted. */
 void diag_add_source(Diag *diag, const char *file, const char *text, size_t len);
-/* The name of the i-th source registered (newest first), NULL past the last: the files the
+/* The name of the i-th source registered (newest first, each name once), NULL past the last: the files the
  * run has read (the output guard, outfile.h, refuses to write over them). */
 const char *diag_source_file(const Diag *diag, int i);
 

@@ -2,7 +2,8 @@
  * or the peak gain) and a Campbell diagram. The commands `portnet sweep` and
  * `portnet campbell` fill a job from their options, `portnet run` from a netlist's
  * analysis blocks; both then run the same code (cli_sweep.c, cli_campbell.c).
- * Everything a job allocates comes from the arena, except the models (freed by the job). */
+ * Everything a job keeps comes from the arena, except the models (freed by the job); each
+ * parameter step compiles into a scratch arena released after the step. */
 #ifndef PORTNET_ANALYSIS_H
 #define PORTNET_ANALYSIS_H
 
@@ -55,16 +56,21 @@ int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig
 int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig);
 
 /* The worst value of a --peak sweep's param: where the peak gain over the band is largest,
- * found between the steps (cli_sweep_worst.c; docs/ANALYSES.md). steps are the step models'
- * subsystems, omega the job's grid (rad/s), step_gain their refined peaks. Returns 0, or
- * EXIT_MODEL after a diagnostic. */
+ * found between the steps (cli_sweep_worst.c; docs/ANALYSES.md). The step models' modes are
+ * followed as the sweep builds them, step by step in order (cli_sweep_worst_follow: *tracks
+ * is created at step 0, freed by cli_sweep_worst_tracks_free), so the models need not be kept;
+ * cli_sweep_worst then takes omega, the job's grid (rad/s), and step_gain, the steps' refined
+ * peaks. Returns 0, or EXIT_MODEL after a diagnostic. */
 typedef struct {
 	double param, declared;    /* the worst value: SI, and in the param's declared unit */
 	double peak_hz, peak_gain; /* the peak there */
 	int where;                 /* PN_EXTREMUM_*: an end of the param's range, or inside */
 	int n_crossings;           /* crossings of two modes that seeded the search */
 } SweepWorst;
-int cli_sweep_worst(const SweepJob *job, Arena *arena, Diag *diag, const pn_ss *steps, const double *omega,
+typedef struct SweepTracks SweepTracks;
+void cli_sweep_worst_follow(SweepTracks **tracks, int n_steps, int k, const pn_ss *step);
+void cli_sweep_worst_tracks_free(SweepTracks *tracks);
+int cli_sweep_worst(const SweepJob *job, Arena *arena, Diag *diag, const SweepTracks *tracks, const double *omega,
                     const double *step_gain, SweepWorst *w);
 
 /* ---- helpers shared by the analysis commands (analysis.c) ----------------------------- */
@@ -101,7 +107,10 @@ const char *analysis_group_units(Arena *arena, const Netlist *net, const char *n
 int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOverride *ov,
                      int n_ov, Netlist *net, Model *model);
 /* analysis_compile at parameter step k: opt's overrides with vary's value k (vary may be
- * NULL: step 0 of no variation). */
+ * NULL: step 0 of no variation). Everything the step allocates (its overrides, netlist and
+ * model names) comes from arena: a loop over the steps passes a scratch arena that it frees
+ * after each step, so that memory does not grow with the number of steps, and copies what
+ * must outlive the step (rows, labels) to its long-lived arena. */
 int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Options *opt,
                           const Vary *vary, int k, Netlist *net, Model *model);
 

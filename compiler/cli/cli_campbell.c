@@ -50,26 +50,28 @@ static int whirl_axes(Arena *arena, const Netlist *net, const Model *m, pn_whirl
 	return n;
 }
 
-static int step_model(const CampbellJob *job, Arena *arena, Diag *diag, int k, pn_campbell **cb,
-                      Step *step)
+/* Step k: compiled into scratch (released by the caller after the step); its tracked
+ * points, which the diagram needs after the last step, go to arena. */
+static int step_model(const CampbellJob *job, Arena *arena, Arena *scratch, Diag *diag, int k,
+                      pn_campbell **cb, Step *step)
 {
 	Netlist net;
 	Model model;
-	if (analysis_compile_step(arena, diag, job->file, job->opt, job->vary, k, &net, &model))
+	if (analysis_compile_step(scratch, diag, job->file, job->opt, job->vary, k, &net, &model))
 		return EXIT_MODEL;
 	if (!*cb && pn_campbell_create(cb, model.sys.nx))
 		die("out of memory");
 	pn_whirl_axes *axes;
-	int n_axes = whirl_axes(arena, &net, &model, &axes);
+	int n_axes = whirl_axes(scratch, &net, &model, &axes);
 	step->points = arena_alloc(arena, sizeof *step->points * (size_t)(model.sys.nx + 1));
 	int status = pn_campbell_step(*cb, &model.sys, n_axes, axes, step->points, &step->n);
 	if (status == PN_EARG) {
 		diag_error(diag, job->locs.block, "the number of states changes along the sweep (at %s): "
 		           "a Campbell diagram needs the same model structure at every value",
-		           vary_step_text(arena, job->vary, k));
+		           vary_step_text(scratch, job->vary, k));
 	} else if (status) {
 		diag_error(diag, job->locs.block, "eigenvalues of the model at %s: %s",
-		           vary_step_text(arena, job->vary, k), pn_strerror(status));
+		           vary_step_text(scratch, job->vary, k), pn_strerror(status));
 	}
 	model_free(&model);
 	return status ? EXIT_MODEL : 0;
@@ -215,8 +217,12 @@ int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figur
 	int n_steps = job->vary->n, status = 0;
 	Step *steps = arena_alloc(arena, sizeof *steps * (size_t)n_steps);
 	pn_campbell *cb = NULL;
-	for (int k = 0; !status && k < n_steps; k++)
-		status = step_model(job, arena, diag, k, &cb, &steps[k]);
+	Arena scratch;
+	arena_init(&scratch);
+	for (int k = 0; !status && k < n_steps; k++) {
+		status = step_model(job, arena, &scratch, diag, k, &cb, &steps[k]);
+		arena_free(&scratch);
+	}
 	pn_campbell_destroy(cb);
 	if (status)
 		return status;

@@ -50,11 +50,13 @@ static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary 
 	fprintf(fp, "%5s  %14s  %12s  %s\n", "mode", "freq_hz", "damping", "dominant states");
 }
 
-/* Modes of one compiled model; returns 0 or EXIT_MODEL with a message. */
-static int modes_of(Arena *arena, Diag *diag, const ParamOverride *ov, int n_ov, const char *file,
+/* Modes of one compiled model (names and modes in arena); returns 0 or EXIT_MODEL with a
+ * message. */
+static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *vary, int k,
                     Model *model, pn_mode **modes, int *count)
 {
-	if (compile_file(arena, diag, file, ov, n_ov, model))
+	Netlist net;
+	if (analysis_compile_step(arena, diag, opt->file, opt, vary, k, &net, model))
 		return EXIT_MODEL;
 	*modes = arena_alloc(arena, sizeof **modes * (size_t)(model->sys.nx + 1));
 	int status = pn_modes(&model->sys, *modes, count);
@@ -64,6 +66,27 @@ static int modes_of(Arena *arena, Diag *diag, const ParamOverride *ov, int n_ov,
 		return EXIT_MODEL;
 	}
 	return 0;
+}
+
+/* Step k, compiled into scratch and printed; the first step opens the output. */
+static int modes_step(const Options *opt, Arena *arena, Arena *scratch, Diag *diag, const Vary *vary,
+                      int k, OutFile *out)
+{
+	Model model;
+	pn_mode *modes;
+	int count;
+	if (modes_of(scratch, diag, opt, vary, k, &model, &modes, &count))
+		return EXIT_MODEL;
+	int status = 0;
+	if (k == 0) {   /* nothing is written before the first model compiles */
+		status = outfile_open(out, opt->output) ? EXIT_MODEL : 0;
+		if (!status)
+			print_header(out->fp, arena, opt, vary);
+	}
+	if (!status)
+		print_modes(out->fp, scratch, opt, &model, modes, count, vary, k);
+	model_free(&model);
+	return status;
 }
 
 int cli_modes(const Options *opt, Arena *arena, Diag *diag)
@@ -83,26 +106,16 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 			return EXIT_USAGE;
 	}
 	OutFile out = {0};
-	int n_points = vp ? vp->n : 1;
-	for (int k = 0; k < n_points; k++) {
-		ParamOverride *ov;
-		int n_ov = vary_overrides(arena, opt, vp, k, &ov);
-		Model model;
-		pn_mode *modes;
-		int count;
-		if (modes_of(arena, diag, ov, n_ov, opt->file, &model, &modes, &count)) {
-			outfile_abort(&out);
-			return EXIT_MODEL;
-		}
-		if (k == 0) {   /* nothing is written before the first model compiles */
-			if (outfile_open(&out, opt->output)) {
-				model_free(&model);
-				return EXIT_MODEL;
-			}
-			print_header(out.fp, arena, opt, vp);
-		}
-		print_modes(out.fp, arena, opt, &model, modes, count, vp, k);
-		model_free(&model);
+	Arena scratch;   /* one step's compile, released after the step */
+	arena_init(&scratch);
+	int status = 0, n_points = vp ? vp->n : 1;
+	for (int k = 0; !status && k < n_points; k++) {
+		status = modes_step(opt, arena, &scratch, diag, vp, k, &out);
+		arena_free(&scratch);
+	}
+	if (status) {
+		outfile_abort(&out);
+		return status;
 	}
 	return outfile_commit(&out) ? EXIT_MODEL : 0;
 }

@@ -427,10 +427,13 @@ static int find_margins(Arena *arena, Point *p, const Model *m, Budget *b)
 	return 0;
 }
 
-static int budget(Arena *arena, Diag *diag, const Job *job, const Model *m, double speed, Budget *b)
+/* The budget's rows go to arena (the figure draws them after the last step), the response's
+ * workspace and the margin search's grid to scratch. */
+static int budget(Arena *arena, Arena *scratch, Diag *diag, const Job *job, const Model *m, double speed,
+                  Budget *b)
 {
 	Response r = {0};
-	if (open_response(arena, diag, job, m, &r))
+	if (open_response(scratch, diag, job, m, &r))
 		return -1;
 	int n = job->n_freq, status = 0;
 	b->hz = arena_alloc(arena, sizeof(double) * (size_t)n);
@@ -446,7 +449,7 @@ static int budget(Arena *arena, Diag *diag, const Job *job, const Model *m, doub
 		status = sigma_at(&p, b->hz[k], b->sigma + 3 * k);
 	}
 	if (!status)
-		status = find_margins(arena, &p, m, b);
+		status = find_margins(scratch, &p, m, b);
 	pn_fr_destroy(r.fr);
 	return status;
 }
@@ -499,9 +502,10 @@ typedef struct {
 	Figure fig;
 } Run;
 
-static int compile_step(Run *run, const Vary *vary, int k, Netlist *net, Model *m)
+/* Step k compiles into scratch, which the loop releases after the step. */
+static int compile_step(Run *run, Arena *scratch, const Vary *vary, int k, Netlist *net, Model *m)
 {
-	return analysis_compile_step(run->arena, run->diag, run->opt->file, run->opt, vary, k, net, m);
+	return analysis_compile_step(scratch, run->diag, run->opt->file, run->opt, vary, k, net, m);
 }
 
 /* The CSV goes where -o or the block's `output` says; without either, only the report is
@@ -543,15 +547,19 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 	if (varied < 0)
 		return EXIT_MODEL;
 	int n = varied ? vary.n : 1;
+	Arena scratch;
+	arena_init(&scratch);
 	for (int k = 0; k < n; k++) {
 		Netlist net;
 		Model m;
-		if (compile_step(run, varied ? &vary : NULL, k, &net, &m))
-			return EXIT_MODEL;
-		double speed = varied ? vary.si[k] : job->speed;
 		Budget b;
-		int status = budget(run->arena, run->diag, job, &m, speed, &b);
-		model_free(&m);
+		double speed = varied ? vary.si[k] : job->speed;
+		int status = compile_step(run, &scratch, varied ? &vary : NULL, k, &net, &m);
+		if (!status) {
+			status = budget(run->arena, &scratch, run->diag, job, &m, speed, &b);
+			model_free(&m);
+		}
+		arena_free(&scratch);
 		if (status || (k == 0 && open_csv(run, job, varied ? vary.name : NULL, "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n")))
 			return EXIT_MODEL;
 		const char *step = varied ? arena_printf(run->arena, "%s = %.6g %s", vary.name, vary.declared[k], vary.unit ? vary.unit : "(SI)") : "";
@@ -721,12 +729,12 @@ static int is_new(Speeds *sp, double at)
 
 /* The crossings seeded by the poles of the model at grid speed k (those between the
  * neighbouring grid speeds), each as the speeds that resolve it. */
-static int add_crossings(Speeds *sp, const Model *m, int k, SpeedList *extra)
+static int add_crossings(Speeds *sp, Arena *scratch, const Model *m, int k, SpeedList *extra)
 {
 	const Vary *v = sp->vary;
 	double lo = v->si[0], hi = v->si[v->n - 1];
 	double near_lo = v->si[k > 0 ? k - 1 : 0], near_hi = v->si[k + 1 < v->n ? k + 1 : k];
-	pn_mode *modes = arena_alloc(sp->run->arena, sizeof *modes * (size_t)(m->sys.nx + 1));
+	pn_mode *modes = arena_alloc(scratch, sizeof *modes * (size_t)(m->sys.nx + 1));
 	int count;
 	if (pn_modes(&m->sys, modes, &count))
 		return -1;
@@ -790,17 +798,21 @@ static int harmonic_worst(Run *run, const Job *job, const Vary *vary, Worst *w)
 	Speeds sp = {run, job, vary, unit_of(vary), NULL, 0, 0};
 	double *theta_grid = arena_alloc(run->arena, sizeof(double) * 3 * (size_t)vary->n);
 	SpeedList extra = {0};
+	Arena scratch;
+	arena_init(&scratch);
 	for (int k = 0; k < vary->n; k++) {
 		Netlist net;
 		Model m;
 		Response r = {0};
 		double *theta = theta_grid + 3 * k;
-		if (compile_step(run, vary, k, &net, &m))
-			return -1;
-		int status = open_response(run->arena, run->diag, job, &m, &r) || harmonic(run->diag, &r, job, vary->si[k], theta) ||
-		             add_crossings(&sp, &m, k, &extra);
-		pn_fr_destroy(r.fr);
-		model_free(&m);
+		int status = compile_step(run, &scratch, vary, k, &net, &m);
+		if (!status) {
+			status = open_response(&scratch, run->diag, job, &m, &r) || harmonic(run->diag, &r, job, vary->si[k], theta) ||
+			         add_crossings(&sp, &scratch, &m, k, &extra);
+			pn_fr_destroy(r.fr);
+			model_free(&m);
+		}
+		arena_free(&scratch);
 		if (status)
 			return -1;
 		fprintf(run->csv.fp, "%.12e,%.12e,%.12e,%.12e\n", vary->declared[k], theta[0], theta[1], theta[2]);
@@ -867,7 +879,7 @@ int cli_pointing_margins(Arena *arena, Diag *diag, const Netlist *net, const Blo
 {
 	Job job;
 	Budget budget_of;
-	if (read_job(arena, diag, net, b, &job) || budget(arena, diag, &job, m, speed, &budget_of))
+	if (read_job(arena, diag, net, b, &job) || budget(arena, arena, diag, &job, m, speed, &budget_of))
 		return -1;
 	memcpy(margin, budget_of.margin, sizeof budget_of.margin);
 	memcpy(at_hz, budget_of.at_hz, sizeof budget_of.at_hz);

@@ -21,24 +21,27 @@
 
 static const double two_pi = 6.283185307179586476925286766559;
 
-typedef struct {           /* the job's models, one per parameter step */
-	int n;
-	pn_ss *sys;             /* subsystem IN -> OUT, or the one channel */
+/* Models swept at a time: at least this many, and four per thread. */
+enum { MIN_BATCH = 64 };
+
+typedef struct {           /* what every step shares, from the first */
+	int n;                  /* steps computed */
 	Netlist net;            /* of the first step: the units of the signals */
 	const SignalGroup *in, *out;
 	const char *in_label, *out_label;   /* "d", "acc" or "d.Tx", "acc.rx" */
 } Steps;
 
-static void steps_free(Steps *st)
-{
-	for (int k = 0; st->sys && k < st->n; k++)
-		pn_ss_destroy(&st->sys[k]);
-	free(st->sys);
-}
+typedef struct {
+	double *hz, *omega;     /* the grid */
+	int width;              /* doubles per point */
+	double *values;         /* n_models * n_freq * width */
+	double *peak_hz, *peak_gain;
+	SweepWorst worst;       /* job->worst */
+} Results;
 
 /* Finds the groups and checks the channel against them (first step only: every step has
  * the same structure). */
-static int check_signals(const SweepJob *job, Arena *arena, Diag *diag, const Model *m, Steps *st)
+static int check_signals(const SweepJob *job, Diag *diag, const Model *m, Steps *st)
 {
 	st->in = analysis_group(diag, job->locs.from, "input", job->from, m->inputs, m->n_inputs);
 	st->out = analysis_group(diag, job->locs.to, "output", job->to, m->outputs, m->n_outputs);
@@ -52,37 +55,32 @@ static int check_signals(const SweepJob *job, Arena *arena, Diag *diag, const Mo
 	}
 	st->in_label = ci ? m->input_names[st->in->offset + ci - 1] : st->in->name;
 	st->out_label = co ? m->output_names[st->out->offset + co - 1] : st->out->name;
-	(void)arena;
 	return 0;
 }
 
-static int build_steps(const SweepJob *job, Arena *arena, Diag *diag, Steps *st)
+/* Step k's subsystem IN -> OUT (or the one channel) into *sys. The first step compiles into
+ * the job's arena, because its netlist and model names label the whole job (Steps); every
+ * other step into scratch, which the caller releases after the step. */
+static int build_step(const SweepJob *job, Arena *arena, Arena *scratch, Diag *diag, int k, Steps *st,
+                      pn_ss *sys)
 {
-	memset(st, 0, sizeof *st);
-	int n = job->vary ? job->vary->n : 1;
-	st->sys = calloc((size_t)n, sizeof *st->sys);
-	if (!st->sys)
-		die("out of memory");
-	for (int k = 0; k < n; k++) {
-		Netlist net;
-		Model model;
-		if (analysis_compile_step(arena, diag, job->file, job->opt, job->vary, k, &net, &model))
+	Netlist net;
+	Model model;
+	if (analysis_compile_step(k ? scratch : arena, diag, job->file, job->opt, job->vary, k, &net, &model))
+		return EXIT_MODEL;
+	if (k == 0) {
+		st->net = net;
+		if (check_signals(job, diag, &model, st)) {
+			model_free(&model);
 			return EXIT_MODEL;
-		if (k == 0) {
-			st->net = net;
-			if (check_signals(job, arena, diag, &model, st)) {
-				model_free(&model);
-				return EXIT_MODEL;
-			}
 		}
-		int ci = job->channel_in, co = job->channel_out;
-		int status = analysis_subsystem(&model.sys, st->in->offset + (ci ? ci - 1 : 0), ci ? 1 : st->in->count,
-		                                st->out->offset + (co ? co - 1 : 0), co ? 1 : st->out->count, &st->sys[k]);
-		model_free(&model);
-		if (status)
-			die("subsystem: %s", pn_strerror(status));
-		st->n = k + 1;
 	}
+	int ci = job->channel_in, co = job->channel_out;
+	int status = analysis_subsystem(&model.sys, st->in->offset + (ci ? ci - 1 : 0), ci ? 1 : st->in->count,
+	                                st->out->offset + (co ? co - 1 : 0), co ? 1 : st->out->count, sys);
+	model_free(&model);
+	if (status)
+		die("subsystem: %s", pn_strerror(status));
 	return 0;
 }
 
@@ -92,7 +90,7 @@ static int report_failure(const SweepJob *job, Arena *arena, Diag *diag, int sta
                           double hz)
 {
 	const Loc *loc = job->locs.freq ? job->locs.freq : job->locs.block;
-	const char *step = vary_step_text(arena, job->vary, model);
+	const char *step = model >= 0 ? vary_step_text(arena, job->vary, model) : "";
 	if (status == PN_EPOLE)
 		diag_error(diag, loc, "the frequency %.12e Hz lies on a pole of the model%s%s%s: "
 		           "j*omega*I - A is singular to working precision; move the grid off it",
@@ -103,44 +101,115 @@ static int report_failure(const SweepJob *job, Arena *arena, Diag *diag, int sta
 	return EXIT_MODEL;
 }
 
-typedef struct {
-	double *hz, *omega;     /* the grid */
-	int width;              /* doubles per point */
-	double *values;         /* n_models * n_freq * width */
-	double *peak_hz, *peak_gain;
-	SweepWorst worst;       /* job->worst */
-} Results;
-
-static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Steps *st, Results *r)
+static int what_of(const SweepJob *job)
 {
-	int nf = job->freq.n, nm = st->n;
+	return job->channel_in ? PN_SWEEP_RESPONSE : PN_SWEEP_SIGMA;
+}
+
+/* The grid, and the result arrays for n models like model (every step's subsystem has its
+ * inputs and outputs). They stay in arena: the figure draws from them. */
+static void start_results(const SweepJob *job, Arena *arena, int n, const pn_ss *model, Results *r)
+{
+	int nf = job->freq.n;
 	r->hz = arena_alloc(arena, sizeof(double) * (size_t)nf);
 	r->omega = arena_alloc(arena, sizeof(double) * (size_t)nf);
 	analysis_freq_grid_values(&job->freq, r->hz);
 	for (int k = 0; k < nf; k++)
 		r->omega[k] = two_pi * r->hz[k];
-	int threads = analysis_threads(job->opt), bad_model, bad_freq, status;
 	if (job->peak) {
-		r->peak_hz = arena_alloc(arena, sizeof(double) * (size_t)nm);
-		r->peak_gain = arena_alloc(arena, sizeof(double) * (size_t)nm);
+		r->peak_hz = arena_alloc(arena, sizeof(double) * (size_t)n);
+		r->peak_gain = arena_alloc(arena, sizeof(double) * (size_t)n);
+		return;
+	}
+	r->width = pn_sweep_width(what_of(job), model->ny, model->nu);
+	r->values = arena_alloc(arena, sizeof(double) * (size_t)n * (size_t)nf * (size_t)r->width);
+}
+
+typedef struct {           /* the first failing point: its status, step and frequency */
+	int status, model;
+	double hz;
+} Failure;
+
+/* Sweeps the nm models sys[], which are steps first .. first+nm-1, into r; on a failure
+ * fills *f and returns its status. */
+static int sweep_batch(const SweepJob *job, int first, int nm, const pn_ss *sys, Results *r,
+                       Failure *f)
+{
+	int nf = job->freq.n, threads = analysis_threads(job->opt), bad_model, bad_freq, status;
+	double bad_hz;
+	if (job->peak) {
 		double bad_omega;
 		int channel = job->channel_in ? 0 : -1;
 		pn_sweep_peak_opts po = {channel, channel, threads};
-		status = pn_sweep_peak(nm, st->sys, nf, r->omega, &po, r->peak_hz, r->peak_gain, &bad_model,
+		status = pn_sweep_peak(nm, sys, nf, r->omega, &po, r->peak_hz + first, r->peak_gain + first, &bad_model,
 		                       &bad_omega);
-		for (int m = 0; !status && m < nm; m++)
+		for (int m = first; !status && m < first + nm; m++)
 			r->peak_hz[m] /= two_pi;
-		if (status)
-			return report_failure(job, arena, diag, status, bad_model, bad_omega / two_pi);
-		return job->worst ? cli_sweep_worst(job, arena, diag, st->sys, r->omega, r->peak_gain, &r->worst) : 0;
+		bad_hz = status ? bad_omega / two_pi : 0.0;
+	} else {
+		pn_sweep_opts o = {what_of(job), 0, threads};
+		status = pn_sweep(nm, sys, nf, r->omega, &o, r->values + (size_t)first * nf * (size_t)r->width, NULL,
+		                  &bad_model, &bad_freq);
+		bad_hz = status && bad_freq >= 0 ? r->hz[bad_freq] : 0.0;
 	}
-	pn_sweep_opts o = {job->channel_in ? PN_SWEEP_RESPONSE : PN_SWEEP_SIGMA, 0, threads};
-	r->width = pn_sweep_width(o.what, st->sys[0].ny, st->sys[0].nu);
-	r->values = arena_alloc(arena, sizeof(double) * (size_t)nm * (size_t)nf * (size_t)r->width);
-	status = pn_sweep(nm, st->sys, nf, r->omega, &o, r->values, NULL, &bad_model, &bad_freq);
 	if (status)
-		return report_failure(job, arena, diag, status, bad_model, bad_freq >= 0 ? r->hz[bad_freq] : 0.0);
-	return 0;
+		*f = (Failure){status, bad_model >= 0 ? first + bad_model : -1, bad_hz};
+	return status;
+}
+
+/* Models are built and swept a batch at a time, each step compiled into a scratch arena
+ * released after it, so that memory does not grow with the number of steps beyond the
+ * results (and --worst's mode tracks, followed as the models are built). The results do not
+ * depend on the batching (pn_sweep's are bitwise independent of how its work is cut). As
+ * when every model was built before any was swept, a step that fails to compile is reported
+ * rather than an earlier step's failing point: after a failing batch the remaining steps are
+ * still compiled, no longer swept. */
+static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, Steps *st, Results *r,
+                           SweepTracks **tracks)
+{
+	memset(st, 0, sizeof *st);
+	int n = job->vary ? job->vary->n : 1, threads = analysis_threads(job->opt);
+	int batch = 4 * threads > MIN_BATCH ? 4 * threads : MIN_BATCH;
+	batch = batch < n ? batch : n;
+	pn_ss *sys = calloc((size_t)batch, sizeof *sys);
+	if (!sys)
+		die("out of memory");
+	Arena scratch;
+	arena_init(&scratch);
+	Failure failed = {0};
+	int status = 0;
+	for (int first = 0; !status && first < n; first += batch) {
+		int nm = n - first < batch ? n - first : batch, built;
+		for (built = 0; !status && built < nm; built++) {
+			status = build_step(job, arena, &scratch, diag, first + built, st, &sys[built]);
+			arena_free(&scratch);
+		}
+		built -= status != 0;   /* the failed step made no model */
+		if (!status && first == 0)
+			start_results(job, arena, n, &sys[0], r);
+		if (!status && !failed.status)
+			sweep_batch(job, first, nm, sys, r, &failed);
+		for (int m = 0; !status && job->worst && m < nm; m++)
+			cli_sweep_worst_follow(tracks, n, first + m, &sys[m]);
+		for (int m = 0; m < built; m++)
+			pn_ss_destroy(&sys[m]);
+	}
+	free(sys);
+	if (!status && failed.status)
+		status = report_failure(job, arena, diag, failed.status, failed.model, failed.hz);
+	st->n = status ? 0 : n;
+	return status;
+}
+
+/* The job's models swept into r, and for --worst the worst value of the param. */
+static int compute(const SweepJob *job, Arena *arena, Diag *diag, Steps *st, Results *r)
+{
+	SweepTracks *tracks = NULL;
+	int status = build_and_sweep(job, arena, diag, st, r, &tracks);
+	if (!status && job->worst)
+		status = cli_sweep_worst(job, arena, diag, tracks, r->omega, r->peak_gain, &r->worst);
+	cli_sweep_worst_tracks_free(tracks);
+	return status;
 }
 
 /* ---- the CSV -------------------------------------------------------------------------- */
@@ -320,9 +389,7 @@ int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig
 		return EXIT_MODEL;
 	Steps st;
 	Results r = {0};
-	int status = build_steps(job, arena, diag, &st);
-	if (!status)
-		status = compute(job, arena, diag, &st, &r);
+	int status = compute(job, arena, diag, &st, &r);
 	if (!status)
 		status = write_csv(job, &st, &r);
 	if (!status && fig) {
@@ -333,7 +400,6 @@ int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig
 		else
 			sigma_figure(arena, job, &st, &r, fig);
 	}
-	steps_free(&st);
 	return status;
 }
 

@@ -97,42 +97,51 @@ typedef struct {                 /* one mode at one step, on its track */
 	double im, decay;            /* rad/s */
 } TrackPoint;
 
-typedef struct {
+struct SweepTracks {
 	TrackPoint *points;          /* nx per step: step k's at points[k nx], count[k] of them */
 	int *count;
 	int nx;
-} Tracks;
+	int status;                  /* the first failure, after which no step is followed */
+	pn_campbell *cb;             /* the tracking workspace and its output */
+	pn_campbell_point *pts;
+};
 
-static void tracks_free(Tracks *t)
+void cli_sweep_worst_tracks_free(SweepTracks *t)
 {
+	if (!t)
+		return;
+	pn_campbell_destroy(t->cb);
+	free(t->pts);
 	free(t->points);
 	free(t->count);
+	free(t);
 }
 
-/* The oscillatory modes of every step, each on its track (eigenvector correlation). */
-static int follow_modes(const Vary *v, const pn_ss *steps, Tracks *t)
+/* Step k's oscillatory modes, each on its track (eigenvector correlation). */
+void cli_sweep_worst_follow(SweepTracks **tp, int n_steps, int k, const pn_ss *step)
 {
-	int nx = steps[0].nx;
-	pn_campbell *cb = NULL;
-	pn_campbell_point *pts = malloc(sizeof *pts * (size_t)(nx + 1));
-	t->nx = nx;
-	t->points = malloc(sizeof *t->points * (size_t)v->n * (size_t)(nx + 1));
-	t->count = calloc((size_t)v->n, sizeof *t->count);
-	int status = pts && t->points && t->count ? pn_campbell_create(&cb, nx) : PN_ENOMEM;
-	for (int k = 0; !status && k < v->n; k++) {
-		int count;
-		status = pn_campbell_step(cb, &steps[k], 0, NULL, pts, &count);
-		for (int i = 0; !status && i < count; i++)
-			if (pts[i].mode.im > 0)
-				t->points[(size_t)k * nx + t->count[k]++] = (TrackPoint){pts[i].track, pts[i].mode.im, fabs(pts[i].mode.re)};
+	SweepTracks *t = *tp;
+	if (!t) {
+		int nx = step->nx;
+		t = *tp = calloc(1, sizeof *t);
+		if (!t)
+			die("out of memory");
+		t->nx = nx;
+		t->pts = malloc(sizeof *t->pts * (size_t)(nx + 1));
+		t->points = malloc(sizeof *t->points * (size_t)n_steps * (size_t)(nx + 1));
+		t->count = calloc((size_t)n_steps, sizeof *t->count);
+		t->status = t->pts && t->points && t->count ? pn_campbell_create(&t->cb, nx) : PN_ENOMEM;
 	}
-	pn_campbell_destroy(cb);
-	free(pts);
-	return status;
+	int count, nx = t->nx;
+	if (t->status || (t->status = pn_campbell_step(t->cb, step, 0, NULL, t->pts, &count)))
+		return;
+	for (int i = 0; i < count; i++)
+		if (t->pts[i].mode.im > 0)
+			t->points[(size_t)k * nx + t->count[k]++] = (TrackPoint){t->pts[i].track, t->pts[i].mode.im, fabs(t->pts[i].mode.re)};
 }
 
 /* Track `track`'s point at step k, or NULL. */
-static const TrackPoint *on_track(const Tracks *t, int k, int track)
+static const TrackPoint *on_track(const SweepTracks *t, int k, int track)
 {
 	for (int i = 0; i < t->count[k]; i++)
 		if (t->points[(size_t)k * t->nx + i].track == track)
@@ -221,18 +230,17 @@ static void add_sample(Samples *sm, double p, double g)
 }
 
 /* The resolving points of every crossing of two tracks inside the band, evaluated. */
-static int add_crossings(Search *s, const pn_ss *steps, Samples *sm, int *n_crossings)
+static int add_crossings(Search *s, const SweepTracks *t, Samples *sm, int *n_crossings)
 {
 	const Vary *v = s->job->vary;
 	double w_lo = s->omega[0], w_hi = s->omega[s->job->freq.n - 1];
 	double p_lo = fmin(v->si[0], v->si[v->n - 1]), p_hi = fmax(v->si[0], v->si[v->n - 1]);
-	Tracks t = {0};
-	int status = follow_modes(v, steps, &t) ? -1 : 0;
+	int status = t->status ? -1 : 0;
 	for (int k = 0; !status && k + 1 < v->n; k++)
-		for (int i = 0; !status && i < t.count[k]; i++)
-			for (int j = i + 1; !status && j < t.count[k]; j++) {
-				const TrackPoint *a0 = &t.points[(size_t)k * t.nx + i], *b0 = &t.points[(size_t)k * t.nx + j];
-				const TrackPoint *a1 = on_track(&t, k + 1, a0->track), *b1 = on_track(&t, k + 1, b0->track);
+		for (int i = 0; !status && i < t->count[k]; i++)
+			for (int j = i + 1; !status && j < t->count[k]; j++) {
+				const TrackPoint *a0 = &t->points[(size_t)k * t->nx + i], *b0 = &t->points[(size_t)k * t->nx + j];
+				const TrackPoint *a1 = on_track(t, k + 1, a0->track), *b1 = on_track(t, k + 1, b0->track);
 				if (!a1 || !b1 || !((a0->im - b0->im) * (a1->im - b1->im) < 0))
 					continue;
 				double mid = (a0->im + a1->im + b0->im + b1->im) / 4, at, width, pts[PN_RESONANCE_POINTS], g;
@@ -246,7 +254,6 @@ static int add_crossings(Search *s, const pn_ss *steps, Samples *sm, int *n_cros
 						add_sample(sm, pts[q], g);
 				++*n_crossings;
 			}
-	tracks_free(&t);
 	return status;
 }
 
@@ -256,7 +263,7 @@ static int by_param(const void *pa, const void *pb)
 	return (a > b) - (a < b);
 }
 
-int cli_sweep_worst(const SweepJob *job, Arena *arena, Diag *diag, const pn_ss *steps, const double *omega,
+int cli_sweep_worst(const SweepJob *job, Arena *arena, Diag *diag, const SweepTracks *tracks, const double *omega,
                     const double *step_gain, SweepWorst *w)
 {
 	const Vary *v = job->vary;
@@ -265,7 +272,7 @@ int cli_sweep_worst(const SweepJob *job, Arena *arena, Diag *diag, const pn_ss *
 	memset(w, 0, sizeof *w);
 	for (int k = 0; k < v->n; k++)
 		add_sample(&sm, v->si[k], step_gain[k]);
-	int status = add_crossings(&s, steps, &sm, &w->n_crossings);
+	int status = add_crossings(&s, tracks, &sm, &w->n_crossings);
 	if (!status) {
 		/* ascending in P, whichever way the steps went */
 		double *pairs = arena_alloc(arena, sizeof(double) * 2 * (size_t)sm.n);
