@@ -367,8 +367,11 @@ static void peak_figure(Arena *arena, const SweepJob *job, const Steps *st, cons
 	plot_add_curve(arena, p, &c);
 	fig->n_colors++;
 	if (job->worst) {   /* the worst value, found between the steps: a point of its own */
-		PlotCurve w = {arena_printf(arena, "worst %s = %.7g", job->vary->name, r->worst.declared), 1, &r->worst.declared,
-		               &r->worst.peak_gain, 1, fig->n_colors++, 1, 0};
+		double *point = arena_alloc(arena, 2 * sizeof(double));   /* the figure outlives *r */
+		point[0] = r->worst.declared;
+		point[1] = r->worst.peak_gain;
+		PlotCurve w = {arena_printf(arena, "worst %s = %.7g", job->vary->name, r->worst.declared), 1, &point[0],
+		               &point[1], 1, fig->n_colors++, 1, 0};
 		plot_add_curve(arena, p, &w);
 	}
 }

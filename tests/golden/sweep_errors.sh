@@ -29,6 +29,9 @@ done
 [ $? -eq 2 ] && grep -q "worst needs --peak and --vary" "$dir/err" || fail "--worst without --vary must exit 2: $(cat "$dir/err")"
 "$PORTNET" sweep $net --from F --to acc --freq 1:2:3 --vary c=0.2:0.1:0.4 --worst 2> /dev/null
 [ $? -eq 2 ] || fail "--worst without --peak must exit 2"
+# the worst point's plot is drawn after the job's results are gone (ASan caught a stack read)
+"$PORTNET" sweep $net --from F --to acc --freq 1:10:30 --peak --vary c=0.2:0.1:0.4 --worst --plot "$dir/worst.svg" > /dev/null \
+	&& [ -s "$dir/worst.svg" ] || fail "--worst --plot must draw the figure"
 "$PORTNET" campbell $net 2> /dev/null
 [ $? -eq 2 ] || fail "campbell without --vary must exit 2"
 "$PORTNET" sweep $net --from F --to acc --freq 1:2:3 --threads 0 2> /dev/null
