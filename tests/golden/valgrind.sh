@@ -60,10 +60,11 @@ if [ -z "$VALGRIND_ALL" ]; then
 fi
 
 # The whole suite: a shadow build folder with the libraries linked in (the codegen tests
-# compile against them) and wrappers in place of the binaries.
+# compile against them), the objects (layering.sh reads them) and wrappers in place of the
+# binaries.
 shadow=$(mktemp -d)
 real=$(cd "$BUILD" && pwd)
-for f in "$real"/*.a "$real"/gen; do [ -e "$f" ] && ln -s "$f" "$shadow/"; done
+for f in "$real"/*.a "$real"/gen "$real"/obj; do [ -e "$f" ] && ln -s "$f" "$shadow/"; done
 mkdir -p "$shadow/tests"
 wrap "$real/portnet" "$shadow/portnet"
 for t in "$real"/tests/test_*; do [ -x "$t" ] && wrap "$t" "$shadow/tests/$(basename "$t")"; done
