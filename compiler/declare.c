@@ -11,20 +11,23 @@
 #include "fields.h"
 
 static const FieldSpec body_fields[] = {
-	{"mass", "kg", 1, 1, 1}, {"inertia", "kg*m^2", 3, 3, 1}, {"com", "m", 3, 1, 0}, {NULL, NULL, 0, 0, 0}};
+	FIELD_SPEC("mass", "kg", 1, 1, 1), FIELD_SPEC("inertia", "kg*m^2", 3, 3, 1), FIELD_SPEC("com", "m", 3, 1, 0),
+	FIELD_SPEC_END};
 static const FieldSpec spring_fields[] = {
-	{"stiffness", NULL, 6, 6, 1}, {"damping", NULL, 6, 6, 0}, {"at", "m", 3, 1, 1},
-	{"axes", "1", 3, 3, 0}, {NULL, NULL, 0, 0, 0}};
+	FIELD_SPEC("stiffness", NULL, 6, 6, 1), FIELD_SPEC("damping", NULL, 6, 6, 0), FIELD_SPEC("at", "m", 3, 1, 1),
+	FIELD_SPEC("axes", "1", 3, 3, 0), FIELD_SPEC_END};
 static const FieldSpec flywheel_fields[] = {
-	{"mass", "kg", 1, 1, 1}, {"Jr", "kg*m^2", 1, 1, 1}, {"Jz", "kg*m^2", 1, 1, 1},
-	{"centre", "m", 3, 1, 1}, {"axis", "1", 3, 1, 0}, {"speed", "rad/s", 1, 1, 1}, {NULL, NULL, 0, 0, 0}};
+	FIELD_SPEC("mass", "kg", 1, 1, 1), FIELD_SPEC("Jr", "kg*m^2", 1, 1, 1), FIELD_SPEC("Jz", "kg*m^2", 1, 1, 1),
+	FIELD_SPEC("centre", "m", 3, 1, 1), FIELD_SPEC("axis", "1", 3, 1, 0), FIELD_SPEC("speed", "rad/s", 1, 1, 1),
+	FIELD_SPEC_END};
 static const FieldSpec appendage_fields[] = {
-	{"mass", "kg", 1, 1, 1}, {"inertia", "kg*m^2", 3, 3, 1}, {"com", "m", 3, 1, 1}, {NULL, NULL, 0, 0, 0}};
+	FIELD_SPEC("mass", "kg", 1, 1, 1), FIELD_SPEC("inertia", "kg*m^2", 3, 3, 1), FIELD_SPEC("com", "m", 3, 1, 1),
+	FIELD_SPEC_END};
 static const FieldSpec mode_fields[] = {
-	{"freq", "rad/s", 1, 1, 1}, {"damping", "1", 1, 1, 1}, {"participation", NULL, 6, 1, 1},
-	{NULL, NULL, 0, 0, 0}};
+	FIELD_SPEC("freq", "rad/s", 1, 1, 1), FIELD_SPEC("damping", "1", 1, 1, 1), FIELD_SPEC("participation", NULL, 6, 1, 1),
+	FIELD_SPEC_END};
 static const FieldSpec frame_fields[] = {
-	{"origin", "m", 3, 1, 0}, {"rotation", "1", 3, 3, 0}, {NULL, NULL, 0, 0, 0}};
+	FIELD_SPEC("origin", "m", 3, 1, 0), FIELD_SPEC("rotation", "1", 3, 3, 0), FIELD_SPEC_END};
 
 static const Dim dim_metre = {{2, 0, 0, 0}};
 

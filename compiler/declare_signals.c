@@ -10,14 +10,18 @@
 #include "budget.h"
 #include "fields.h"
 
-static const FieldSpec gain_fields[] = {{"value", "*", 0, 0, 1}, {"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
-static const FieldSpec integrator_fields[] = {{"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
-static const FieldSpec pd_fields[] = {{"kp", "*", 0, 0, 1}, {"kd", "*", 0, 0, 1}, {NULL, NULL, 0, 0, 0}};
-static const FieldSpec ss_fields[] = {{"A", "*", 0, 0, 1}, {"B", "*", 0, 0, 1}, {"C", "*", 0, 0, 1},
-                                      {"D", "*", 0, 0, 0}, {NULL, NULL, 0, 0, 0}};
-static const FieldSpec tf_fields[] = {{"num", "*", 0, 0, 1}, {"den", "*", 0, 0, 1}, {NULL, NULL, 0, 0, 0}};
-static const FieldSpec rpe_fields[] = {{"t_delta", "s", 1, 1, 1}, {"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
-static const FieldSpec sum_fields[] = {{"signs", "1", 0, 0, 1}, {"channels", "1", 1, 1, 0}, {NULL, NULL, 0, 0, 0}};
+static const FieldSpec gain_fields[] = {
+	FIELD_SPEC("value", "*", 0, 0, 1), FIELD_SPEC("channels", "1", 1, 1, 0), FIELD_SPEC_END};
+static const FieldSpec integrator_fields[] = {FIELD_SPEC("channels", "1", 1, 1, 0), FIELD_SPEC_END};
+static const FieldSpec pd_fields[] = {FIELD_SPEC("kp", "*", 0, 0, 1), FIELD_SPEC("kd", "*", 0, 0, 1), FIELD_SPEC_END};
+static const FieldSpec ss_fields[] = {
+	FIELD_SPEC("A", "*", 0, 0, 1), FIELD_SPEC("B", "*", 0, 0, 1), FIELD_SPEC("C", "*", 0, 0, 1),
+	FIELD_SPEC("D", "*", 0, 0, 0), FIELD_SPEC_END};
+static const FieldSpec tf_fields[] = {FIELD_SPEC("num", "*", 0, 0, 1), FIELD_SPEC("den", "*", 0, 0, 1), FIELD_SPEC_END};
+static const FieldSpec rpe_fields[] = {
+	FIELD_SPEC("t_delta", "s", 1, 1, 1), FIELD_SPEC("channels", "1", 1, 1, 0), FIELD_SPEC_END};
+static const FieldSpec sum_fields[] = {
+	FIELD_SPEC("signs", "1", 0, 0, 1), FIELD_SPEC("channels", "1", 1, 1, 0), FIELD_SPEC_END};
 
 static const struct {
 	const char *keyword;

@@ -1,39 +1,46 @@
-/* fields.c — the table-driven reader of a declaration block: evaluates its fields and ports in
- * order (each may use the fields before it), checks every name against the block kind's
- * FieldSpec table, then presence, shapes and units. Elements, frames, modes and signal blocks
- * are all read through it. */
+/* fields.c — the table-driven reader of every block: evaluates its fields and ports in order
+ * (each may use the fields before it), checks every name against the block kind's FieldSpec
+ * table, then presence, shapes, units and each field's own rule. Elements, frames, modes,
+ * signal blocks and analysis blocks are all read through it. */
 #include "fields.h"
 
 #include <string.h>
 
 /* ---- reading a block ----------------------------------------------------------------- */
-static const FieldSpec *find_spec(const FieldSpec *specs, const char *name)
+/* The entry for a field (qualified 0) or for a qualifier (qualified 1). */
+static const FieldSpec *find_spec(const FieldSpec *specs, const char *name, int qualified)
 {
 	for (; specs->name; specs++)
-		if (!strcmp(specs->name, name))
+		if ((specs->form == FIELD_QUALIFIED) == qualified && !strcmp(specs->name, name))
 			return specs;
 	return NULL;
 }
 
-static void error_unknown_field(Resolver *r, const Item *it, const FieldSpec *specs, const char *what)
+static void error_unknown_item(Resolver *r, const Item *it, const FieldSpec *specs, const BlockValues *bv)
 {
-	const char *names[16];
+	int qualified = it->kind == IT_QUALIFIED;
+	const char *word = qualified ? it->qualifier : it->name;
+	const char *names[32];
 	int n = 0;
-	for (const FieldSpec *s = specs; s->name && n < 15; s++)
-		names[n++] = s->name;
-	names[n++] = "frame";
-	const char *near = diag_nearest(it->name, names, n);
+	for (const FieldSpec *s = specs; s->name && n < 31; s++)
+		if ((s->form == FIELD_QUALIFIED) == qualified)
+			names[n++] = s->name;
+	if (!bv->analysis)
+		names[n++] = "frame";
+	const char *near = diag_nearest(word, names, n);
+	const Loc *loc = qualified ? &it->qualifier_loc : &it->name_loc;
+	const char *kind = qualified ? "qualified item" : "field";
 	if (near)
-		diag_error(r->diag, &it->name_loc, "%s has no field '%s' (did you mean '%s'?)", what, it->name, near);
+		diag_error(r->diag, loc, "%s has no %s '%s' (did you mean '%s'?)", bv->what, kind, word, near);
 	else
-		diag_error(r->diag, &it->name_loc, "%s has no field '%s'", what, it->name);
+		diag_error(r->diag, loc, "%s has no %s '%s'", bv->what, kind, word);
 }
 
 /* `frame = F;` is read before the other fields: it sets the coordinates they are written in. */
 static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *bv)
 {
 	bv->frame = s->frame;
-	for (int i = 0; i < b->n_items; i++) {
+	for (int i = 0; i < b->n_items && !bv->analysis; i++) {
 		const Item *it = b->items[i];
 		if (it->kind != IT_FIELD || strcmp(it->name, "frame"))
 			continue;
@@ -48,13 +55,59 @@ static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *
 	return 0;
 }
 
+static LocalField *find_field(const BlockValues *bv, const char *name)
+{
+	for (int i = 0; i < bv->n_fields; i++)
+		if (!strcmp(bv->fields[i].name, name))
+			return &bv->fields[i];
+	for (int i = 0; i < bv->n_forms; i++)
+		if (!strcmp(bv->forms[i].name, name))
+			return &bv->forms[i];
+	return NULL;
+}
+
+/* A qualified item: a port of an element, or (analysis blocks) one the table lists. Returns 1
+ * when it is done with (kept unevaluated, or refused), 0 when it is a port to evaluate; sets
+ * *status to -1 after an error. */
+static int read_qualified(Resolver *r, const Item *it, const FieldSpec *specs, BlockValues *bv, int *status)
+{
+	if (bv->analysis) {
+		if (!find_spec(specs, it->qualifier, 1)) {
+			error_unknown_item(r, it, specs, bv);
+			*status = -1;
+			return 1;
+		}
+		bv->quals[bv->n_quals++] = (LocalField){it->name, {0}, it->name_loc, 0, it, NULL};
+		return 1;
+	}
+	if (strcmp(it->qualifier, "port")) {
+		diag_error(r->diag, &it->qualifier_loc, "%s: unexpected '%s %s' (only 'port NAME = point;' is qualified here)",
+		           bv->what, it->qualifier, it->name);
+		*status = -1;
+		return 1;
+	}
+	for (int k = 0; k < bv->n_ports; k++)
+		if (!strcmp(bv->ports[k]->name, it->name)) {
+			diag_error(r->diag, &it->name_loc, "%s: port '%s' is declared twice", bv->what, it->name);
+			*status = -1;
+		}
+	return 0;
+}
+
+static void *items_array(Resolver *r, size_t size, const Block *b)
+{
+	return arena_alloc(r->arena, size * ((size_t)b->n_items + 1));
+}
+
 int fields_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, BlockValues *bv)
 {
-	size_t n = (size_t)b->n_items + 1;
-	bv->fields = arena_alloc(r->arena, sizeof *bv->fields * n);
-	bv->ports = arena_alloc(r->arena, sizeof *bv->ports * n);
-	bv->port_values = arena_alloc(r->arena, sizeof *bv->port_values * n);
-	bv->blocks = arena_alloc(r->arena, sizeof *bv->blocks * n);
+	bv->fields = items_array(r, sizeof *bv->fields, b);
+	bv->forms = items_array(r, sizeof *bv->forms, b);
+	bv->quals = items_array(r, sizeof *bv->quals, b);
+	bv->ports = items_array(r, sizeof *bv->ports, b);
+	bv->port_values = items_array(r, sizeof *bv->port_values, b);
+	bv->blocks = items_array(r, sizeof *bv->blocks, b);
+	bv->scope = s;
 	int status = read_frame_field(r, s, b, bv);
 	for (int i = 0; i < b->n_items; i++) {
 		const Item *it = b->items[i];
@@ -62,36 +115,33 @@ int fields_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, B
 			bv->blocks[bv->n_blocks++] = it;
 			continue;
 		}
-		if (it->kind == IT_FIELD && !strcmp(it->name, "frame"))
+		if (it->kind == IT_FIELD && !bv->analysis && !strcmp(it->name, "frame"))
 			continue;
-		if (it->kind == IT_QUALIFIED && strcmp(it->qualifier, "port")) {
-			diag_error(r->diag, &it->qualifier_loc, "%s: unexpected '%s %s' (only 'port NAME = point;' is qualified here)",
-			           bv->what, it->qualifier, it->name);
+		const FieldSpec *spec = it->kind == IT_FIELD ? find_spec(specs, it->name, 0) : NULL;
+		if (it->kind == IT_QUALIFIED) {
+			if (read_qualified(r, it, specs, bv, &status))
+				continue;
+		} else if (!spec) {
+			error_unknown_item(r, it, specs, bv);
 			status = -1;
 			continue;
-		}
-		if (it->kind == IT_FIELD && !find_spec(specs, it->name)) {
-			error_unknown_field(r, it, specs, bv->what);
+		} else if (find_field(bv, it->name)) {
+			diag_error(r->diag, &it->name_loc, "%s: field '%s' is given twice", bv->what, it->name);
 			status = -1;
+		}
+		/* messages about an analysis setting point at its value, about an element's field at its name */
+		const Loc *loc = bv->analysis ? &it->value->loc : &it->name_loc;
+		if (spec && spec->form != FIELD_VALUE) {   /* kept as written, for its rule */
+			bv->forms[bv->n_forms++] = (LocalField){it->name, {0}, *loc, 0, it, NULL};
 			continue;
 		}
-		for (int k = 0; k < bv->n_fields && it->kind == IT_FIELD; k++)
-			if (!strcmp(bv->fields[k].name, it->name)) {
-				diag_error(r->diag, &it->name_loc, "%s: field '%s' is given twice", bv->what, it->name);
-				status = -1;
-			}
-		for (int k = 0; k < bv->n_ports && it->kind == IT_QUALIFIED; k++)
-			if (!strcmp(bv->ports[k]->name, it->name)) {
-				diag_error(r->diag, &it->name_loc, "%s: port '%s' is declared twice", bv->what, it->name);
-				status = -1;
-			}
 		Value v;
 		if (scope_eval(r, s, &bv->frame, bv->fields, bv->n_fields, it->value, &v)) {
 			status = -1;
 			continue;
 		}
 		if (it->kind == IT_FIELD)
-			bv->fields[bv->n_fields++] = (LocalField){it->name, v, it->name_loc, 0};
+			bv->fields[bv->n_fields++] = (LocalField){it->name, v, *loc, 0, it, NULL};
 		else {
 			bv->ports[bv->n_ports] = it;
 			bv->port_values[bv->n_ports++] = v;
@@ -103,10 +153,7 @@ int fields_read(Resolver *r, Scope *s, const Block *b, const FieldSpec *specs, B
 
 const LocalField *fields_get(const BlockValues *bv, const char *name)
 {
-	for (int i = 0; i < bv->n_fields; i++)
-		if (!strcmp(bv->fields[i].name, name))
-			return &bv->fields[i];
-	return NULL;
+	return find_field(bv, name);
 }
 
 /* Expected dimension of entry (row, col) of a 6x6 stiffness (or, with per_second, damping):
@@ -155,11 +202,79 @@ static int check_participation(Resolver *r, const LocalField *f, const char *wha
 	return 0;
 }
 
-int fields_check(Resolver *r, const Loc *loc, const FieldSpec *specs, const BlockValues *bv)
+/* Shape and unit of an evaluated field. Returns 0 or -1. */
+static int check_value(Resolver *r, const FieldSpec *s, const LocalField *f, const BlockValues *bv)
+{
+	if (s->rows && (f->value.rows != s->rows || f->value.cols != s->cols)) {
+		diag_error(r->diag, &f->loc, "%s: '%s' must be %s, found a %dx%d value", bv->what, s->name,
+		           s->rows == 1 && s->cols == 1 ? "a scalar" : s->cols == 1 ? (s->rows == 3 ? "a 3-vector" : "a 6-vector")
+		           : s->rows == 3 ? "a 3x3 matrix (or diag(a, b, c))" : "a 6x6 matrix (or diag(...) of 6)",
+		           f->value.rows, f->value.cols);
+		return -1;
+	}
+	if (!s->unit) {
+		if (!strcmp(s->name, "participation"))
+			return check_participation(r, f, bv->what);
+		return check_six_by_six(r, f, bv->what, !strcmp(s->name, "damping"));
+	}
+	if (!strcmp(s->unit, "*"))
+		return 0;   /* signal-block coefficients: SI numbers of any dimension */
+	char what[128];
+	snprintf(what, sizeof what, "%s: %s", bv->what, s->name);
+	return value_check_dim(r->diag, &f->loc, what, &f->value, strcmp(s->unit, "1") ? units_dim(s->unit) : dim_none, s->unit);
+}
+
+/* A name field (a plain name or a string) or a file field (a non-empty string, or a dotted name
+ * such as fig14.csv): its text into f->text. Returns 0 or -1. */
+static int check_text(Resolver *r, const FieldSpec *s, LocalField *f, const BlockValues *bv)
+{
+	const Expr *e = f->item->value;
+	if (e->kind == EX_STRING && (s->form == FIELD_NAME || e->text[0])) {
+		f->text = e->text;
+		return 0;
+	}
+	if (e->kind == EX_NAME && (s->form == FIELD_FILE || e->path->n == 1)) {
+		const char *text = "";
+		for (int i = 0; i < e->path->n; i++)
+			text = arena_printf(r->arena, "%s%s%s", text, i ? "." : "", e->path->names[i]);
+		f->text = text;
+		return 0;
+	}
+	if (s->form == FIELD_NAME)
+		diag_error(r->diag, &e->loc, "%s: '%s' must be a name (%s)", bv->what, s->name, s->unit);
+	else
+		diag_error(r->diag, &e->loc, "%s: '%s' is a file name, written as a string: %s = \"%s\";", bv->what,
+		           s->name, s->name, s->unit);
+	return -1;
+}
+
+/* Every item of a qualifier the table lists, through its rule. */
+static int check_qualified(Resolver *r, const Loc *loc, const FieldSpec *s, BlockValues *bv)
+{
+	int status = 0, n = 0;
+	for (int i = 0; i < bv->n_quals; i++) {
+		if (strcmp(bv->quals[i].item->qualifier, s->name))
+			continue;
+		n++;
+		if (s->rule)
+			status |= s->rule(r, bv, &bv->quals[i]);
+	}
+	if (!n && s->required && !bv->read_failed) {
+		diag_error(r->diag, loc, "%s needs '%s'", bv->what, s->unit);
+		status = -1;
+	}
+	return status;
+}
+
+int fields_check(Resolver *r, const Loc *loc, const FieldSpec *specs, BlockValues *bv)
 {
 	int status = 0;
 	for (const FieldSpec *s = specs; s->name; s++) {
-		const LocalField *f = fields_get(bv, s->name);
+		if (s->form == FIELD_QUALIFIED) {
+			status |= check_qualified(r, loc, s, bv);
+			continue;
+		}
+		LocalField *f = find_field(bv, s->name);
 		if (!f) {
 			if (s->required && !bv->read_failed) {   /* a misspelt field is not also missing */
 				diag_error(r->diag, loc, "%s needs a field '%s' (%s)", bv->what, s->name, s->unit ? s->unit : "see docs/LANGUAGE.md");
@@ -167,26 +282,11 @@ int fields_check(Resolver *r, const Loc *loc, const FieldSpec *specs, const Bloc
 			}
 			continue;
 		}
-		if (s->rows && (f->value.rows != s->rows || f->value.cols != s->cols)) {
-			diag_error(r->diag, &f->loc, "%s: '%s' must be %s, found a %dx%d value", bv->what, s->name,
-			           s->rows == 1 && s->cols == 1 ? "a scalar" : s->cols == 1 ? (s->rows == 3 ? "a 3-vector" : "a 6-vector")
-			           : s->rows == 3 ? "a 3x3 matrix (or diag(a, b, c))" : "a 6x6 matrix (or diag(...) of 6)",
-			           f->value.rows, f->value.cols);
-			status = -1;
-			continue;
-		}
-		if (!s->unit) {
-			if (!strcmp(s->name, "participation"))
-				status |= check_participation(r, f, bv->what);
-			else
-				status |= check_six_by_six(r, f, bv->what, !strcmp(s->name, "damping"));
-			continue;
-		}
-		if (!strcmp(s->unit, "*"))
-			continue;   /* signal-block coefficients: SI numbers of any dimension */
-		char what[128];
-		snprintf(what, sizeof what, "%s: %s", bv->what, s->name);
-		status |= value_check_dim(r->diag, &f->loc, what, &f->value, strcmp(s->unit, "1") ? units_dim(s->unit) : dim_none, s->unit);
+		int bad = s->form == FIELD_VALUE ? check_value(r, s, f, bv)
+		        : s->form == FIELD_FORM ? 0 : check_text(r, s, f, bv);
+		if (!bad && s->rule)
+			bad = s->rule(r, bv, f);
+		status |= bad;
 	}
 	return status;
 }
