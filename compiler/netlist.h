@@ -125,7 +125,7 @@ typedef struct {
 	Loc loc;
 } OutputDecl;
 
-typedef struct {
+typedef struct Param {
 	const char *name;
 	Value value;
 	const char *unit;        /* the unit it was declared with ("Hz"), NULL for SI */
@@ -161,6 +161,59 @@ typedef struct {           /* `free PART;`: the mechanical assembly of PART may 
 	Loc loc;
 } FreePart;
 
+/* ---- analysis blocks, read by declare_analysis.c into typed jobs ---- */
+typedef enum { AN_SWEEP, AN_CAMPBELL, AN_POINTING, AN_HARMONIC } AnalysisKind;
+
+typedef struct {           /* frequencies, in Hz */
+	double start, stop;
+	int n;
+	int log;                 /* 1: logarithmic spacing, 0: linear */
+} FreqGrid;
+
+typedef struct {           /* vary PARAM = START : STEP : STOP; */
+	const Param *param;      /* a top-level param of the netlist */
+	double si[3];            /* START, STEP, STOP, SI */
+	Loc loc;                 /* the param's name */
+} AnalysisVary;
+
+typedef struct {           /* set PARAM = VALUE; */
+	const Param *param;
+	double si;
+	Loc loc;
+} AnalysisSet;
+
+/* One analysis block, checked. Which members are set depends on kind; frequencies in Hz,
+ * everything else SI. from and to are top-level inputs and outputs; files are as written,
+ * not opened. */
+typedef struct {
+	AnalysisKind kind;
+	const Block *block;      /* as parsed */
+	const char *name;
+	Loc loc;                 /* the block's name */
+	const char *from, *to;   /* input and output group names */
+	Loc from_loc, to_loc;
+	FreqGrid freq;           /* sweep, pointing */
+	Loc freq_loc;
+	int has_show;            /* sweep: show = ... */
+	int peak;                /* peak(...) */
+	int channel_in, channel_out;   /* channel(I, J), 1-based; 0: singular values */
+	Loc show_loc;
+	int has_band;            /* campbell */
+	double band_lo, band_hi;
+	int has_vary;
+	AnalysisVary vary;
+	int n_sets;
+	AnalysisSet *sets;
+	const char *output, *plot;     /* NULL when not given */
+	Loc output_loc, plot_loc;
+	double coef[5];          /* pointing: harmonic coefficients a, kg*m and kg*m^2 */
+	int envelope;            /* pointing: normalisation = envelope (else fixed) */
+	double t_delta, eps_max; /* pointing: s, rad */
+	int has_speed;
+	double speed;            /* pointing: rad/s */
+	double Us, Ud, alpha_z;  /* harmonic: kg*m, kg*m^2, 1 */
+} Analysis;
+
 typedef struct Netlist {
 	int n_elements, n_connections, n_clamps, n_sources, n_probes;
 	int n_inputs, n_outputs, n_params, n_exports;
@@ -178,11 +231,10 @@ typedef struct Netlist {
 	FreePart *free_parts;
 	TopInstance *top_instances;
 	int n_analyses;
-	const Block **analyses;  /* parsed, checked later */
+	Analysis *analyses;      /* top-level analysis blocks, in order */
 	int n_blocks, n_wires;
 	SignalBlock *blocks;
 	Wire *wires;
-	struct Scope *top;       /* the top-level names, for resolve_eval on analysis blocks */
 } Netlist;
 
 static inline int element_is_rigid(const Element *e) { return e->kind != EL_SPRING; }

@@ -1,7 +1,8 @@
 /* resolve.c — statements to the resolved netlist: params (with command-line overrides),
  * includes, modules, instances and their placement, connections, clamps, motors, ports, inputs
  * and outputs. A block statement goes to declare.c (elements, frames) or declare_signals.c
- * (control blocks, wires); names, paths and expressions are scope.c's. */
+ * (control blocks, wires); analysis blocks, once everything else is resolved, to
+ * declare_analysis.c; names, paths and expressions are scope.c's. */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "resolve.h"
 
@@ -11,6 +12,7 @@
 
 #include "budget.h"
 #include "declare.h"
+#include "declare_analysis.h"
 #include "declare_signals.h"
 #include "scope.h"
 
@@ -651,6 +653,28 @@ static int over_budget(Resolver *r, const Stmt *st)
 	return 1;
 }
 
+/* An analysis block is only noted here: it is read once the whole netlist is resolved (its
+ * fields may name any top-level param, with the overrides applied). */
+static int resolve_analysis(Resolver *r, const Stmt *st, int top)
+{
+	if (!top) {
+		diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
+		return -1;
+	}
+	if (declare_analysis_kind(st->block->keyword) < 0) {
+		int n;
+		const char *const *kinds = declare_analysis_kind_names(&n);
+		const char *near = diag_nearest(st->block->keyword, kinds, n);
+		diag_error(r->diag, &st->block->keyword_loc, "unknown analysis kind '%s'%s%s%s (known: sweep, campbell, pointing, harmonic)",
+		           st->block->keyword, near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+		return -1;
+	}
+	const Block **slot = scope_push(r, (void **)&r->analysis_blocks, &r->n_analysis_blocks,
+	                                &r->cap_analysis_blocks, sizeof *slot);
+	*slot = st->block;
+	return 0;
+}
+
 static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 {
 	if (over_budget(r, st))
@@ -690,27 +714,8 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 		return declare_signals_wire(r, s, st);
 	case ST_FREE:
 		return resolve_free(r, s, st);
-	case ST_ANALYSIS: {
-		if (!top) {
-			diag_error(r->diag, &st->loc, "analysis blocks belong at the top level, not inside a module");
-			return -1;
-		}
-		static const char *const kinds[] = {"sweep", "campbell", "pointing", "harmonic"};
-		int known = 0;
-		for (int k = 0; k < 4; k++)
-			known |= !strcmp(st->block->keyword, kinds[k]);
-		if (!known) {
-			const char *near = diag_nearest(st->block->keyword, kinds, 4);
-			diag_error(r->diag, &st->block->keyword_loc, "unknown analysis kind '%s'%s%s%s (known: sweep, campbell, pointing, harmonic)",
-			           st->block->keyword, near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
-			return -1;
-		}
-		Netlist *net = r->net;
-		const Block **slot = scope_push(r, (void **)&net->analyses, &net->n_analyses,
-		                                   &r->cap_analyses, sizeof *slot);
-		*slot = st->block;
-		return 0;
-	}
+	case ST_ANALYSIS:
+		return resolve_analysis(r, st, top);
 	}
 	die("unknown statement kind %d", (int)st->kind);
 }
@@ -807,7 +812,6 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	Scope *top = arena_alloc(arena, sizeof *top);
 	top->prefix = "";
 	transform_identity(&top->frame);
-	net->top = top;
 	int status = resolve_stmts(&r, top, unit.stmts, unit.n_stmts, 1);
 	if (!status && !diag->errors)
 		check_unused_modules(&r, top);
@@ -822,16 +826,10 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 			           near ? near : "", near ? "'?)" : "");
 			status = -1;
 		}
+	if (!status && !diag->errors)   /* every name and param is known now */
+		for (int i = 0; i < r.n_analysis_blocks; i++)
+			status |= declare_analysis_block(&r, top, r.analysis_blocks[i]);
 	return status || diag->errors ? -1 : 0;
-}
-
-int resolve_eval(Arena *arena, Diag *diag, const Netlist *net, const Expr *e, Value *out)
-{
-	Resolver r = {0};
-	r.arena = arena;
-	r.diag = diag;
-	r.net = (Netlist *)net;   /* read only here: evaluation adds no elements */
-	return scope_eval(&r, net->top, &net->top->frame, NULL, 0, e, out);
 }
 
 void resolve_rigid_totals(const Netlist *net, RigidTotals *t)

@@ -2,8 +2,8 @@
  *
  * Evaluates params (with command-line overrides), expands includes and module instances,
  * transforms every point, inertia, stiffness and participation factor to the global frame,
- * checks fields, dimensions and names, and records connections, clamps, sources and probes.
- * Errors are reported through diag; the pass finishes what it can before returning. */
+ * checks fields, dimensions and names, records connections, clamps, sources and probes, and
+ * reads every analysis block into a typed job (Analysis). Errors are reported through diag; the pass finishes what it can before returning. */
 #ifndef PORTNET_RESOLVE_H
 #define PORTNET_RESOLVE_H
 
@@ -30,10 +30,6 @@ const char *resolve_value_text(Arena *arena, const Param *p, double si);
 /* The same for another option naming a param (--vary): messages name that option. */
 int resolve_option_text(Arena *arena, Diag *diag, const char *option, const Param *p, const char *text,
                         double *si);
-
-/* Evaluates an expression (an analysis block's field) in the netlist's top-level scope, with
- * the params as resolved (overrides applied). Returns 0, or -1 after a diagnostic. */
-int resolve_eval(Arena *arena, Diag *diag, const Netlist *net, const Expr *e, Value *out);
 
 /* Rigid totals of the resolved netlist (bodies, flywheels, appendages as rigid). */
 typedef struct {

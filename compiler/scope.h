@@ -1,7 +1,8 @@
 /* scope.h — names visible while resolving (scope.c): one Scope per file top level and per
  * module instance, the paths that walk them down to elements, ports and signals, and the
  * evaluation of expressions in a scope. Every part of resolution (resolve.c, declare.c,
- * declare_signals.c, fields.c) works through these; scope.c calls none of them. */
+ * declare_signals.c, declare_analysis.c, fields.c) works through these; scope.c calls none of
+ * them. */
 #ifndef PORTNET_SCOPE_H
 #define PORTNET_SCOPE_H
 
@@ -57,6 +58,8 @@ typedef struct {
 	int cap_elements, cap_connections, cap_clamps, cap_sources, cap_probes;
 	int cap_inputs, cap_outputs, cap_params, cap_exports, cap_analyses, cap_blocks, cap_wires;
 	int cap_mates, cap_free, cap_top_instances;
+	const Block **analysis_blocks;   /* noted in order, read after every other statement */
+	int n_analysis_blocks, cap_analysis_blocks;
 } Resolver;
 
 /* Finds name in s only (not its lexical parents). */

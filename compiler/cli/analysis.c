@@ -118,23 +118,6 @@ int analysis_parse_band(const char *text, double *lo, double *hi)
 	return 0;
 }
 
-int analysis_freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *g)
-{
-	if (g->log && !(g->start > 0.0 && g->stop > 0.0)) {
-		diag_error(diag, loc, "a logarithmic frequency grid needs START > 0 and STOP > 0 (got %g Hz, %g Hz)", g->start, g->stop);
-		return -1;
-	}
-	if (!(g->stop > g->start) && !(g->n == 1 && g->stop == g->start)) {
-		diag_error(diag, loc, "the frequency grid must rise: STOP (%g Hz) > START (%g Hz)", g->stop, g->start);
-		return -1;
-	}
-	if (g->start < 0.0) {
-		diag_error(diag, loc, "frequencies must not be negative (START %g Hz)", g->start);
-		return -1;
-	}
-	return 0;
-}
-
 /* ---- groups, subsystems, units ------------------------------------------------------------ */
 
 const SignalGroup *analysis_group(Diag *diag, const Loc *loc, const char *kind, const char *name,
@@ -261,46 +244,35 @@ int analysis_check_size(const Options *opt, const Vary *vary, int n_freq)
 }
 
 /* ---- the files an analysis block writes (analysis.h) ----------------------------------- */
-int analysis_selected(const Options *opt, const Block *b)
+int analysis_selected(const Options *opt, const Analysis *a)
 {
-	return !opt->analysis || !strcmp(opt->analysis, b->name);
-}
-
-const char *analysis_field_text(Arena *arena, const Block *b, const char *name, const Loc **loc)
-{
-	for (int i = 0; i < b->n_items; i++) {
-		const Item *it = b->items[i];
-		if (it->kind != IT_FIELD || strcmp(it->name, name))
-			continue;
-		if (loc)
-			*loc = &it->value->loc;
-		if (it->value->kind == EX_STRING)
-			return it->value->text;
-		if (it->value->kind == EX_NAME) {
-			const char *text = "";
-			for (int k = 0; k < it->value->path->n; k++)
-				text = arena_printf(arena, "%s%s%s", text, k ? "." : "", it->value->path->names[k]);
-			return text;
-		}
-	}
-	return NULL;
+	return !opt->analysis || !strcmp(opt->analysis, a->name);
 }
 
 int analysis_name_outputs(Arena *arena, const Options *opt, const Netlist *net)
 {
 	for (int i = 0; i < net->n_analyses; i++) {
-		const Block *b = net->analyses[i];
-		if (!analysis_selected(opt, b))
+		const Analysis *a = &net->analyses[i];
+		if (!analysis_selected(opt, a))
 			continue;
-		const Loc *loc = &b->name_loc;
-		const char *csv = opt->output ? NULL : analysis_field_text(arena, b, "output", &loc);
-		int tabular = !strcmp(b->keyword, "sweep") || !strcmp(b->keyword, "campbell");
+		const Loc *loc = !opt->output && a->output ? &a->output_loc : &a->loc;
+		const char *csv = opt->output ? NULL : a->output;
+		int tabular = a->kind == AN_SWEEP || a->kind == AN_CAMPBELL;
 		if (!csv && !opt->output && tabular)
-			outfile_name(arena_printf(arena, "%s.csv", b->name), "the default output", loc);
+			outfile_name(arena_printf(arena, "%s.csv", a->name), "the default output", loc);
 		else
 			outfile_name(csv, "output", loc);
-		const char *svg = opt->plot ? NULL : analysis_field_text(arena, b, "plot", &loc);
-		outfile_name(svg, "plot", loc);
+		if (!opt->plot && a->plot)
+			loc = &a->plot_loc;
+		outfile_name(opt->plot ? NULL : a->plot, "plot", loc);
 	}
 	return outfile_check_named();
+}
+
+int analysis_vary_of(Arena *arena, Diag *diag, const Netlist *net, const AnalysisVary *block, Vary *vary)
+{
+	const Param *p = block->param;
+	const char *spec = arena_printf(arena, "%s=%s:%s:%s", p->name, resolve_value_text(arena, p, block->si[0]),
+	                                resolve_value_text(arena, p, block->si[1]), resolve_value_text(arena, p, block->si[2]));
+	return vary_parse(arena, diag, net, spec, vary);
 }

@@ -1,7 +1,9 @@
 /* analysis.h — the frequency-domain analyses as jobs: a sweep (singular values, one channel,
  * or the peak gain) and a Campbell diagram. The commands `portnet sweep` and
  * `portnet campbell` fill a job from their options, `portnet run` from a netlist's
- * analysis blocks; both then run the same code (cli_sweep.c, cli_campbell.c).
+ * analysis blocks (read into typed jobs by the resolver, netlist.h); both then run the same
+ * code (cli_sweep.c, cli_campbell.c). Grids are FreqGrid (netlist.h), checked by
+ * declare_analysis_freq_grid_check.
  * Everything a job keeps comes from the arena, except the models (freed by the job); each
  * parameter step compiles into a scratch arena released after the step. */
 #ifndef PORTNET_ANALYSIS_H
@@ -10,12 +12,6 @@
 #include "cli.h"
 #include "plot.h"
 #include "vary.h"
-
-typedef struct {          /* frequencies, in Hz */
-	double start, stop;
-	int n;
-	int log;               /* 1: logarithmic spacing, 0: linear */
-} FreqGrid;
 
 /* Where a job's settings came from, for diagnostics: locations in the netlist when the job
  * is an analysis block, all NULL when it comes from the command line. */
@@ -85,8 +81,6 @@ void analysis_freq_grid_values(const FreqGrid *grid, double *hz);
 int analysis_freq_grid_parse(const char *text, FreqGrid *grid);
 /* "FMIN:FMAX" (Hz, or with units) for --band. Returns 0, or -1 after a usage message. */
 int analysis_parse_band(const char *text, double *lo, double *hi);
-/* Checks a grid; reports at loc (NULL: command line). Returns 0 if usable. */
-int analysis_freq_grid_check(Diag *diag, const Loc *loc, const FreqGrid *grid);
 
 /* The group called name among groups (inputs or outputs of a model); reports "no input 'x'
  * in the netlist (it has ...)" at loc when there is none. kind is "input" or "output". */
@@ -119,12 +113,11 @@ int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Opti
  * after a message. n_freq 0: no frequency grid. */
 enum { SOFT_VARY_VALUES = 1000, SOFT_FREQ_POINTS = 100000 };
 int analysis_check_size(const Options *opt, const Vary *vary, int n_freq);
+/* The Vary of an analysis block's `vary` item (-1 after a message). */
+int analysis_vary_of(Arena *arena, Diag *diag, const Netlist *net, const AnalysisVary *block, Vary *vary);
 
-/* 1 when --analysis is not given or names block b. */
-int analysis_selected(const Options *opt, const Block *b);
-/* The text of block b's file field `name` (output, plot) and, when loc is not NULL, where it
- * is; NULL when b has none. No diagnostics: the reader of the block reports a bad one. */
-const char *analysis_field_text(Arena *arena, const Block *b, const char *name, const Loc **loc);
+/* 1 when --analysis is not given or names analysis a. */
+int analysis_selected(const Options *opt, const Analysis *a);
 /* Names to the output guard (outfile.h) the files that the blocks selected by --analysis
  * (all without it) will write, where -o and --plot do not replace them, and checks them:
  * 0, or -1 after a message at the field. Run and pointing call it before any block runs. */

@@ -45,19 +45,15 @@ int cli_compare(const Options *opt, Arena *arena, Diag *diag);
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
-/* Reads every analysis block of net without running any (for check); 0 if all are valid. */
-int cli_run_check_blocks(const Options *opt, Arena *arena, Diag *diag, const Netlist *net);
-/* Reads a pointing or harmonic analysis block without running it (for check); 0 if valid. */
-int cli_pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b);
-/* The smallest RPE margin per axis of the pointing block b on model m (speed: the wheel
+/* The smallest RPE margin per axis of the pointing block a on model m (speed: the wheel
  * speed of the fixed normalisation, rad/s), found as `portnet pointing` finds it: margin,
  * its frequency (Hz) and PN_EXTREMUM_* (a band edge or inside). Returns 0, or -1 after a
  * diagnostic. */
-int cli_pointing_margins(Arena *arena, Diag *diag, const Netlist *net, const Block *b, const Model *m, double speed,
+int cli_pointing_margins(Arena *arena, Diag *diag, const Analysis *a, const Model *m, double speed,
                          double margin[3], double at_hz[3], int where[3]);
-/* The worst wheel speed per axis of the harmonic block b of opt->file (net: that file
+/* The worst wheel speed per axis of the harmonic block a of opt->file (net: that file
  * resolved): the amplitude (rad), the speed (SI) and PN_EXTREMUM_*. 0, or -1. */
-int cli_pointing_harmonic_worst(const Options *opt, Arena *arena, Diag *diag, const Netlist *net, const Block *b,
+int cli_pointing_harmonic_worst(const Options *opt, Arena *arena, Diag *diag, const Netlist *net, const Analysis *a,
                                 double worst[3], double at[3], int where[3]);
 /* |W_RPE(j w)| of MODEL eq. 21 (cli_pointing.c). */
 double cli_pointing_rpe_gain(double t_delta, double w);

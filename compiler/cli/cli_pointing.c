@@ -14,7 +14,8 @@
  * w). The requirement is eps_max / |W_RPE(jw)| (eq. 21); the margin is the smallest ratio of
  * requirement to sigma_i over the band, PASS when it is at least 1: found, not sampled (the
  * grid augmented at every pole, each local minimum refined; docs/ANALYSES.md). The CSV holds
- * the block's grid.
+ * the block's grid. The blocks are read and checked with the netlist (declare_analysis.c);
+ * this file runs them.
  *
  * Harmonic: the steady-state amplitude per axis at each wheel speed of the block's range, and
  * the largest between them, found where the fundamental crosses a mode (below). */
@@ -41,223 +42,15 @@ typedef struct {
 	int has_speed;
 	double Us, Ud, alpha_z;
 	const char *output, *plot;
-	const char *vary_name;
-	const Expr *vary_range;
-	Loc vary_loc;
+	const AnalysisVary *vary; /* NULL: none */
 } Job;
 
-/* ---- reading the block ------------------------------------------------------------------- */
-static const Item *item(const Block *b, const char *name)
+/* The block as the resolver read and checked it (declare_analysis.c). */
+static void job_from(const Analysis *a, Job *job)
 {
-	for (int i = 0; i < b->n_items; i++)
-		if (b->items[i]->kind == IT_FIELD && !strcmp(b->items[i]->name, name))
-			return b->items[i];
-	return NULL;
-}
-
-static int scalar_field(Arena *arena, Diag *diag, const Netlist *net, const Block *b, const char *name,
-                        const char *unit, int required, double *out)
-{
-	const Item *it = item(b, name);
-	if (!it) {
-		if (required)
-			diag_error(diag, &b->name_loc, "analysis '%s' needs '%s' (%s)", b->name, name, unit);
-		return required ? -1 : 0;
-	}
-	Value v;
-	if (resolve_eval(arena, diag, net, it->value, &v))
-		return -1;
-	Dim want = strcmp(unit, "1") ? units_dim(unit) : dim_none;
-	char what[96];
-	snprintf(what, sizeof what, "analysis '%s': %s", b->name, name);
-	if (!value_is_scalar(&v)) {
-		diag_error(diag, &it->value->loc, "%s must be a scalar", what);
-		return -1;
-	}
-	if (value_check_dim(diag, &it->value->loc, what, &v, want, unit))
-		return -1;
-	*out = v.v[0];
-	return 0;
-}
-
-static int name_field(Diag *diag, const Block *b, const char *name, int required, const char **out)
-{
-	const Item *it = item(b, name);
-	if (!it) {
-		if (required)
-			diag_error(diag, &b->name_loc, "analysis '%s' needs '%s'", b->name, name);
-		return required ? -1 : 0;
-	}
-	const Expr *e = it->value;
-	if (e->kind == EX_STRING || (e->kind == EX_NAME && e->path->n == 1)) {
-		*out = e->kind == EX_STRING ? e->text : e->path->names[0];
-		return 0;
-	}
-	diag_error(diag, &e->loc, "analysis '%s': '%s' must be a name%s", b->name, name,
-	           strcmp(name, "output") && strcmp(name, "plot") ? "" : " or a \"file\"");
-	return -1;
-}
-
-/* freq = log(START, STOP, N) or lin(START, STOP, N), frequencies with a unit. */
-static int freq_field(Arena *arena, Diag *diag, const Netlist *net, const Block *b, Job *job)
-{
-	const Item *it = item(b, "freq");
-	if (!it) {
-		diag_error(diag, &b->name_loc, "analysis '%s' needs 'freq = log(START, STOP, N)'", b->name);
-		return -1;
-	}
-	const Expr *e = it->value;
-	if (e->kind != EX_CALL || e->n != 3 || (strcmp(e->text, "log") && strcmp(e->text, "lin"))) {
-		diag_error(diag, &e->loc, "analysis '%s': freq must be log(START, STOP, N) or lin(START, STOP, N)", b->name);
-		return -1;
-	}
-	Value v[3];
-	for (int i = 0; i < 3; i++)
-		if (resolve_eval(arena, diag, net, e->a[i], &v[i]))
-			return -1;
-	Dim rate = units_dim("Hz");
-	if (value_check_dim(diag, &e->a[0]->loc, "freq start", &v[0], rate, "Hz") ||
-	    value_check_dim(diag, &e->a[1]->loc, "freq stop", &v[1], rate, "Hz"))
-		return -1;
-	job->f_start = v[0].v[0] / TWO_PI;
-	job->f_stop = v[1].v[0] / TWO_PI;
-	double n = v[2].v[0];
-	job->log = !strcmp(e->text, "log");
-	if (!(job->f_start > 0) || !(job->f_stop > job->f_start) || n < 2 || n > 100000 || n != floor(n)) {
-		diag_error(diag, &e->loc, "analysis '%s': freq needs 0 < START < STOP and 2 <= N <= 100000 points", b->name);
-		return -1;
-	}
-	job->n_freq = (int)n;
-	return 0;
-}
-
-static int coefficients_field(Arena *arena, Diag *diag, const Netlist *net, const Block *b, Job *job)
-{
-	const Item *it = item(b, "coefficients");
-	if (!it) {
-		diag_error(diag, &b->name_loc, "analysis '%s' needs 'coefficients' (5 harmonic coefficients a, MODEL §13)", b->name);
-		return -1;
-	}
-	Value v;
-	if (resolve_eval(arena, diag, net, it->value, &v))
-		return -1;
-	if (v.rows * v.cols != 5) {
-		diag_error(diag, &it->value->loc, "analysis '%s': coefficients needs 5 entries (dFx dFy dFz dTx dTy)", b->name);
-		return -1;
-	}
-	for (int i = 0; i < 5; i++) {
-		Dim want = i < 3 ? units_dim("kg*m") : units_dim("kg*m^2");
-		if (v.v[i] != 0 && !dim_is_none(v.dim[i]) && !dim_equal(v.dim[i], want)) {
-			diag_error(diag, &it->value->loc, "analysis '%s': coefficient %d expected %s", b->name, i + 1,
-			           i < 3 ? "kg*m (g*cm)" : "kg*m^2 (g*cm^2)");
-			return -1;
-		}
-		job->coef[i] = v.v[i];
-	}
-	return 0;
-}
-
-static int vary_item(Diag *diag, const Block *b, Job *job)
-{
-	for (int i = 0; i < b->n_items; i++) {
-		const Item *it = b->items[i];
-		if (it->kind != IT_QUALIFIED || strcmp(it->qualifier, "vary"))
-			continue;
-		if (it->value->kind != EX_RANGE) {
-			diag_error(diag, &it->value->loc, "analysis '%s': vary needs START : STEP : STOP", b->name);
-			return -1;
-		}
-		job->vary_name = it->name;
-		job->vary_range = it->value;
-		job->vary_loc = it->name_loc;
-	}
-	return 0;
-}
-
-/* Every item of the block must be one this kind reads: a misspelt field is not ignored. */
-static int known_items(Diag *diag, const Block *b, int harmonic)
-{
-	static const char *const pointing[] = {"from", "to", "freq", "coefficients", "normalisation", "t_delta",
-	                                       "eps_max", "speed", "output", "plot"};
-	static const char *const harmonic_fields[] = {"from", "to", "Us", "Ud", "alpha_z", "output", "plot"};
-	const char *const *names = harmonic ? harmonic_fields : pointing;
-	int n = harmonic ? 7 : 10, status = 0;
-	for (int i = 0; i < b->n_items; i++) {
-		const Item *it = b->items[i];
-		if (it->kind == IT_QUALIFIED && !strcmp(it->qualifier, "vary"))
-			continue;
-		int known = 0;
-		for (int k = 0; it->kind == IT_FIELD && k < n; k++)
-			known |= !strcmp(it->name, names[k]);
-		if (known)
-			continue;
-		const Loc *loc = it->kind == IT_BLOCK ? &it->block->keyword_loc : &it->name_loc;
-		const char *name = it->kind == IT_BLOCK ? it->block->keyword : it->name;
-		const char *near = diag_nearest(name, names, n);
-		diag_error(diag, loc, "%s analysis '%s' has no field '%s'%s%s%s", b->keyword, b->name, name,
-		           near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
-		status = -1;
-	}
-	return status;
-}
-
-static int read_job(Arena *arena, Diag *diag, const Netlist *net, const Block *b, Job *job)
-{
-	memset(job, 0, sizeof *job);
-	job->block = b;
-	job->name = b->name;
-	int harmonic = !strcmp(b->keyword, "harmonic");
-	if (known_items(diag, b, harmonic))
-		return -1;
-	const char *norm = NULL;
-	int status = name_field(diag, b, "from", 1, &job->from) | name_field(diag, b, "to", 1, &job->to) |
-	             name_field(diag, b, "output", 0, &job->output) | name_field(diag, b, "plot", 0, &job->plot) |
-	             vary_item(diag, b, job);
-	if (harmonic) {
-		job->alpha_z = 0.2;   /* MODEL §7 */
-		status |= scalar_field(arena, diag, net, b, "Us", "kg*m", 1, &job->Us) |
-		          scalar_field(arena, diag, net, b, "Ud", "kg*m^2", 1, &job->Ud) |
-		          scalar_field(arena, diag, net, b, "alpha_z", "1", 0, &job->alpha_z);
-		if (!status && !job->vary_name) {
-			diag_error(diag, &b->name_loc, "analysis '%s' needs 'vary SPEED = START : STEP : STOP' (the wheel speeds)", b->name);
-			status = -1;
-		}
-		return status ? -1 : 0;
-	}
-	job->t_delta = 0.1;
-	status |= freq_field(arena, diag, net, b, job) | coefficients_field(arena, diag, net, b, job) |
-	          scalar_field(arena, diag, net, b, "t_delta", "s", 0, &job->t_delta) |
-	          scalar_field(arena, diag, net, b, "eps_max", "rad", 1, &job->eps_max) |
-	          name_field(diag, b, "normalisation", 1, &norm);
-	job->has_speed = item(b, "speed") != NULL;
-	status |= scalar_field(arena, diag, net, b, "speed", "rad/s", 0, &job->speed);
-	if (!status && strcmp(norm, "fixed") && strcmp(norm, "envelope")) {
-		diag_error(diag, &item(b, "normalisation")->value->loc, "analysis '%s': normalisation is 'fixed' or 'envelope', not '%s'",
-		           b->name, norm);
-		status = -1;
-	}
-	if (!status)
-		job->envelope = !strcmp(norm, "envelope");
-	if (!status && !job->envelope && !job->has_speed && !job->vary_name) {
-		diag_error(diag, &b->name_loc, "analysis '%s': the fixed normalisation needs the wheel speed: 'speed = Omega;' or a 'vary'", b->name);
-		status = -1;
-	}
-	/* the margin is eps_max / (|W_RPE| sigma): a zero requirement or window leaves none */
-	if (!status && !(job->eps_max > 0)) {
-		diag_error(diag, &item(b, "eps_max")->value->loc, "analysis '%s': eps_max must be positive", b->name);
-		status = -1;
-	}
-	if (!status && !(job->t_delta > 0)) {
-		diag_error(diag, &item(b, "t_delta")->value->loc, "analysis '%s': t_delta must be positive", b->name);
-		status = -1;
-	}
-	return status ? -1 : 0;
-}
-
-int cli_pointing_check_block(Arena *arena, Diag *diag, const Netlist *net, const Block *b)
-{
-	Job job;
-	return read_job(arena, diag, net, b, &job);
+	*job = (Job){a->block, a->name, a->from, a->to, a->freq.start, a->freq.stop, a->freq.n, a->freq.log,
+	             {a->coef[0], a->coef[1], a->coef[2], a->coef[3], a->coef[4]}, a->envelope, a->t_delta, a->eps_max,
+	             a->speed, a->has_speed, a->Us, a->Ud, a->alpha_z, a->output, a->plot, a->has_vary ? &a->vary : NULL};
 }
 
 /* ---- numbers ------------------------------------------------------------------------------ */
@@ -527,17 +320,9 @@ static int open_csv(Run *run, const Job *job, const char *varied, const char *co
 
 static int vary_of(Run *run, const Job *job, const Netlist *net, Vary *vary)
 {
-	if (!job->vary_name)
+	if (!job->vary)
 		return 0;
-	const Expr *r = job->vary_range;
-	/* the range's parts as command-line text would be: evaluate each, write it in SI */
-	Value v[3];
-	for (int i = 0; i < 3; i++)
-		if (resolve_eval(run->arena, run->diag, net, r->a[i], &v[i]))
-			return -1;
-	const char *spec = arena_printf(run->arena, "%s=%.17g rad/s:%.17g rad/s:%.17g rad/s", job->vary_name, v[0].v[0],
-	                                v[1].v[0], v[2].v[0]);
-	return vary_parse(run->arena, run->diag, net, spec, vary) ? -1 : 1;
+	return analysis_vary_of(run->arena, run->diag, net, job->vary, vary) ? -1 : 1;
 }
 
 static int run_pointing(Run *run, const Job *job, const Netlist *first)
@@ -834,7 +619,7 @@ static int run_harmonic(Run *run, const Job *job, const Netlist *first)
 {
 	Vary vary;
 	Worst w;
-	if (vary_of(run, job, first, &vary) < 0 || open_csv(run, job, job->vary_name, "theta_x,theta_y,theta_z\n")
+	if (vary_of(run, job, first, &vary) < 0 || open_csv(run, job, job->vary->param->name, "theta_x,theta_y,theta_z\n")
 	    || harmonic_worst(run, job, &vary, &w))
 		return EXIT_MODEL;
 	printf("harmonic '%s': fundamental of eq. 18 (Us %.4g kg*m, Ud %.4g kg*m^2, alpha_z %.3g), %d wheel speeds, "
@@ -849,11 +634,11 @@ static int run_harmonic(Run *run, const Job *job, const Netlist *first)
 	return 0;
 }
 
-static int run_block(Run *run, const Block *b, const Netlist *net)
+static int run_block(Run *run, const Analysis *a, const Netlist *net)
 {
+	const Block *b = a->block;
 	Job job;
-	if (read_job(run->arena, run->diag, net, b, &job))
-		return EXIT_MODEL;
+	job_from(a, &job);
 	memset(&run->fig, 0, sizeof run->fig);
 	run->fig.title = b->name;
 	run->fig.kind = "pointing";
@@ -874,12 +659,13 @@ static int run_block(Run *run, const Block *b, const Netlist *net)
 	return 0;
 }
 
-int cli_pointing_margins(Arena *arena, Diag *diag, const Netlist *net, const Block *b, const Model *m, double speed,
+int cli_pointing_margins(Arena *arena, Diag *diag, const Analysis *a, const Model *m, double speed,
                          double margin[3], double at_hz[3], int where[3])
 {
 	Job job;
 	Budget budget_of;
-	if (read_job(arena, diag, net, b, &job) || budget(arena, arena, diag, &job, m, speed, &budget_of))
+	job_from(a, &job);
+	if (budget(arena, arena, diag, &job, m, speed, &budget_of))
 		return -1;
 	memcpy(margin, budget_of.margin, sizeof budget_of.margin);
 	memcpy(at_hz, budget_of.at_hz, sizeof budget_of.at_hz);
@@ -887,14 +673,15 @@ int cli_pointing_margins(Arena *arena, Diag *diag, const Netlist *net, const Blo
 	return 0;
 }
 
-int cli_pointing_harmonic_worst(const Options *opt, Arena *arena, Diag *diag, const Netlist *net, const Block *b,
+int cli_pointing_harmonic_worst(const Options *opt, Arena *arena, Diag *diag, const Netlist *net, const Analysis *a,
                                 double worst[3], double at[3], int where[3])
 {
 	Job job;
 	Vary vary;
 	Worst w;
 	Run run = {opt, arena, diag, {0}, 0, {0}};
-	if (read_job(arena, diag, net, b, &job) || vary_of(&run, &job, net, &vary) < 0 || open_csv(&run, &job, NULL, ""))
+	job_from(a, &job);
+	if (vary_of(&run, &job, net, &vary) < 0 || open_csv(&run, &job, NULL, ""))
 		return -1;
 	int status = harmonic_worst(&run, &job, &vary, &w);
 	outfile_abort(&run.csv);
@@ -917,10 +704,10 @@ int cli_pointing(const Options *opt, Arena *arena, Diag *diag)
 	int found = 0;
 	for (int pass = 0; pass < 2; pass++)   /* count, then run */
 		for (int i = 0; i < net.n_analyses; i++) {
-			const Block *b = net.analyses[i];
-			if (strcmp(b->keyword, "pointing") && strcmp(b->keyword, "harmonic"))
+			const Analysis *a = &net.analyses[i];
+			if (a->kind != AN_POINTING && a->kind != AN_HARMONIC)
 				continue;
-			if (opt->analysis && strcmp(opt->analysis, b->name))
+			if (opt->analysis && strcmp(opt->analysis, a->name))
 				continue;
 			if (!pass) {
 				found++;
@@ -931,7 +718,7 @@ int cli_pointing(const Options *opt, Arena *arena, Diag *diag)
 				        opt->file, found);
 				return EXIT_USAGE;
 			}
-			int status = run_block(&run, b, &net);
+			int status = run_block(&run, a, &net);
 			if (status)
 				return status;
 		}

@@ -169,8 +169,8 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 	Netlist net;
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
-	Causality causality;   /* everything short of numbers: the model, then its analysis blocks */
-	if (compile_check(arena, diag, &net, &causality) | cli_run_check_blocks(opt, arena, diag, &net))
+	Causality causality;   /* everything short of numbers (the resolver read the analysis blocks) */
+	if (compile_check(arena, diag, &net, &causality))
 		return EXIT_MODEL;
 	OutFile out;
 	if (outfile_open(&out, opt->output))

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "declare_analysis.h"
 #include "escape.h"
 #include "resolve.h"
 
@@ -457,7 +458,7 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 	job.output = opt->output;
 	if (analysis_freq_grid_parse(opt->freq, &job.freq))
 		return EXIT_USAGE;
-	if (analysis_freq_grid_check(diag, NULL, &job.freq))
+	if (declare_analysis_freq_grid_check(diag, NULL, &job.freq))
 		return EXIT_USAGE;
 	if (opt->channel && parse_channel(opt->channel, &job.channel_in, &job.channel_out))
 		return EXIT_USAGE;

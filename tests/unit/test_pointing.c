@@ -292,11 +292,11 @@ static double sdof_ratio(void *ctx, double hz)
 	return gain * rate * rate * cabs(sdof_h(c->axis, c->speed, w)) * cabs(rpe_closed_form(0.1, w)) / 1e-8;
 }
 
-static const Block *block_named(const Netlist *net, const char *name)
+static const Analysis *block_named(const Netlist *net, const char *name)
 {
 	for (int i = 0; i < net->n_analyses; i++)
-		if (!strcmp(net->analyses[i]->name, name))
-			return net->analyses[i];
+		if (!strcmp(net->analyses[i].name, name))
+			return &net->analyses[i];
 	fail_msg("no analysis %s", name);
 	return NULL;
 }
@@ -319,7 +319,7 @@ static void test_margins_of_oscillators(void **s)
 	for (int e = 0; e < 2; e++) {
 		double margin[3], at[3];
 		int where[3];
-		assert_int_equal(cli_pointing_margins(&c.arena, &c.diag, &c.net, block_named(&c.net, blocks[e]), &c.model,
+		assert_int_equal(cli_pointing_margins(&c.arena, &c.diag, block_named(&c.net, blocks[e]), &c.model,
 		                                      TWO_PI * 10, margin, at, where), 0);
 		for (int a = 0; a < 3; a++) {
 			Sdof sd = {a, e, TWO_PI * 10};
@@ -434,7 +434,7 @@ static void test_margins_of_paper_loop(void **s)
 	for (int e = 0; e < 2; e++) {
 		double margin[3], at[3];
 		int where[3];
-		assert_int_equal(cli_pointing_margins(&c.arena, &c.diag, &c.net, block_named(&c.net, blocks[e]), &c.model,
+		assert_int_equal(cli_pointing_margins(&c.arena, &c.diag, block_named(&c.net, blocks[e]), &c.model,
 		                                      l->speed, margin, at, where), 0);
 		for (int a = 0; a < 3; a++) {
 			l->axis = a;
