@@ -29,7 +29,7 @@ UNIT_BIN     := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 # What a test or a tool built on the passes links, in link order.
 LIBS         := $(BUILD)/libpncli.a $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
 
-.PHONY: all deps demo test asan coverage fuzz valgrind bench install golden-update clean
+.PHONY: all deps demo test asan coverage fuzz fuzz-cli valgrind bench install golden-update clean
 all: $(BUILD)/portnet
 
 deps:
@@ -141,8 +141,25 @@ fuzz:
 		-timeout=10 -rss_limit_mb=2048 -artifact_prefix=build/fuzz/artifacts/ -print_final_stats=1 \
 		$(FUZZ_ARGS) build/fuzz/corpus build/fuzz/seeds
 
-$(BUILD)/fuzz_compile: fuzz/fuzz_compile.c $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
-	$(CC) $(CPPFLAGS) $(INC_COMPILER) $(CFLAGS) $(WARN) -fsanitize=fuzzer -o $@ $< $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a $(LDLIBS)
+$(BUILD)/fuzz_compile: fuzz/fuzz_compile.c fuzz/fuzz_workdir.c $(BUILD)/libpncompiler.a $(BUILD)/libportnet.a
+	$(CC) $(CPPFLAGS) $(INC_COMPILER) $(CFLAGS) $(WARN) -fsanitize=fuzzer -o $@ fuzz/fuzz_compile.c fuzz/fuzz_workdir.c \
+		$(BUILD)/libpncompiler.a $(BUILD)/libportnet.a $(LDLIBS)
+
+# libFuzzer over command lines and netlists -> every command, its analysis and its writers
+# (fuzz/fuzz_cli.c). It runs in a scratch folder, so every path it is given is absolute.
+fuzz-cli:
+	@$(MAKE) --no-print-directory BUILD=build/fuzz CC=clang \
+		CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+		build/fuzz/fuzz_cli
+	@./fuzz/seeds.sh --cli build/fuzz/seeds_cli
+	@mkdir -p build/fuzz/corpus_cli build/fuzz/artifacts_cli
+	build/fuzz/fuzz_cli -max_total_time=$(FUZZ_SECONDS) -dict=$(CURDIR)/fuzz/portnet.dict -max_len=8192 \
+		-timeout=20 -rss_limit_mb=2048 -close_fd_mask=3 -artifact_prefix=$(CURDIR)/build/fuzz/artifacts_cli/ \
+		-print_final_stats=1 $(FUZZ_ARGS) $(CURDIR)/build/fuzz/corpus_cli $(CURDIR)/build/fuzz/seeds_cli
+
+$(BUILD)/fuzz_cli: fuzz/fuzz_cli.c fuzz/fuzz_workdir.c compiler/cli/main.c $(LIBS)
+	$(CC) $(CPPFLAGS) $(INC_TESTS) $(CFLAGS) $(WARN) -fsanitize=fuzzer -o $@ fuzz/fuzz_cli.c fuzz/fuzz_workdir.c \
+		$(LIBS) $(LDLIBS)
 
 # tests/codegen/run.sh (which `make test` runs through tests/golden/codegen.sh) builds its
 # driver with the compiler, flags and libraries of the tree it links against.

@@ -28,6 +28,7 @@ static Named named[MAX_NAMED];
 void outfile_guard(Diag *diag)
 {
 	run_diag = diag;
+	n_named = 0;   /* a new run: the names of an earlier one (fuzz/fuzz_cli.c) are gone */
 }
 
 static Named *named_for(const char *path)

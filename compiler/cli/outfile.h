@@ -38,7 +38,8 @@ typedef struct {
 	int slot;              /* its entry in the list the signal handler removes, or -1 */
 } OutFile;
 
-/* The run's Diag: its files are the inputs, and refusals at a netlist field go through it. */
+/* Begins a run: its Diag's files are the inputs, refusals at a netlist field go through it,
+ * and the outputs named by an earlier run in the process are forgotten. */
 void outfile_guard(Diag *diag);
 /* Says where an output path was named: an option ("-o", "--plot") or a netlist field (loc);
  * the guard's messages point there. path NULL or "-" is ignored. */
