@@ -98,9 +98,10 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 	Vary vary, *vp = NULL;
 	if (opt->vary) {
 		Netlist net;
-		if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ||
-		    vary_parse(arena, diag, &net, opt->vary, &vary))
-			return EXIT_MODEL;
+		int bad = resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ? -1
+		          : vary_parse(arena, diag, &net, opt->vary, &vary);
+		if (bad)
+			return vary_status(bad);
 		vp = &vary;
 		if (analysis_check_size(opt, vp, 0))
 			return EXIT_USAGE;

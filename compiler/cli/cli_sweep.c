@@ -465,9 +465,10 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 	Vary vary;
 	if (opt->vary) {
 		Netlist net;
-		if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net)
-		    || vary_parse(arena, diag, &net, opt->vary, &vary))
-			return EXIT_MODEL;
+		int bad = resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ? -1
+		          : vary_parse(arena, diag, &net, opt->vary, &vary);
+		if (bad)
+			return vary_status(bad);
 		job.vary = &vary;
 	}
 	if (analysis_check_size(opt, job.vary, job.freq.n))

@@ -227,11 +227,32 @@ static int set_param(Options *opt, const char *spec)
 	return 0;
 }
 
+/* NAME=START:STEP:STOP: a name and three parts, none of them empty. */
+static int is_vary_shape(const char *spec)
+{
+	const char *eq = strchr(spec, '=');
+	if (!eq || eq == spec)
+		return 0;
+	int parts = 0;
+	for (const char *part = eq + 1;; part++) {
+		size_t len = strcspn(part, ":");
+		if (len == 0)
+			return 0;
+		parts++;
+		part += len;
+		if (!*part)
+			break;
+	}
+	return parts == 3;
+}
+
 /* --vary NAME=START:STEP:STOP is read against the netlist later (vary_parse); the values
  * that are not numbers at all are refused here, as for --param. */
 static int set_vary(Options *opt, const char *spec)
 {
 	const char *eq = strchr(spec, '=');
+	if (!is_vary_shape(spec))
+		return usage_error("--vary needs NAME=START:STEP:STOP, got '%s'", spec);
 	for (const char *part = eq; part; part = strchr(part + 1, ':')) {
 		char text[64];
 		size_t len = strcspn(part + 1, ":");

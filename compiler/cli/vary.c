@@ -40,7 +40,7 @@ int vary_parse(Arena *arena, Diag *diag, const Netlist *net, const char *spec, V
 	char *parts[3];
 	if (split_spec(arena, spec, &vary->name, parts)) {
 		diag_error(diag, NULL, "--vary needs NAME=START:STEP:STOP, got '%s'", spec);
-		return -1;
+		return -2;
 	}
 	const Param *p = find_param(net, vary->name);
 	if (!p) {
@@ -53,14 +53,14 @@ int vary_parse(Arena *arena, Diag *diag, const Netlist *net, const char *spec, V
 			return -1;
 	if (v[1] == 0 || (v[2] - v[0]) / v[1] < -1e-9) {
 		diag_error(diag, NULL, "--vary %s: the step must be non-zero and lead from START to STOP", vary->name);
-		return -1;
+		return -2;
 	}
 	double count = floor((v[2] - v[0]) / v[1] + 1e-9) + 1;
 	if (count > VARY_MAX_VALUES) {
 		diag_error(diag, NULL, count < 1e15 ? "--vary %s: %.0f values is more than the limit of %d"
 		                                     : "--vary %s: %.3g values is more than the limit of %d",
 		           vary->name, count, VARY_MAX_VALUES);
-		return -1;
+		return -2;
 	}
 	vary->n = (int)count;
 	vary->unit = p->unit;
@@ -95,4 +95,9 @@ const char *vary_step_text(Arena *arena, const Vary *vary, int k)
 		return "";
 	return arena_printf(arena, "%s = %.6g%s%s", vary->name, vary->declared[k], vary->unit ? " " : "",
 	                    vary->unit ? vary->unit : "");
+}
+
+int vary_status(int parse_result)
+{
+	return parse_result == -2 ? EXIT_USAGE : EXIT_MODEL;
 }

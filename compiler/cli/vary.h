@@ -19,8 +19,12 @@ typedef struct {
 } Vary;
 
 /* Parses spec (NAME=START:STEP:STOP, each part a value as --param takes it) against the
- * netlist's params into *vary. Prints a diagnostic and returns -1 if bad. */
+ * netlist's params into *vary: 0, or after a diagnostic -1 when the netlist does not fit it
+ * (no such param, the wrong unit) and -2 when the range itself is wrong (its shape, a step
+ * that does not lead from START to STOP, more values than the limit). */
 int vary_parse(Arena *arena, Diag *diag, const Netlist *net, const char *spec, Vary *vary);
+/* The exit status of a command whose --vary failed with that result: EXIT_USAGE for -2. */
+int vary_status(int parse_result);
 /* The overrides of step k: opt's --param overrides plus NAME=value k (written with full
  * precision, resolve_value_text), or opt's alone when vary is NULL. Returns their number;
  * *out is opt's array or a copy in the arena. */

@@ -1,0 +1,1 @@
+campbell --vary Omega=1Hz::2Hz

@@ -1,0 +1,1 @@
+modes --vary Omega=1Hz:2Hz
