@@ -157,6 +157,20 @@ static void name_signals(AsmCommon *a)
 	}
 }
 
+/* A kept spring DOF with no stiffness on its row or column: its dq integrates dq' and
+ * feeds nothing back, an eigenvalue at 0 whatever the damping. */
+static int undamped_integrators(const Element *el, const ElementForm *form)
+{
+	int count = 0;
+	for (int s = 0; s < form->n_kept; s++) {
+		int d = form->kept_dof[s], stiff = 0;
+		for (int j = 0; j < 6; j++)
+			stiff |= el->stiffness[d * 6 + j] != 0 || el->stiffness[j * 6 + d] != 0;
+		count += !stiff;
+	}
+	return count;
+}
+
 void assemble_name_model(AsmCommon *a)
 {
 	const Netlist *net = a->net;
@@ -169,8 +183,10 @@ void assemble_name_model(AsmCommon *a)
 	for (int e = 0; e < net->n_elements; e++) {
 		const Element *el = &net->elements[e];
 		elements_state_names(a->arena, el, &a->forms[e], m->state_names + a->state_offset[e]);
+		m->n_structural_zeros += el->kind == EL_FLYWHEEL ? 2 : 0;
 		if (el->kind != EL_SPRING)
 			continue;
+		m->n_structural_zeros += undamped_integrators(el, &a->forms[e]);
 		for (int d = 0, s = 0; d < 6; d++) {
 			if (s < a->forms[e].n_kept && a->forms[e].kept_dof[s] == d) {
 				s++;

@@ -184,6 +184,27 @@ static const char *channel_name(Loop *l, const char *group, const Endpoint *e, i
 	return e->count == 1 ? group : arena_printf(l->arena, "%s.%d", group, c + 1);
 }
 
+/* The poles of a block at 0 (an integrator's, a tf's with s in its denominator), as
+ * pn_modes finds them on the block alone, where the scale is the block's own. */
+static int block_zeros(const SignalBlock *k)
+{
+	pn_ss sys = {0};
+	pn_mode *modes = malloc(sizeof *modes * (size_t)(k->nx + 1));
+	int count = 0, zeros = 0;
+	if (k->nx > 0 && (!modes || pn_ss_create(&sys, k->nx, 0, 0)))
+		zeros = k->nx;   /* out of memory: allow them all, the error bounds still decide */
+	else if (k->nx > 0) {
+		memcpy(sys.A, k->A, sizeof(double) * (size_t)k->nx * (size_t)k->nx);
+		if (pn_modes(&sys, modes, &count))
+			zeros = k->nx;
+		for (int i = 0; i < count; i++)
+			zeros += modes[i].zero;
+	}
+	pn_ss_destroy(&sys);
+	free(modes);
+	return zeros;
+}
+
 static void name_model(Loop *l, Model *m)
 {
 	const Netlist *net = l->net;
@@ -219,6 +240,9 @@ static void name_model(Loop *l, Model *m)
 	}
 	m->n_removed_states = l->plant.n_removed_states;
 	m->removed = l->plant.removed;
+	m->n_structural_zeros = l->plant.n_structural_zeros;
+	for (int b = 0; b < net->n_blocks; b++)
+		m->n_structural_zeros += block_zeros(&net->blocks[b]);
 	m->n_exported = l->plant.n_exported;
 	m->exported = l->plant.exported;
 }

@@ -25,6 +25,11 @@ typedef struct {
 	const char **removed;      /* n_removed_states names of the states left out */
 	double wellposed_rcond;    /* smallest rcond of the channel inversions that closed the
 	                              algebraic loops (tree route), or of I - D M (dense route) */
+	int n_structural_zeros;    /* at most this many eigenvalues of A are zero whatever the
+	                              numbers (pn_modes_structural): 2 per flywheel (x1, x2:
+	                              zero when its housing is held (docs/MODEL.md §4), a slow gyroscopic pair
+	                              when it floats), 1 per spring DOF kept for its damping
+	                              alone (its dq feeds nothing), each block's poles at 0 */
 	int n_exported;            /* module instances' exported ports, as super-element ports: */
 	const char **exported;     /* e.g. "rw.base = rw.plate.P: acceleration in, wrench out" */
 } Model;

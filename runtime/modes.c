@@ -1,5 +1,6 @@
 /* modes.c — pn_modes and pn_modes_vectors: the eigenvalues of A as modes (frequency,
- * damping, dominant states), by dgeev with left and right eigenvectors.
+ * damping, dominant states), by dgeevx (balanced) with left and right eigenvectors and each
+ * eigenvalue's condition number.
  * docs/MODEL.md §0 fixes f_n = |λ|/2π and ζ = −Re λ/|λ|.
  *
  * Dominant states are ranked by modal participation factors (Pérez-Arriaga, Verghese and
@@ -13,6 +14,7 @@
 
 #include <lapacke.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -103,6 +105,9 @@ static pn_mode make_mode(double re, double im)
 	m.freq_hz = mod / two_pi;
 	m.damping = re != 0.0 ? -re / mod : 0.0;   /* +0, not −0, for a pure imaginary λ */
 	m.dominant[0] = m.dominant[1] = m.dominant[2] = -1;
+	m.cond = 1.0;
+	m.error = 0.0;
+	m.zero = 0;
 	return m;
 }
 
@@ -139,36 +144,82 @@ static void sort_entries(Entry *e, int count)
 	}
 }
 
+/* Every eigenvalue with its own error bound, before any is read as zero. dgeevx balances A
+ * (permutation and scaling, dgebal) and returns the 1-norm of the balanced matrix and, for
+ * each eigenvalue, the reciprocal of its condition number s_j = |lᴴr| / (|l| |r|). The
+ * computed λ_j is then within about eps |A_bal|_1 / s_j of an exact eigenvalue (LAPACK
+ * Users' Guide §4.8, EERRBD); the factor n covers the growth of dgeev's backward error. A
+ * defective eigenvalue (s_j = 0, a Jordan block) has an unbounded first-order error. */
+static double error_bound(int n, double abnrm, double rconde)
+{
+	return rconde > 0.0 ? n * DBL_EPSILON * abnrm / rconde : INFINITY;
+}
+
 /* dgeev stores a complex pair as consecutive eigenvalues, positive imaginary part first,
- * with eigenvector VR(:,j) ± i VR(:,j+1): the pair becomes one mode. */
-static int collect_entries(int n, const double *wr, const double *wi, double zero, Entry *e)
+ * with eigenvector VR(:,j) ± i VR(:,j+1): the pair becomes one mode, as computed. */
+static int collect_entries(int n, const double *wr, const double *wi, const double *rconde,
+                           double abnrm, Entry *e)
 {
 	int count = 0;
 	for (int j = 0; j < n; j++) {
 		int pair = wi[j] > 0.0 && j + 1 < n;
-		/* a real part below the backward error is rounding too: an undamped pair reads 0 */
-		double re = fabs(wr[j]) <= zero ? 0.0 : wr[j];
-		int is_zero = hypot(wr[j], wi[j]) <= zero;
-		e[count++] = (Entry){is_zero ? make_mode(0.0, 0.0) : make_mode(re, wi[j]), j, pair};
+		Entry *x = &e[count++];
+		*x = (Entry){make_mode(wr[j], wi[j]), j, pair};
+		x->mode.cond = rconde[j] > 0.0 ? 1.0 / rconde[j] : INFINITY;
+		x->mode.error = error_bound(n, abnrm, rconde[j]);
 		j += pair;
 	}
 	return count;
 }
 
-/* Eigenvalues this close to 0 are rounding, not dynamics: n eps |A|_1, the backward error of
- * dgeev. A structural zero (a conserved quantity, a free rigid mode) then reads frequency 0,
- * damping 0, instead of a sign-random |lambda| ~ 1e-14 with damping +-1; likewise a real
- * part that small (the undamped gyroscopic pair of a free spacecraft) reads damping 0. */
-static double zero_threshold(int n, const double *A)
+static int by_modulus(const void *pa, const void *pb)
 {
-	double norm = 0.0;
-	for (int j = 0; j < n; j++) {
-		double col = 0.0;
-		for (int i = 0; i < n; i++)
-			col += fabs(A[(size_t)j * (size_t)n + (size_t)i]);
-		norm = col > norm ? col : norm;
+	const pn_mode *a = &(*(const Entry *const *)pa)->mode, *b = &(*(const Entry *const *)pb)->mode;
+	double ma = hypot(a->re, a->im), mb = hypot(b->re, b->im);
+	return (ma > mb) - (ma < mb);
+}
+
+/* The structural zeros: at most n_zero eigenvalues (a pair counts 2), the smallest in
+ * modulus, each only if it is zero to within its own error bound; they read re = im = 0.
+ * The first one that is not small stops the count: a gyroscopic pair that a spinning wheel
+ * makes of two would-be zeros stays the pair it is. n_zero < 0: no count is known, and
+ * every eigenvalue within its bound of 0 reads 0.
+ * Every other eigenvalue keeps its value, real part included, with one exception: a complex
+ * pair whose real part is below the backward error itself, floor = n eps |A_bal|_1 (the
+ * error bound of a perfectly conditioned eigenvalue, below its own bound whatever its
+ * condition), reads damping 0: that real part is rounding whatever the conditioning (the
+ * undamped gyroscopic pair of a free spacecraft computes as 1e-16 ± 4.9e-4 j). A real part
+ * above the floor but within the eigenvalue's own bound is reported as computed, not zeroed:
+ * dgeevx resolves such dampings far better than the first-order bound promises (a spring
+ * 100 m from its body: 4.99976e-6 computed, 4.99975e-6 exact, bound 6e-5), and the bound
+ * travels with the mode for the caller to print. */
+static void decide_zeros(Entry *e, int count, int n_zero, double floor, Entry **order)
+{
+	for (int k = 0; k < count; k++)
+		order[k] = &e[k];
+	qsort(order, (size_t)count, sizeof *order, by_modulus);
+	int budget = n_zero < 0 ? INT_MAX : n_zero;
+	for (int k = 0; k < count; k++) {
+		pn_mode *m = &order[k]->mode;
+		int weight = order[k]->complex_pair ? 2 : 1;
+		if (weight > budget || hypot(m->re, m->im) > m->error)
+			break;
+		budget -= weight;
+		double cond = m->cond, error = m->error;
+		*m = make_mode(0.0, 0.0);
+		m->cond = cond;
+		m->error = error;
+		m->zero = 1;
 	}
-	return n * DBL_EPSILON * norm;
+	for (int k = 0; k < count; k++) {
+		pn_mode *m = &e[k].mode;
+		if (!m->zero && e[k].complex_pair && fabs(m->re) <= floor) {
+			double cond = m->cond, error = m->error;
+			*m = make_mode(0.0, m->im);
+			m->cond = cond;
+			m->error = error;
+		}
+	}
 }
 
 /* The right eigenvector of e as interleaved complex numbers, scaled to unit 2-norm and
@@ -263,8 +314,8 @@ static int all_finite(const double *a, size_t n)
 	return 1;
 }
 
-int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *left,
-                     double *participation, int *count)
+int pn_modes_structural(const pn_ss *sys, int n_zero, pn_mode *modes, double *right,
+                        double *left, double *participation, int *count)
 {
 	if (count)
 		*count = 0;
@@ -281,16 +332,22 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *le
 	double *a = pni_storage_alloc(nn, sizeof(double), &failed);
 	double *vl = pni_storage_alloc(nn, sizeof(double), &failed);
 	double *vr = pni_storage_alloc(nn, sizeof(double), &failed);
-	double *w = pni_storage_alloc(6 * (size_t)n, sizeof(double), &failed);
+	double *w = pni_storage_alloc(8 * (size_t)n, sizeof(double), &failed);
 	Entry *e = pni_storage_alloc((size_t)n, sizeof *e, &failed);
+	Entry **order = pni_storage_alloc((size_t)n, sizeof *order, &failed);
 	int status = failed ? PN_ENOMEM : PN_OK;
+	double abnrm = 0.0;
 	if (status == PN_OK) {
-		memcpy(a, sys->A, sizeof(double) * nn);   /* dgeev destroys its input */
-		status = from_lapack(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'V', 'V', n, a, n, w, w + n,
-		                                   vl, n, vr, n));
+		lapack_int ilo, ihi;
+		memcpy(a, sys->A, sizeof(double) * nn);   /* dgeevx destroys its input */
+		/* w: wr, wi, then the balancing scale, rconde, rcondv; 2n..5n are reused below */
+		status = from_lapack(LAPACKE_dgeevx(LAPACK_COL_MAJOR, 'B', 'V', 'V', 'E', n, a, n,
+		                                    w, w + n, vl, n, vr, n, &ilo, &ihi, w + 5 * n,
+		                                    &abnrm, w + 6 * n, w + 7 * n));
 	}
 	if (status == PN_OK) {
-		int m = collect_entries(n, w, w + n, zero_threshold(n, sys->A), e);
+		int m = collect_entries(n, w, w + n, w + 6 * n, abnrm, e);
+		decide_zeros(e, m, n_zero, error_bound(n, abnrm, 1.0), order);
 		sort_entries(e, m);
 		Outputs o = {right, left, participation, w + 2 * n, w + 3 * n, w + 4 * n};
 		fill_outputs(n, vl, vr, e, m, modes, &o);
@@ -301,7 +358,14 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *le
 	pni_storage_free(vr);
 	pni_storage_free(w);
 	pni_storage_free(e);
+	pni_storage_free(order);
 	return status;
+}
+
+int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *left,
+                     double *participation, int *count)
+{
+	return pn_modes_structural(sys, -1, modes, right, left, participation, count);
 }
 
 int pn_modes(const pn_ss *sys, pn_mode *modes, int *count)

@@ -108,17 +108,25 @@ typedef struct {
 	                         right eigenvectors), which does not depend on the units of the
 	                         states; equal participations by |r_i|, then by index.
 	                         -1 where fewer states exist */
+	double cond;          /* condition number of the eigenvalue, 1/s (s = |lᴴr|/(|l||r|), of
+	                         the balanced A); Inf for a defective one (a Jordan block) */
+	double error;         /* its error bound: nx eps |A_bal|_1 cond (Inf when cond is) */
+	int zero;             /* 1: a structural zero (re = im = 0 as reported; it was within
+	                         its error bound of 0 as computed) */
 } pn_mode;
 
 /* Relative tolerance within which two mode frequencies count as equal for sorting. */
 #define PN_MODE_FREQ_TIE 1e-9
 
-/* Eigenvalues of A (dgeev) as modes sorted by frequency, then by damping (frequencies equal
- * to PN_MODE_FREQ_TIE relative are ordered by damping). modes must hold nx entries (may be
- * NULL when nx = 0); *count receives the number written (pairs counted once). A with a NaN
- * or Inf entry is PN_EARG; PN_ELAPACK when dgeev does not converge. An eigenvalue within
- * nx eps |A|_1 of zero (dgeev's backward error) is reported as exactly 0: re = im = 0,
- * frequency 0, damping 0; a real part that small is reported as 0 (damping 0). */
+/* Eigenvalues of A (dgeevx, balanced, with each eigenvalue's condition number) as modes
+ * sorted by frequency, then by damping (frequencies equal to PN_MODE_FREQ_TIE relative are
+ * ordered by damping). modes must hold nx entries (may be NULL when nx = 0); *count receives
+ * the number written (pairs counted once). A with a NaN or Inf entry is PN_EARG; PN_ELAPACK
+ * when dgeevx does not converge. What reads as zero is decided by each eigenvalue's own
+ * error bound (pn_mode.error), never by a threshold on |A|: an eigenvalue within its bound
+ * of 0 is reported as exactly 0 (zero = 1); a complex pair whose real part is below the
+ * backward error nx eps |A_bal|_1 (the bound of a perfectly conditioned eigenvalue) reads
+ * damping 0, and any larger real part is reported as computed, its uncertainty in error. */
 int pn_modes(const pn_ss *sys, pn_mode *modes, int *count);
 
 /* pn_modes with, for mode k (in the same order), its right eigenvector r in
@@ -131,6 +139,14 @@ int pn_modes(const pn_ss *sys, pn_mode *modes, int *count);
  * participation (nx² doubles) may each be NULL. */
 int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *left,
                      double *participation, int *count);
+
+/* pn_modes_vectors when the model's structure says how many eigenvalues are zero whatever
+ * the parameter values (free rigid-body motions, conserved quantities): at most n_zero
+ * eigenvalues (a pair counts 2), the smallest in modulus, are reported as 0, and each only
+ * if it is within its error bound of 0; every other eigenvalue keeps its frequency and
+ * damping however small. n_zero < 0 means the count is not known (pn_modes_vectors). */
+int pn_modes_structural(const pn_ss *sys, int n_zero, pn_mode *modes, double *right,
+                        double *left, double *participation, int *count);
 
 /* ---- Campbell diagrams (campbell.c) -----------------------------------------------------
  * Modes at successive parameter values, each on a track (a line of the diagram) followed by

@@ -1,5 +1,6 @@
 /* cli_modes.c — `portnet modes`: eigenvalues of the assembled model as modes (frequency,
  * damping, dominant states), optionally for each value of a --vary sweep. */
+#include <math.h>
 #include <string.h>
 
 #include "analysis.h"
@@ -15,6 +16,26 @@ static const char *dominant_text(Arena *arena, const Model *m, const pn_mode *md
 	return text;
 }
 
+/* Relative error bound |error| / |lambda| above which a mode is flagged: its frequency and
+ * damping may then be wrong in the sixth significant digit the table prints. */
+#define ILL_CONDITIONED 1e-6
+
+/* A note for a mode whose eigenvalue is ill-conditioned: its condition number, how far the
+ * eigenvalue may be from the printed one (pn_mode.error, rad/s) and what that allows of the
+ * damping (error / |lambda|). "" when well-conditioned and for a structural zero (0 by the
+ * netlist's structure and within its bound of 0 as computed). */
+static const char *condition_note(Arena *arena, const pn_mode *md)
+{
+	double mod = hypot(md->re, md->im);
+	if (md->zero || md->error <= ILL_CONDITIONED * mod)
+		return "";
+	if (md->error >= mod)
+		return arena_printf(arena, "  [ill-conditioned: cond %.1e, |error| <= %.1e rad/s, as large as the eigenvalue]",
+		                    md->cond, md->error);
+	return arena_printf(arena, "  [ill-conditioned: cond %.1e, |error| <= %.1e rad/s, damping +- %.1e]",
+	                    md->cond, md->error, md->error / mod);
+}
+
 static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model *m,
                         const pn_mode *modes, int count, const Vary *vary, int k)
 {
@@ -26,11 +47,12 @@ static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model 
 				fprintf(fp, "%.12e,", vary->declared[k]);
 			fprintf(fp, "%d,%.12e,%.12e,", i + 1, modes[i].freq_hz, modes[i].damping);
 			escape_csv(fp, dom);
-			fputc('\n', fp);
+			fprintf(fp, ",%.3e\n", modes[i].cond);
 		} else {
 			if (vary)
 				fprintf(fp, "%12.6g  ", vary->declared[k]);
-			fprintf(fp, "%5d  %14.6f  %12.6e  %s\n", i + 1, modes[i].freq_hz, modes[i].damping, dom);
+			fprintf(fp, "%5d  %14.6f  %12.6e  %s%s\n", i + 1, modes[i].freq_hz, modes[i].damping, dom,
+			        condition_note(arena, &modes[i]));
 		}
 	}
 }
@@ -42,7 +64,7 @@ static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary 
 			escape_csv(fp, vary->name);
 			fputc(',', fp);
 		}
-		fprintf(fp, "mode,freq_hz,damping,dominant\n");
+		fprintf(fp, "mode,freq_hz,damping,dominant,cond\n");
 		return;
 	}
 	if (vary)
@@ -59,7 +81,8 @@ static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *va
 	if (analysis_compile_step(arena, diag, opt->file, opt, vary, k, &net, model))
 		return EXIT_MODEL;
 	*modes = arena_alloc(arena, sizeof **modes * (size_t)(model->sys.nx + 1));
-	int status = pn_modes(&model->sys, *modes, count);
+	int status = pn_modes_structural(&model->sys, model->n_structural_zeros, *modes, NULL, NULL,
+	                                 NULL, count);
 	if (status) {
 		diag_error(diag, NULL, "eigenvalues of the model: %s", pn_strerror(status));
 		model_free(model);

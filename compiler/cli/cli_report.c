@@ -201,6 +201,7 @@ static void print_info_json(FILE *fp, const Model *m)
 	json_list(fp, "outputs", m->output_names, m->sys.ny, 0);
 	json_list(fp, "removed_states", m->removed, m->n_removed_states, 0);
 	fprintf(fp, "  \"smallest_inversion_rcond\": %.6e,\n", m->wellposed_rcond);
+	fprintf(fp, "  \"structural_zeros\": %d,\n", m->n_structural_zeros);
 	json_list(fp, "exported_ports", m->exported, m->n_exported, 0);
 	json_list(fp, "forms", m->forms, m->n_forms, 1);
 	fprintf(fp, "}\n");
@@ -224,6 +225,9 @@ static void print_info_text(FILE *fp, const Model *m, const char *file)
 		for (int i = 0; i < m->n_removed_states; i++)
 			fprintf(fp, "  %s\n", m->removed[i]);
 	}
+	if (m->n_structural_zeros)
+		fprintf(fp, "structural zeros: up to %d eigenvalues at 0 (2 per flywheel, 1 per spring DOF with damping and no stiffness, each block's poles at 0); modes reads them as 0 where each is within its error bound\n",
+		        m->n_structural_zeros);
 	fprintf(fp, "states:\n");
 	for (int i = 0; i < m->sys.nx; i++)
 		fprintf(fp, "  %4d %s\n", i + 1, m->state_names[i]);

@@ -181,7 +181,34 @@ static void test_gyroscopic_pair(void **s)
 	assert_int_equal(pn_modes(&g.model.sys, modes, &n), 0);
 	/* the bearing's tilt compliance shifts it by h^2 (1/Jx + 1/Jy) / (2 k_theta) ~ 3e-7 */
 	assert_close(modes[0].freq_hz, expected, 1e-6, 0);
+	/* The wheel's two states are the structure's two possible zeros; floating free they
+	 * make this pair instead, which stays a pair at its frequency, damping 0. */
+	assert_int_equal(g.model.n_structural_zeros, 2);
+	assert_int_equal(pn_modes_structural(&g.model.sys, 2, modes, NULL, NULL, NULL, &n), 0);
+	assert_false(modes[0].zero);
+	assert_close(modes[0].freq_hz, expected, 1e-6, 0);
+	assert_true(modes[0].damping == 0);
 	release(&g);
+}
+
+/* The structural zeros of the paper's RWA: its wheel's x1, x2 (MODEL.md §4). Clamped, they
+ * are conserved (x1 - Jz Omega dtheta_y, docs/MODEL.md §4) and both read 0, flagged structural; on the
+ * spacecraft at rest (Omega = 0) they are decoupled integrators, 0 again. */
+static void test_structural_zeros(void **s)
+{
+	(void)s;
+	const char *cases[][2] = {{"netlists/rwa.pn", "30 Hz"}, {"netlists/rwa_on_spacecraft.pn", "0 Hz"}};
+	for (int k = 0; k < 2; k++) {
+		Compiled c;
+		compile_with(&c, cases[k][0], cases[k][1], 0);
+		assert_int_equal(c.model.n_structural_zeros, 2);
+		pn_mode m[64];
+		int n;
+		assert_int_equal(pn_modes_structural(&c.model.sys, 2, m, NULL, NULL, NULL, &n), 0);
+		assert_true(m[0].zero && m[1].zero && !m[2].zero);
+		assert_true(m[0].freq_hz == 0 && m[1].freq_hz == 0 && m[2].freq_hz > 0.5);
+		release(&c);
+	}
 }
 
 /* ---- placement: moving and turning the whole RWA changes nothing it measures --------------- */
@@ -309,6 +336,7 @@ int main(void)
 		cmocka_unit_test(test_rigid_chain_is_one_body),
 		cmocka_unit_test(test_static_response_matches_totals),
 		cmocka_unit_test(test_gyroscopic_pair),
+		cmocka_unit_test(test_structural_zeros),
 		cmocka_unit_test(test_rotated_instance),
 		cmocka_unit_test(test_instance_in_frame),
 		cmocka_unit_test(test_paper_modes_30hz),

@@ -10,6 +10,7 @@
 #include "assert_close.h"
 #include "portnet.h"
 
+#include <math.h>
 #include <string.h>
 
 #define AT(M, ld, i, j) ((M)[(i) + (size_t)(ld) * (j)])
@@ -240,6 +241,83 @@ static void test_rounding_is_not_dynamics(void **state)
 	pn_ss_destroy(&sys);
 }
 
+/* Stiffness ratios of 1e12 in companion form (x'' + 2 zeta w x' + w^2 x = 0, entries w^2):
+ * 0.1 Hz, 5 kHz and 10 MHz oscillators with zeta = 1e-3, a double integrator (a Jordan block,
+ * a free rigid-body DOF) and a free integrator, mixed by a diagonal similarity D A D^-1 with
+ * D from 1e-6 to 1e6 (the eigenvalues do not change). |A|_1 ~ 1e22: the old threshold
+ * n eps |A|_1 read the 0.1 Hz and 5 kHz modes as 0 and undamped. Closed form:
+ * f = w / 2 pi, damping zeta; balancing brings each block back to its own scale, so the
+ * tolerances are rtol 1e-9 on f and 1e-6 relative on zeta, each also within the mode's own
+ * error bound. n_zero = 3 (the structure's count) zeroes exactly the three zeros; n_zero = 0
+ * reports them as computed, flagged as not structural. */
+static void put_stiff_soft(pn_ss *sys)
+{
+	const int n = 9;
+	double D[9] = {1e6, 1e-6, 1e-3, 1e5, 1e2, 1e-4, 1e-5, 1e4, 1e3};
+	put_oscillator(sys->A, n, 0, two_pi * 0.1, 1e-3);
+	put_oscillator(sys->A, n, 2, two_pi * 5e3, 1e-3);
+	put_oscillator(sys->A, n, 4, two_pi * 1e7, 1e-3);
+	AT(sys->A, n, 6, 7) = 1.0;   /* states 6, 7: double integrator; state 8: integrator */
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			AT(sys->A, n, i, j) *= D[i] / D[j];
+}
+
+static void test_stiffness_ratio_1e12(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_mode m[9];
+	int count;
+	const double f[3] = {0.1, 5e3, 1e7};
+	assert_int_equal(pn_ss_create(&sys, 9, 0, 0), PN_OK);
+	put_stiff_soft(&sys);
+	assert_int_equal(pn_modes_structural(&sys, 3, m, NULL, NULL, NULL, &count), PN_OK);
+	assert_int_equal(count, 6);   /* three zeros, three pairs */
+	for (int i = 0; i < 3; i++)
+		assert_true(m[i].zero && m[i].freq_hz == 0 && m[i].damping == 0);
+	for (int i = 0; i < 3; i++) {
+		const pn_mode *md = &m[3 + i];
+		double w = two_pi * f[i];
+		assert_false(md->zero);
+		assert_close(md->freq_hz, f[i], 1e-9, 0.0);
+		assert_close(md->damping, 1e-3, 1e-6, 0.0);
+		assert_true(fabs(md->re + 1e-3 * w) <= md->error);
+		assert_true(md->cond >= 1.0 && md->cond < 1e3);
+	}
+	/* Without the count, the zeros are reported as dgeevx computed them (here exactly 0:
+	 * balancing isolates the triangular blocks), none flagged structural. */
+	assert_int_equal(pn_modes_structural(&sys, 0, m, NULL, NULL, NULL, &count), PN_OK);
+	for (int i = 0; i < 3; i++)
+		assert_true(!m[i].zero && fabs(m[i].re) <= m[i].error && m[i].im == 0);
+	assert_close(m[3].freq_hz, 0.1, 1e-9, 0.0);
+	pn_ss_destroy(&sys);
+}
+
+/* A slow pair is not a zero because the structure allows zeros: the gyroscopic pair of a
+ * free spacecraft with a spinning wheel, lambda = +-4.854e-4 j (7.7e-5 Hz), beside a
+ * 200 Hz mode, with n_zero = 2 (the wheel's two states). It is far above its error bound,
+ * so it stays a pair at its frequency; its real part, 0, reads damping 0. Closed form. */
+static void test_slow_pair_is_not_a_zero(void **state)
+{
+	(void)state;
+	pn_ss sys;
+	pn_mode m[4];
+	int count;
+	const double w = 4.854e-4;
+	assert_int_equal(pn_ss_create(&sys, 4, 0, 0), PN_OK);
+	AT(sys.A, 4, 0, 1) = w;
+	AT(sys.A, 4, 1, 0) = -w;
+	put_oscillator(sys.A, 4, 2, two_pi * 200.0, 1e-3);
+	assert_int_equal(pn_modes_structural(&sys, 2, m, NULL, NULL, NULL, &count), PN_OK);
+	assert_int_equal(count, 2);
+	assert_false(m[0].zero);
+	assert_close(m[0].freq_hz, w / two_pi, 1e-12, 0.0);
+	assert_true(m[0].damping == 0);
+	assert_close(m[1].damping, 1e-3, 1e-9, 0.0);
+	pn_ss_destroy(&sys);
+}
+
 /* No states: no modes, and modes may be NULL. */
 static void test_no_states(void **state)
 {
@@ -276,6 +354,8 @@ int main(void)
 		cmocka_unit_test(test_dominant_states_ignore_units),
 		cmocka_unit_test(test_modes_vectors),
 		cmocka_unit_test(test_rounding_is_not_dynamics),
+		cmocka_unit_test(test_stiffness_ratio_1e12),
+		cmocka_unit_test(test_slow_pair_is_not_a_zero),
 		cmocka_unit_test(test_no_states),
 		cmocka_unit_test(test_bad_arguments),
 	};
