@@ -4,8 +4,9 @@
  * The headers must be equal, the files must have the same number of rows and every row the
  * same number of cells. A cell that reads as a number in both files passes when
  *     |a − b| <= atol + rtol · max(|a|, |b|)        (defaults: rtol 1e-9, atol 0)
- * (symmetric: comparing B with A says the same); any other cell must be the same text in
- * both. The worst cell (the largest |a − b| / tolerance) is printed with its line and
+ * (symmetric: comparing B with A says the same); NaN equals NaN in the same cell (a golden
+ * file that records a NaN is matched by the same NaN, and the summary counts them), but no
+ * number; any other cell must be the same text in both. The worst cell (the largest |a − b| / tolerance) is printed with its line and
  * column, on success as on failure. Exit 0 when everything agrees, 1 otherwise. */
 #include <errno.h>
 #include <fcntl.h>
@@ -126,7 +127,7 @@ static int number(const char *s, double *v)
 
 typedef struct {
 	double rtol, atol;
-	long numbers, bad;
+	long numbers, bad, nans;   /* nans: cells NaN in both files (equal) */
 	double worst;             /* largest |a − b| / tolerance */
 	int line, col;            /* of the worst cell, 1-based */
 	double a, b;
@@ -140,10 +141,14 @@ static void compare_cell(Tally *t, const char *ca, const char *cb, int line, int
 	double a, b;
 	if (number(ca, &a) && number(cb, &b)) {
 		t->numbers++;
+		if (isnan(a) && isnan(b)) {
+			t->nans++;
+			return;
+		}
 		double diff = a == b ? 0.0 : fabs(a - b), tol = t->atol + t->rtol * fmax(fabs(a), fabs(b));
 		double ratio = diff == 0.0 ? 0.0 : tol > 0.0 ? diff / tol : HUGE_VAL;
 		if (isnan(diff))
-			ratio = HUGE_VAL;   /* nan against a number, or nan against nan */
+			ratio = HUGE_VAL;   /* nan against a number */
 		t->bad += !(ratio <= 1.0);
 		if (ratio > t->worst || t->line == 0) {
 			t->worst = ratio;
@@ -187,8 +192,11 @@ static void report(FILE *fp, const char *pa, const char *pb, const Tally *t)
 		fprintf(fp, "%s:%d: %s: worst cell, column %d (%s): %.12e here, %.12e in '%s': "
 		        "|diff| %.3g, %.3g of the tolerance\n", pa, t->line, t->bad ? "error" : "note", t->col,
 		        t->name, t->a, t->b, pb, fabs(t->a - t->b), t->worst);
-	fprintf(fp, "portnet: compare: %ld cell%s of %ld numbers differ%s (rtol %g, atol %g)\n", t->bad,
+	fprintf(fp, "portnet: compare: %ld cell%s of %ld numbers differ%s (rtol %g, atol %g)", t->bad,
 	        t->bad == 1 ? "" : "s", t->numbers, t->bad ? "" : ": none", t->rtol, t->atol);
+	if (t->nans)
+		fprintf(fp, "; %ld NaN in both files at the same place, counted equal", t->nans);
+	fprintf(fp, "\n");
 }
 
 static int tolerance(const char *text, const char *what, double fallback, double *out)

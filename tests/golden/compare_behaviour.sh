@@ -1,6 +1,6 @@
 # portnet compare: passes equal files and files within tolerance, fails (exit 1) naming the
 # worst cell by line and column, fails on a header, text cell or row count that differs,
-# and refuses a bad tolerance (exit 2).
+# and refuses a bad tolerance (exit 2). NaN equals NaN in the same cell, and says so.
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "compare_behaviour: $*"; exit 1; }
@@ -39,4 +39,16 @@ $P compare "$dir/a.csv" "$dir/a.csv" --rtol x 2> /dev/null
 [ $? -eq 2 ] || fail "a bad --rtol exits 2"
 $P compare "$dir/a.csv" 2> /dev/null
 [ $? -eq 2 ] || fail "one file only exits 2"
+# NaN equals NaN in the same cell, and the summary says how many; NaN against a number (either
+# way round) or in another cell differs.
+sed '3s/1.038307491632e+02/nan/' "$dir/a.csv" > "$dir/nan.csv"
+sed '4s/9.330440867727e+01/nan/' "$dir/a.csv" > "$dir/nan2.csv"
+$P compare "$dir/nan.csv" "$dir/nan.csv" > "$dir/out" 2>&1 || fail "the same NaN in both must pass: $(cat "$dir/out")"
+grep -q "0 cells of 9 numbers differ: none (rtol 1e-09, atol 0); 1 NaN in both files at the same place, counted equal" \
+	"$dir/out" || fail "a pass counts its NaN: $(cat "$dir/out")"
+$P compare "$dir/nan.csv" "$dir/a.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "nan.csv:3: error: worst cell, column 3" "$dir/err" || fail "NaN against a number exits 1: $(cat "$dir/err")"
+$P compare "$dir/a.csv" "$dir/nan.csv" > /dev/null 2>&1 && fail "a number against NaN must fail"
+$P compare "$dir/nan.csv" "$dir/nan2.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "2 cells of 9 numbers differ" "$dir/err" || fail "NaN in different cells differ: $(cat "$dir/err")"
 exit 0
