@@ -383,6 +383,13 @@ int declare_analysis_block(Resolver *r, Scope *s, const Block *b)
 	int kind = declare_analysis_kind(b->keyword);
 	if (kind < 0)
 		die("declare_analysis_block: '%s' is not an analysis kind", b->keyword);
+	/* --analysis NAME picks blocks by name: two of one name would both run */
+	for (int i = 0; i < r->net->n_analyses; i++)
+		if (!strcmp(r->net->analyses[i].name, b->name)) {
+			diag_error(r->diag, &b->name_loc, "analysis '%s' is declared twice", b->name);
+			diag_note(r->diag, &r->net->analyses[i].loc, "the first '%s' is here", b->name);
+			return -1;
+		}
 	Analysis a = {0};
 	a.kind = analysis_kinds[kind].kind;
 	a.block = b;
