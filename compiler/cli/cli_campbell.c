@@ -257,12 +257,10 @@ int cli_campbell(const Options *opt, Arena *arena, Diag *diag)
 			return EXIT_USAGE;
 		job.has_band = 1;
 	}
-	Netlist net;
 	Vary vary;
-	int bad = resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ? -1
-	          : vary_parse(arena, diag, &net, opt->vary, &vary);
-	if (bad)
-		return vary_status(bad);
+	int vary_exit = vary_from_options(arena, diag, opt, &vary);
+	if (vary_exit)
+		return vary_exit;
 	job.vary = &vary;
 	if (analysis_check_size(opt, &vary, 0))
 		return EXIT_USAGE;

@@ -120,11 +120,9 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 	}
 	Vary vary, *vp = NULL;
 	if (opt->vary) {
-		Netlist net;
-		int bad = resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ? -1
-		          : vary_parse(arena, diag, &net, opt->vary, &vary);
-		if (bad)
-			return vary_status(bad);
+		int status = vary_from_options(arena, diag, opt, &vary);
+		if (status)
+			return status;
 		vp = &vary;
 		if (analysis_check_size(opt, vp, 0))
 			return EXIT_USAGE;

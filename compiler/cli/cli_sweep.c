@@ -464,11 +464,9 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 		return EXIT_USAGE;
 	Vary vary;
 	if (opt->vary) {
-		Netlist net;
-		int bad = resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ? -1
-		          : vary_parse(arena, diag, &net, opt->vary, &vary);
-		if (bad)
-			return vary_status(bad);
+		int status = vary_from_options(arena, diag, opt, &vary);
+		if (status)
+			return status;
 		job.vary = &vary;
 	}
 	if (analysis_check_size(opt, job.vary, job.freq.n))

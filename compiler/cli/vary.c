@@ -97,7 +97,12 @@ const char *vary_step_text(Arena *arena, const Vary *vary, int k)
 	                    vary->unit ? vary->unit : "");
 }
 
-int vary_status(int parse_result)
+int vary_from_options(Arena *arena, Diag *diag, const Options *opt, Vary *vary)
 {
-	return parse_result == -2 ? EXIT_USAGE : EXIT_MODEL;
+	Netlist net;
+	int bad = resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ? -1
+	          : vary_parse(arena, diag, &net, opt->vary, vary);
+	if (!bad)
+		return 0;
+	return bad == -2 ? EXIT_USAGE : EXIT_MODEL;
 }

@@ -23,8 +23,10 @@ typedef struct {
  * (no such param, the wrong unit) and -2 when the range itself is wrong (its shape, a step
  * that does not lead from START to STOP, more values than the limit). */
 int vary_parse(Arena *arena, Diag *diag, const Netlist *net, const char *spec, Vary *vary);
-/* The exit status of a command whose --vary failed with that result: EXIT_USAGE for -2. */
-int vary_status(int parse_result);
+/* A command's --vary: resolves opt's netlist with its overrides and parses opt->vary against
+ * it. Returns 0, or the command's exit status after a diagnostic (EXIT_USAGE when the range
+ * itself is wrong, EXIT_MODEL when the netlist does not resolve or does not fit it). */
+int vary_from_options(Arena *arena, Diag *diag, const Options *opt, Vary *vary);
 /* The overrides of step k: opt's --param overrides plus NAME=value k (written with full
  * precision, resolve_value_text), or opt's alone when vary is NULL. Returns their number;
  * *out is opt's array or a copy in the arena. */
