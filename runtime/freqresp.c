@@ -14,6 +14,7 @@
 
 #include "fr_direct.h"
 #include "fr_modal.h"
+#include "fr_sparse.h"
 #include "small_matrix.h"
 #include "storage.h"
 
@@ -42,6 +43,10 @@ struct pn_fr {
 	double *A0, *B0, *C0;   /* the model balanced (permuted, scaled), for the direct path */
 	double complex *R;      /* nx*nu: the direct path's residual, then its correction */
 	int *piv;               /* nx: the direct path's row interchanges */
+	int reduced;            /* 1: H, B, C hold the Hessenberg form (and modal is made);
+	                           0: a workspace for the direct path only (pn_fr_create_path) */
+	FrSparse *sparse;       /* the direct path by sparse LU (fr_sparse.c), or NULL */
+	int sparse_pays;        /* the cost rule chose it for PN_FR_PATH_DIRECT */
 };
 
 static int from_lapack(lapack_int info)
@@ -178,7 +183,7 @@ static int hessenberg(struct pn_fr *fr, lapack_int ilo, lapack_int ihi)
 /* dgebal gives A_bal = T⁻¹ A T with T = P Ds (a permutation times a diagonal scaling), so
  * T e_j = d_j e_perm(j). Rather than replaying dgebal's interchange order, the permutation is
  * read back by applying dgebak (permutation only, right side) to the vector (0, 1, ..., n−1). */
-static int balance(struct pn_fr *fr, const pn_ss *sys)
+static int balance(struct pn_fr *fr, const pn_ss *sys, int reduce)
 {
 	int n = fr->nx, failed = 0;
 	double *scale = pni_storage_alloc((size_t)n, sizeof(double), &failed);
@@ -205,7 +210,7 @@ static int balance(struct pn_fr *fr, const pn_ss *sys)
 	pni_storage_free(where);
 	if (status == PN_OK)
 		keep_balanced(fr);
-	if (status == PN_OK)
+	if (status == PN_OK && reduce)
 		status = hessenberg(fr, ilo, ihi);
 	return status;
 }
@@ -374,9 +379,24 @@ static int largest(int n, const double complex *x)
 }
 
 /* x ← Z⁻¹ x and x ← Z⁻ᴴ x with the factors of this point's path. */
+/* The direct path's elimination: 1 by sparse LU (fr_sparse.c), 0 dense (fr_direct.c). */
+static int sparse_now(const struct pn_fr *fr)
+{
+	return fr->sparse && (fr->path == PN_FR_PATH_SPARSE
+	                      || (fr->path == PN_FR_PATH_DIRECT && fr->sparse_pays));
+}
+
+static int direct_now(const struct pn_fr *fr)
+{
+	return fr->path == PN_FR_PATH_DIRECT || fr->path == PN_FR_PATH_SPARSE
+	       || fr->path == PN_FR_PATH_DENSE_LU;
+}
+
 static void solve_vector(struct pn_fr *fr, double complex *x)
 {
-	if (fr->path == PN_FR_PATH_DIRECT)
+	if (sparse_now(fr))
+		pni_fr_sparse_solve(fr->sparse, x, 1);
+	else if (direct_now(fr))
 		pni_fr_direct_solve(fr->nx, fr->Z, fr->piv, fr->rpiv, x, 1);
 	else
 		hess_solve(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x, 1);
@@ -384,7 +404,9 @@ static void solve_vector(struct pn_fr *fr, double complex *x)
 
 static void solve_vector_h(struct pn_fr *fr, double complex *x)
 {
-	if (fr->path == PN_FR_PATH_DIRECT)
+	if (sparse_now(fr))
+		pni_fr_sparse_solve_h(fr->sparse, x);
+	else if (direct_now(fr))
 		pni_fr_direct_solve_h(fr->nx, fr->Z, fr->piv, fr->rpiv, x);
 	else
 		hess_solve_h(fr->nx, fr->Z, fr->mult, fr->swapped, fr->rpiv, x);
@@ -458,6 +480,7 @@ void pn_fr_destroy(pn_fr *fr)
 	pni_storage_free(fr->C0);
 	pni_storage_free(fr->piv);
 	pni_storage_free(fr->R);
+	pni_fr_sparse_destroy(fr->sparse);
 	pni_storage_free(fr);
 }
 
@@ -503,6 +526,24 @@ static int new_workspace(struct pn_fr **out, int nx, int nu, int ny)
 	return PN_OK;
 }
 
+/* The rule of PN_FR_PATH_DIRECT (docs/DESIGN.md, "Frequency response", has the figures):
+ * KLU was measured faster than the dense direct LU at every size from 200 states up, on
+ * sparse chains (10x at 204 states, 90x at 1008) and on the half-dense A of a free hub with a
+ * modal appendage alike (1.5x at 212, 2.2x at 1012: KLU's left-looking kernel against the
+ * plain-C right-looking one), so the fill estimate does not decide; below
+ * PNI_SPARSE_MIN_STATES the dense LU stays, which keeps the small netlists' results (the
+ * goldens) bit for bit. */
+#define PNI_SPARSE_MIN_STATES 100
+
+/* fr->sparse for the balanced A0, and whether the rule takes it for PN_FR_PATH_DIRECT. */
+static int make_sparse(struct pn_fr *fr)
+{
+	double lu_nnz = 0.0, nnz = 0.0;
+	int status = pni_fr_sparse_create(&fr->sparse, fr->nx, fr->A0, &lu_nnz, &nnz);
+	fr->sparse_pays = fr->sparse && fr->nx >= PNI_SPARSE_MIN_STATES;
+	return status;
+}
+
 int pn_fr_copy(pn_fr **out, const pn_fr *src)
 {
 	if (out == NULL)
@@ -519,10 +560,14 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 			{fr->A0, src->A0, count(n, n)}, {fr->B0, src->B0, count(n, fr->nu)},
 			{fr->C0, src->C0, count(fr->ny, n)}};
 		fr->path = src->path;
+		fr->reduced = src->reduced;
 		for (int i = 0; i < 7; i++)
 			if (parts[i].n > 0)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
 		status = pni_fr_modal_copy(&fr->modal, src->modal);
+		/* the same pattern and analysis again (deterministic): the same factors */
+		if (status == PN_OK && src->sparse)
+			status = make_sparse(fr);
 		if (status != PN_OK)
 			pn_fr_destroy(fr);
 	}
@@ -534,10 +579,18 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 int pn_fr_set_path(pn_fr *fr, int path)
 {
 	if (fr == NULL || (path != PN_FR_PATH_AUTO && path != PN_FR_PATH_HESSENBERG
-	                   && path != PN_FR_PATH_DIRECT))
+	                   && path != PN_FR_PATH_DIRECT && path != PN_FR_PATH_SPARSE
+	                   && path != PN_FR_PATH_DENSE_LU))
 		return PN_EARG;
+	if (!fr->reduced && fr->nx > 0 && (path == PN_FR_PATH_AUTO || path == PN_FR_PATH_HESSENBERG))
+		return PN_EARG;   /* made for the direct path alone: no Hessenberg form, no modes */
+	if (path == PN_FR_PATH_SPARSE && !fr->sparse && fr->nx > 0) {
+		int status = make_sparse(fr);
+		if (status != PN_OK || !fr->sparse)
+			return status != PN_OK ? status : PN_EARG;
+	}
 	/* The direct LU fills Z below the subdiagonal; the Hessenberg solver expects zeros there. */
-	if (fr->path == PN_FR_PATH_DIRECT && path != PN_FR_PATH_DIRECT && fr->nx > 0)
+	if (direct_now(fr) && (path == PN_FR_PATH_AUTO || path == PN_FR_PATH_HESSENBERG) && fr->nx > 0)
 		memset(fr->Z, 0, sizeof(double complex) * count(fr->nx, fr->nx));
 	fr->path = path;
 	return PN_OK;
@@ -549,35 +602,48 @@ int pn_fr_get_path(const pn_fr *fr)
 		return PN_EARG;
 	if (fr->path == PN_FR_PATH_AUTO)
 		return fr->modal ? PN_FR_PATH_MODAL : PN_FR_PATH_HESSENBERG;
+	if (direct_now(fr))
+		return sparse_now(fr) ? PN_FR_PATH_SPARSE : PN_FR_PATH_DIRECT;
 	return fr->path;
 }
 
-int pn_fr_create(pn_fr **out, const pn_ss *sys)
+int pn_fr_create_path(pn_fr **out, const pn_ss *sys, int path)
 {
 	if (out == NULL)
 		return PN_EARG;
 	*out = NULL;
-	if (!ss_ok(sys))
+	int direct_only = path == PN_FR_PATH_DIRECT || path == PN_FR_PATH_SPARSE || path == PN_FR_PATH_DENSE_LU;
+	if (!ss_ok(sys) || (!direct_only && path != PN_FR_PATH_AUTO && path != PN_FR_PATH_HESSENBERG))
 		return PN_EARG;
 	struct pn_fr *fr;
 	int status = new_workspace(&fr, sys->nx, sys->nu, sys->ny);
 	if (status != PN_OK)
 		return status;
+	fr->reduced = !direct_only;
 	if (fr->nx > 0)
 		memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
 	if (fr->ny > 0 && fr->nu > 0)
 		memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
 	if (fr->nx > 0)
-		status = balance(fr, sys);
-	if (status == PN_OK && fr->nx > 0)
+		status = balance(fr, sys, fr->reduced);
+	if (status == PN_OK && fr->nx > 0 && fr->reduced)
 		status = pni_fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->D,
 		                         PN_FR_MODAL_KAPPA);
+	if (status == PN_OK && fr->nx >= PNI_SPARSE_MIN_STATES && path != PN_FR_PATH_DENSE_LU)
+		status = make_sparse(fr);
+	if (status == PN_OK)
+		status = pn_fr_set_path(fr, path);
 	if (status != PN_OK) {
 		pn_fr_destroy(fr);
 		return status;
 	}
 	*out = fr;
 	return PN_OK;
+}
+
+int pn_fr_create(pn_fr **out, const pn_ss *sys)
+{
+	return pn_fr_create_path(out, sys, PN_FR_PATH_AUTO);
 }
 
 /* One step of iterative refinement of X = (jωI − A0)⁻¹ B0: R = B0 − (jωI − A0) X from the real,
@@ -587,35 +653,47 @@ int pn_fr_create(pn_fr **out, const pn_ss *sys)
 static void refine_once(struct pn_fr *fr, double omega)
 {
 	int n = fr->nx;
-	for (int c = 0; c < fr->nu; c++) {   /* real arithmetic on the interleaved parts */
-		const double *x = (const double *)(fr->X + count(n, c)), *b = fr->B0 + count(n, c);
-		double *restrict r = (double *)(fr->R + count(n, c));
-		for (int i = 0; i < n; i++) {   /* b − jω x */
-			r[2 * i] = b[i] + omega * x[2 * i + 1];
-			r[2 * i + 1] = -omega * x[2 * i];
-		}
-		for (int j = 0; j < n; j++) {   /* + A0 x, column by column */
-			const double *restrict a = fr->A0 + count(n, j);
-			double xr = x[2 * j], xi = x[2 * j + 1];
-			for (int i = 0; i < n; i++) {
-				r[2 * i] += a[i] * xr;
-				r[2 * i + 1] += a[i] * xi;
+	if (sparse_now(fr)) {
+		pni_fr_sparse_residual(fr->sparse, omega, fr->B0, fr->X, fr->R, fr->nu);
+		pni_fr_sparse_solve(fr->sparse, fr->R, fr->nu);
+	} else {
+		for (int c = 0; c < fr->nu; c++) {   /* real arithmetic on the interleaved parts */
+			const double *x = (const double *)(fr->X + count(n, c)), *b = fr->B0 + count(n, c);
+			double *restrict r = (double *)(fr->R + count(n, c));
+			for (int i = 0; i < n; i++) {   /* b − jω x */
+				r[2 * i] = b[i] + omega * x[2 * i + 1];
+				r[2 * i + 1] = -omega * x[2 * i];
+			}
+			for (int j = 0; j < n; j++) {   /* + A0 x, column by column */
+				const double *restrict a = fr->A0 + count(n, j);
+				double xr = x[2 * j], xi = x[2 * j + 1];
+				for (int i = 0; i < n; i++) {
+					r[2 * i] += a[i] * xr;
+					r[2 * i + 1] += a[i] * xi;
+				}
 			}
 		}
+		pni_fr_direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->R, fr->nu);
 	}
-	pni_fr_direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->R, fr->nu);
 	for (size_t i = 0; i < count(n, fr->nu); i++)
 		fr->X[i] += fr->R[i];
 }
 
-/* The direct path: elimination on jωI − A in the balanced model's coordinates (fr_direct.c),
- * refined once, with the same condition estimate and refusal of a pole as the Hessenberg
- * path. */
+/* The direct path: elimination on jωI − A in the balanced model's coordinates (fr_direct.c
+ * dense, fr_sparse.c sparse), refined once, with the same condition estimate and refusal of
+ * a pole as the Hessenberg path. */
 static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 {
-	int n = fr->nx;
-	double anorm = shift_into(fr->A0, n, 0, omega, fr->Z);
-	int singular = pni_fr_direct_factor(n, fr->Z, fr->piv, fr->rpiv);
+	int n = fr->nx, singular;
+	double anorm;
+	if (sparse_now(fr)) {
+		singular = pni_fr_sparse_factor(fr->sparse, omega, &anorm);
+		if (singular == PN_ENOMEM)
+			return PN_ENOMEM;
+	} else {
+		anorm = shift_into(fr->A0, n, 0, omega, fr->Z);
+		singular = pni_fr_direct_factor(n, fr->Z, fr->piv, fr->rpiv);
+	}
 	double rc = singular ? 0.0 : factor_rcond(fr, anorm);
 	if (rcond)
 		*rcond = rc;
@@ -624,11 +702,19 @@ static int direct_eval(struct pn_fr *fr, double omega, double *G, double *rcond)
 	for (size_t i = 0; i < count(n, fr->nu); i++)
 		fr->X[i] = fr->B0[i];
 	if (fr->nu > 0) {
-		pni_fr_direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->X, fr->nu);
+		if (sparse_now(fr))
+			pni_fr_sparse_solve(fr->sparse, fr->X, fr->nu);
+		else
+			pni_fr_direct_solve(n, fr->Z, fr->piv, fr->rpiv, fr->X, fr->nu);
 		refine_once(fr, omega);
 	}
 	output_map(n, fr->nu, fr->ny, fr->C0, fr->X, fr->D, fr->G);
 	return response_to_user(fr->ny, fr->nu, fr->G, G);
+}
+
+void pni_freqresp_sparse_stats(const pn_fr *fr, long *refactored, long *fresh)
+{
+	pni_fr_sparse_counts(fr ? fr->sparse : NULL, refactored, fresh);
 }
 
 int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
@@ -639,7 +725,7 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 		return PN_EARG;
 	int n = fr->nx;
 	double rc = 1.0;   /* no states: G = D, nothing to invert */
-	if (fr->path == PN_FR_PATH_DIRECT && n > 0)
+	if (direct_now(fr) && n > 0)
 		return direct_eval(fr, omega, G, rcond);
 	if (fr->path == PN_FR_PATH_AUTO && fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
 		int status = pni_fr_modal_eval(fr->modal, omega, G, &rc);

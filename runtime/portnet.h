@@ -11,8 +11,8 @@
  * Threads. The library keeps no global mutable state: a call works on its arguments alone.
  * These calls use LAPACK (through LAPACKE, and so BLAS): pn_ss_invert_channels and
  * pn_ss_interconnect (dgetrf, dgecon, dgetrs), pn_modes, pn_modes_vectors and
- * pn_campbell_step (dgeev), pn_fr_create (dgebal, dgebak, dgehrd, dorghr, dgeev, zgetrf,
- * zgetri), pn_fr_dense (zgetrf, zgecon, zgetrs) and pn_sigma (zgesvd), with the norms
+ * pn_campbell_step (dgeev), pn_fr_create and pn_fr_create_path (dgebal, dgebak, dgehrd,
+ * dorghr, dgeev, zgetrf, zgetri), pn_fr_dense (zgetrf, zgecon, zgetrs) and pn_sigma (zgesvd), with the norms
  * dlange and zlange beside them; pn_sweep and pn_sweep_peak too, but only on the calling
  * thread (the workspaces, the poles): their worker threads run plain C. Every other call is
  * plain C (pn_ss_create, _copy, _append, pn_fr_copy, pn_fr_eval, pn_sigma_small,
@@ -252,21 +252,37 @@ int pn_fr_copy(pn_fr **fr, const pn_fr *src);
  * whenever single entries are returned (PN_SWEEP_RESPONSE, a channel's peak), the fast
  * paths for singular values, which are only defined in norm. */
 #define PN_FR_MODAL_KAPPA 1e4
+/* The direct path's elimination is dense (fr_direct.c, O(nx^3) per point) or sparse (KLU,
+ * fr_sparse.c: O(nnz(L + U)) per point, nnz(A) on the chains and appendage models); the
+ * two give the same accuracy (the same coordinates, refinement and condition estimate).
+ * PN_FR_PATH_DIRECT chooses: sparse from nx >= 100 (faster at every size measured from
+ * there, sparse or not; docs/DESIGN.md gives the figures), dense below. */
 enum {
 	PN_FR_PATH_AUTO = 0,        /* modal when V is well conditioned, else Hessenberg: what
 	                               pn_fr_create sets */
 	PN_FR_PATH_MODAL = 1,       /* reported by pn_fr_get_path only: AUTO chose the modes */
 	PN_FR_PATH_HESSENBERG = 2,  /* the balanced Hessenberg form (tests, benchmarks) */
-	PN_FR_PATH_DIRECT = 3       /* the model's own coordinates: every entry accurate */
+	PN_FR_PATH_DIRECT = 3,      /* the model's own coordinates: every entry accurate; dense
+	                               or sparse LU by the rule above */
+	PN_FR_PATH_SPARSE = 4,      /* the direct path by sparse LU whatever the rule says (and
+	                               what pn_fr_get_path reports when DIRECT chose it) */
+	PN_FR_PATH_DENSE_LU = 5     /* the direct path by dense LU whatever the rule says
+	                               (reported as DIRECT) */
 };
-/* Sets the path of fr: PN_FR_PATH_AUTO, _HESSENBERG or _DIRECT, any number of times and in
- * any order (no path loses what the workspace holds). PN_EARG for a NULL fr or another
- * value. pn_fr_copy gives the copy the source's path. */
+/* Sets the path of fr: PN_FR_PATH_AUTO, _HESSENBERG, _DIRECT, _SPARSE or _DENSE_LU, any
+ * number of times and in any order (no path loses what the workspace holds). PN_EARG for a
+ * NULL fr or another value, and for AUTO or HESSENBERG on a workspace made for the direct
+ * path alone (pn_fr_create_path). pn_fr_copy gives the copy the source's path. */
 int pn_fr_set_path(pn_fr *fr, int path);
-/* The path pn_fr_eval takes at omega != 0: PN_FR_PATH_MODAL, _HESSENBERG or _DIRECT (never
- * AUTO); PN_EARG for a NULL fr. With nx = 0 every path is G = D (reported as HESSENBERG,
- * or DIRECT when set). */
+/* The path pn_fr_eval takes at omega != 0: PN_FR_PATH_MODAL, _HESSENBERG, _DIRECT or
+ * _SPARSE (never AUTO or DENSE_LU); PN_EARG for a NULL fr. With nx = 0 every path is G = D
+ * (reported as HESSENBERG, or DIRECT when a direct path is set). */
 int pn_fr_get_path(const pn_fr *fr);
+/* pn_fr_create, then pn_fr_set_path(path). For PN_FR_PATH_DIRECT, _SPARSE or _DENSE_LU the
+ * workspace is made for the direct path alone: no Hessenberg reduction and no
+ * eigen-decomposition, the O(nx^3) setup a per-entry sweep does not use (1.9 s of setup at
+ * 1012 states). */
+int pn_fr_create_path(pn_fr **fr, const pn_ss *sys, int path);
 
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
  * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of

@@ -169,11 +169,11 @@ static void make_workspaces(Sweep *s)
 		pthread_mutex_unlock(&s->lock);
 		const Item *before = i > 0 ? &s->items[i - 1] : NULL;   /* the same model's last block? */
 		int copy = before && before->model == it->model && before->fr;
+		/* single entries: accurate each, on the direct path alone (portnet.h) */
+		int path = s->what == PN_SWEEP_RESPONSE ? PN_FR_PATH_DIRECT : PN_FR_PATH_AUTO;
 		int status = s->dense || stop ? PN_OK
 		             : copy ? pn_fr_copy(&it->fr, before->fr)
-		                    : pn_fr_create(&it->fr, &s->models[it->model]);
-		if (status == PN_OK && it->fr && s->what == PN_SWEEP_RESPONSE)
-			pn_fr_set_path(it->fr, PN_FR_PATH_DIRECT);   /* single entries: accurate each (portnet.h) */
+		                    : pn_fr_create_path(&it->fr, &s->models[it->model], path);
 		pthread_mutex_lock(&s->lock);
 		if (status)
 			note_failure(s, i, it->first, status);
@@ -494,10 +494,8 @@ static int peak_job_init(PeakJob *j, const pn_ss *sys, int n, const double *omeg
 	j->grid = pni_storage_alloc((size_t)(n + sys->nx), sizeof(double), &failed);
 	j->gains = pni_storage_alloc((size_t)(n + sys->nx), sizeof(double), &failed);
 	int status = failed ? PN_ENOMEM : buffers_init(&j->g.b, sys->ny, sys->nu);
-	if (!status)
-		status = pn_fr_create(&j->g.fr, sys);
-	if (!status && out >= 0)
-		pn_fr_set_path(j->g.fr, PN_FR_PATH_DIRECT);   /* one channel: accurate by itself (portnet.h) */
+	if (!status)   /* one channel: accurate by itself, on the direct path alone (portnet.h) */
+		status = pn_fr_create_path(&j->g.fr, sys, out >= 0 ? PN_FR_PATH_DIRECT : PN_FR_PATH_AUTO);
 	if (!status)
 		status = augmented_grid(sys, n, omega, j->grid, &j->n, &j->g.bad_omega);
 	return status;

@@ -392,10 +392,10 @@ static const Entry entries[] = {
 	{"pn_sigma_small_max", run_sigma_small_and_max, 2, 0},
 	{"pn_sweep_sigma", run_sweep_sigma, 80, 1},
 	{"pn_sweep_sigma_max_one_model", run_sweep_sigma_max_one_model, 68, 1},
-	{"pn_sweep_response", run_sweep_response, 80, 1},
+	{"pn_sweep_response", run_sweep_response, 42, 1},   /* the direct path alone: no modal setup */
 	{"pn_sweep_dense", run_sweep_dense, 52, 1},
 	{"pn_sweep_peak_sigma", run_sweep_peak_sigma, 90, 1},
-	{"pn_sweep_peak_channel", run_sweep_peak_channel, 90, 1},
+	{"pn_sweep_peak_channel", run_sweep_peak_channel, 52, 1},
 };
 
 static void arm(long fail_at, int after)
