@@ -11,6 +11,7 @@
 #include "emit_c.h"
 
 #include <ctype.h>
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -71,59 +72,109 @@ static double largest(const Span *s)
 	return m;
 }
 
+const double emit_c_sample_fractions[EMIT_C_SAMPLES] = {0, 0.2, 0.5, 0.7, 1};
+
 static int same_size(const pn_ss *a, const pn_ss *b)
 {
 	return a->nx == b->nx && a->nu == b->nu && a->ny == b->ny;
 }
 
-int emit_c_slope(const pn_ss *lo, const pn_ss *mid, const pn_ss *hi, const double p[3],
-                 pn_ss *slope, double *residual)
+int emit_c_slope(const pn_ss *nominal, const pn_ss *lo, const pn_ss *hi, double p_lo, double p_hi,
+                 pn_ss *slope)
 {
 	memset(slope, 0, sizeof *slope);
-	if (!same_size(lo, mid) || !same_size(hi, mid) || pn_ss_create(slope, mid->nx, mid->nu, mid->ny))
+	if (!same_size(lo, nominal) || !same_size(hi, nominal) ||
+	    pn_ss_create(slope, nominal->nx, nominal->nu, nominal->ny))
 		return -1;
-	Span l[4], m[4], h[4], d[4];
+	Span l[4], h[4], d[4];
 	spans_of(lo, l);
-	spans_of(mid, m);
 	spans_of(hi, h);
 	spans_of(slope, d);
-	double worst = 0, width = p[2] - p[0];
-	for (int k = 0; k < 4; k++) {
-		double scale = fmax(largest(&l[k]), fmax(largest(&m[k]), largest(&h[k])));
-		for (int i = 0; i < d[k].n; i++) {
-			d[k].v[i] = (h[k].v[i] - l[k].v[i]) / width;
-			double chord = l[k].v[i] + (p[1] - p[0]) * d[k].v[i];
-			if (scale > 0)
-				worst = fmax(worst, fabs(m[k].v[i] - chord) / scale);
-		}
-	}
-	*residual = worst;
+	for (int k = 0; k < 4; k++)
+		for (int i = 0; i < d[k].n; i++)
+			d[k].v[i] = (h[k].v[i] - l[k].v[i]) / (p_hi - p_lo);
 	return 0;
 }
 
-double emit_c_cross_residual(const pn_ss *nominal, const pn_ss *moved, const EmitParam *params,
-                             const double *step, int n_params)
+/* M_ij at a point minus what the generated code gives there. */
+static double departure(const Span *nominal, const Span *at, int k, int i, const EmitParam *params,
+                        int n_params, const double *values)
 {
-	if (!same_size(nominal, moved))
-		return INFINITY;
-	Span n[4], m[4];
-	spans_of(nominal, n);
-	spans_of(moved, m);
-	double worst = 0;
-	for (int k = 0; k < 4; k++) {
-		double scale = fmax(largest(&n[k]), largest(&m[k]));
-		for (int i = 0; i < n[k].n; i++) {
-			double predicted = n[k].v[i];
-			for (int j = 0; j < n_params; j++) {
-				Span s[4];
-				spans_of(&params[j].slope, s);
-				predicted += step[j] * s[k].v[i];
-			}
-			if (scale > 0)
-				worst = fmax(worst, fabs(m[k].v[i] - predicted) / scale);
+	double predicted = nominal[k].v[i];
+	for (int j = 0; j < n_params; j++) {
+		Span s[4];
+		spans_of(&params[j].slope, s);
+		predicted += (values[j] - params[j].nominal) * s[k].v[i];
+	}
+	return at[k].v[i] - predicted;
+}
+
+/* One entry over every point: its departure, magnitude and noise, into *out when it is the
+ * worst so far. */
+static void check_entry(const Span *nominal, Span (*at)[4], int k, int i, double cap, const EmitParam *params,
+                        int n_params, const EmitPoint *points, int n_points, EmitAffinity *out)
+{
+	double deviation = 0, scale = fabs(nominal[k].v[i]), noise = 0, dep[EMIT_C_MAX_POINTS];
+	int worst_at = -1;
+	for (int q = 0; q < n_points; q++) {
+		dep[q] = departure(nominal, at[q], k, i, params, n_params, points[q].values);
+		scale = fmax(scale, fabs(at[q][k].v[i]));
+		if (fabs(dep[q]) > deviation || worst_at < 0) {
+			deviation = fmax(deviation, fabs(dep[q]));
+			worst_at = q;
 		}
 	}
-	return worst;
+	/* the second difference along a chain sample, probe, probe: anything smooth in p cancels
+	 * to the square of the probe step, rounding does not */
+	for (int q = 0; q < n_points; q++) {
+		int t = points[q].twin, tt = t >= 0 ? points[t].twin : -1;
+		if (tt >= 0)
+			noise = fmax(noise, fabs(dep[q] - 2 * dep[t] + dep[tt]));
+	}
+	double allowance = EMIT_C_AFFINE_TOL * scale + EMIT_C_NOISE_FACTOR * fmin(noise, cap);
+	double ratio = deviation == 0 ? 0 : allowance == 0 ? INFINITY : deviation / allowance;
+	out->n_bad += ratio > 1;
+	if (ratio > out->ratio || out->matrix < 0) {
+		out->matrix = k;
+		out->row = i;
+		out->deviation = deviation;
+		out->scale = scale;
+		out->allowance = allowance;
+		out->at = worst_at;
+		out->ratio = ratio;
+	}
+}
+
+int emit_c_affinity(const pn_ss *nominal, const EmitParam *params, int n_params,
+                    const EmitPoint *points, int n_points, EmitAffinity *out)
+{
+	memset(out, 0, sizeof *out);
+	out->matrix = -1;
+	Span n[4], at[EMIT_C_MAX_POINTS][4];
+	if (n_points > EMIT_C_MAX_POINTS)
+		return -1;
+	spans_of(nominal, n);
+	for (int q = 0; q < n_points; q++) {
+		if (!same_size(points[q].model, nominal))
+			return -1;
+		spans_of(points[q].model, at[q]);
+	}
+	for (int k = 0; k < 4; k++) {
+		double top = largest(&n[k]);
+		for (int q = 0; q < n_points; q++)
+			top = fmax(top, largest(&at[q][k]));
+		double cap = EMIT_C_NOISE_CAP * DBL_EPSILON * top;
+		for (int i = 0; i < n[k].n; i++)
+			check_entry(n, at, k, i, cap, params, n_params, points, n_points, out);
+	}
+	/* the flat index as row and column (all four matrices are column-major) */
+	const int rows[4] = {nominal->nx, nominal->nx, nominal->ny, nominal->ny};
+	if (out->matrix >= 0) {
+		int r = rows[out->matrix];
+		out->col = out->row / r;
+		out->row = out->row % r;
+	}
+	return 0;
 }
 
 /* ---- text helpers ------------------------------------------------------------------------ */
@@ -268,11 +319,12 @@ static void header_param(FILE *fp, const EmitParam *ep)
 	fprintf(fp, " *   %s (%s): netlist value %.17g (", p->name, si_unit(p->value.dim[0], unit, sizeof unit),
 	        ep->nominal);
 	put_declared(fp, p, ep->nominal);
-	fprintf(fp, "),\n *     compiled at ");
-	put_declared(fp, p, ep->samples[0]);
-	fprintf(fp, " and ");
-	put_declared(fp, p, ep->samples[2]);
-	fprintf(fp, " too: affine to %.0e\n", EMIT_C_AFFINE_TOL);
+	fprintf(fp, "),\n *     range ");
+	put_declared(fp, p, ep->range[0]);
+	fprintf(fp, " to ");
+	put_declared(fp, p, ep->range[1]);
+	fprintf(fp, "%s;\n *     the worst entry used %.1e of its allowance\n",
+	        ep->range_given ? "" : " (the default: the netlist value -/+ 50 %)", ep->residual);
 }
 
 static int is_runtime(const EmitC *e, const Param *p)
@@ -352,9 +404,12 @@ static void header_comment(FILE *fp, const EmitC *e, const Words *w)
 		fprintf(fp, " * Runtime parameters (fields of %s_params, SI units) enter affinely:\n"
 		            " *     M(p) = M(p0) + (p - p0) M_p    for M = A, B, C, D; p0 the netlist's value,\n"
 		            " * so at p = p0 the matrices are portnet's bit for bit. M_p is the chord through\n"
-		            " * portnet's models at two more values, and portnet checked that the model at p0\n"
-		            " * lies on it: every entry within the stated fraction of its matrix's largest%s.\n",
-		        e->name, e->n_params > 1 ? "\n * entry, and likewise with all the parameters moved at once" : " entry");
+		            " * portnet's models at the ends of p's range, %s_MIN_p to %s_MAX_p, and portnet\n"
+		            " * checked at %d points across the range and at p0 that every entry lies on the line\n"
+		            " * within %.0e of its own largest magnitude there plus %.0f times the rounding noise\n"
+		            " * measured in that entry%s. Outside the range nothing is promised.\n",
+		        e->name, w->upper, w->upper, EMIT_C_SAMPLES, EMIT_C_AFFINE_TOL, EMIT_C_NOISE_FACTOR,
+		        e->n_params > 1 ? ",\n * and likewise with all the parameters moved at once to either end" : "");
 		for (int j = 0; j < e->n_params; j++)
 			header_param(fp, &e->params[j]);
 	} else
@@ -386,9 +441,16 @@ static void header_enums(FILE *fp, const EmitC *e, const char *up)
 	fprintf(fp, "\n};\n\n");
 }
 
-static void header_params_struct(FILE *fp, const EmitC *e)
+static void header_params_struct(FILE *fp, const EmitC *e, const char *up)
 {
-	fprintf(fp, "/* Runtime parameters, SI units. */\ntypedef struct {\n");
+	if (e->n_params)
+		fprintf(fp, "/* The range of each runtime parameter, SI: the model is affine there (above). */\n");
+	for (int j = 0; j < e->n_params; j++) {
+		const EmitParam *ep = &e->params[j];
+		fprintf(fp, "#define %s_MIN_%s %.17g\n#define %s_MAX_%s %.17g\n", up, ep->param->name, ep->range[0],
+		        up, ep->param->name, ep->range[1]);
+	}
+	fprintf(fp, "%s/* Runtime parameters, SI units. */\ntypedef struct {\n", e->n_params ? "\n" : "");
 	for (int j = 0; j < e->n_params; j++) {
 		char unit[64];
 		const Param *p = e->params[j].param;
@@ -434,7 +496,7 @@ void emit_c_header(FILE *fp, const EmitC *e)
 	header_comment(fp, e, &w);
 	fprintf(fp, "#ifndef %s_H\n#define %s_H\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n", up, up);
 	header_enums(fp, e, up);
-	header_params_struct(fp, e);
+	header_params_struct(fp, e, up);
 	put_template(fp, header_api, &w);
 	fprintf(fp, "\n#ifdef __cplusplus\n}\n#endif\n#endif\n");
 }

@@ -5,9 +5,9 @@
  * A runtime parameter p stays live in the generated code as
  *     M(p) = M(p0) + (p - p0) M_p          for M = A, B, C, D (docs/MODEL.md §5: Omega enters
  * A and B affinely), p0 the netlist's value, so that at p = p0 the generated matrices are the
- * compiler's bit for bit. emit_c_slope derives M_p from compilations at three values and
- * measures how far the model is from affine. Nothing here allocates outside the caller's
- * arena except the slope, a pn_ss the caller destroys. */
+ * compiler's bit for bit. emit_c_slope derives M_p from the compilations at the ends of the
+ * param's range and emit_c_affinity checks every entry against it across the range. Nothing
+ * here allocates outside the caller's arena except the slope, a pn_ss the caller destroys. */
 #ifndef PORTNET_EMIT_C_H
 #define PORTNET_EMIT_C_H
 
@@ -16,18 +16,44 @@
 #include "model.h"
 #include "netlist.h"
 
-/* A parameter is accepted as affine when, in each of A, B, C and D, every entry of the model
- * at the middle sample lies within this fraction of that matrix's largest entry (over the
- * samples) of the chord through the outer samples. Rounding in assembly leaves ~1e-17
- * (measured on the paper's netlists), and the emitted model promises 1e-13 away from p0. */
+/* The affinity check (docs/CODEGEN.md "Runtime parameters"), entry by entry. Over the range
+ * [MIN, MAX] of each runtime param the model is compiled at EMIT_C_SAMPLES points (MIN, MAX,
+ * the middle and two points placed asymmetrically about it, so that no polynomial of degree 4
+ * or less other than a line passes through all five) and at the netlist value p0. Each entry
+ * M_ij must lie on the line the generated code uses, M_ij(p0) + (p - p0) dM_ij/dp, at every
+ * point, within
+ *     EMIT_C_AFFINE_TOL |M_ij|max  +  EMIT_C_NOISE_FACTOR noise_ij,
+ * |M_ij|max its own largest magnitude over the points (not the matrix's), noise_ij the rounding
+ * noise of that entry as measured: the model is compiled again at s + h, s + 2h and s + 3h
+ * beside each sample s (h = EMIT_C_PROBE of the range's width, towards its middle), and the
+ * second differences M(s) - 2 M(s + h) + M(s + 2h) cancel anything smooth in p to h^2 times
+ * its curvature, while rounding, re-drawn at each value, stays. A square c p^2 departs from
+ * the line, c (s - p0)(s + p0 - MIN - MAX), by at least c w^2 / 8 at one of the samples (w the
+ * width; c w^2 / 4 when p0 is an end or the middle) and has second differences 2 c h^2, so it
+ * can never pass for noise (w^2 / 8 > 32 h^2 by a factor 4096). An entry that is a difference
+ * of large terms is noisy and gets a floor that size; an entry computed without rounding gets
+ * none, so a square however small against the rest of the matrix is refused. The measured
+ * noise is capped at EMIT_C_NOISE_CAP ulps of the matrix's largest entry (the size of the
+ * largest terms assembly can cancel), so that a function whose curvature is wild at one end
+ * of the range (1 / p near p = 0) cannot pass as noise either. Omega on the paper's netlists
+ * departs by at most 2e-16 of each entry; the noise floor is what lets z_des (pointing.pn),
+ * whose tiny entries are cancellation residue of 1e-17, pass. */
 #define EMIT_C_AFFINE_TOL 1e-13
+#define EMIT_C_NOISE_FACTOR 16.0
+#define EMIT_C_PROBE 0x1p-10
+#define EMIT_C_NOISE_CAP 64.0
+enum { EMIT_C_SAMPLES = 5, EMIT_C_MAX_POINTS = 32 };
+/* The samples as fractions of the range from MIN. */
+extern const double emit_c_sample_fractions[EMIT_C_SAMPLES];
 
 typedef struct {
 	const Param *param;       /* the netlist's top-level param; its name is the struct field */
 	double nominal;           /* p0, SI: the value the model was compiled at */
-	double samples[3];        /* SI values the model was compiled at to check affinity */
-	const char *texts[3];     /* samples[0], [2] as given to the compiler (declared unit) */
-	double residual;          /* departure from affinity, relative (see EMIT_C_AFFINE_TOL) */
+	double range[2];          /* [MIN, MAX], SI: where the model was checked affine (in the
+	                           * header as NAME_MIN_p, NAME_MAX_p); MIN <= p0 <= MAX */
+	int range_given;          /* 1: --runtime-param P=MIN:MAX; 0: the default p0 -/+ 50 % */
+	double samples[EMIT_C_SAMPLES]; /* SI values the model was compiled at, MIN first, MAX last */
+	double residual;          /* the worst entry's departure over its allowance (<= 1 passes) */
 	pn_ss slope;              /* dA/dp, dB/dp, dC/dp, dD/dp; owned by the caller */
 } EmitParam;
 
@@ -45,17 +71,37 @@ typedef struct {
  * C or C++ keyword. */
 int emit_c_valid_identifier(const char *name);
 
-/* Given the model compiled at p_lo < p_mid < p_hi (p_mid the nominal value), sets *slope
- * (created) to (M(p_hi) - M(p_lo)) / (p_hi - p_lo) and *residual to the largest departure
- * of M(p_mid) from that chord, relative to each matrix's largest entry. Returns -1 when the
- * three models differ in size (then *slope owns nothing), 0 otherwise. */
-int emit_c_slope(const pn_ss *lo, const pn_ss *mid, const pn_ss *hi, const double p[3],
-                 pn_ss *slope, double *residual);
+/* *slope (created) = (hi - lo) / (p_hi - p_lo), the chord through the models at MIN and MAX.
+ * Returns -1 when the models differ in size from nominal (then *slope owns nothing). */
+int emit_c_slope(const pn_ss *nominal, const pn_ss *lo, const pn_ss *hi, double p_lo, double p_hi,
+                 pn_ss *slope);
 
-/* The departure of `moved` (all runtime params at p_k + step_k) from the affine prediction
- * M(p0) + sum_k step_k M_k, relative as in emit_c_slope: catches cross terms p_j * p_k. */
-double emit_c_cross_residual(const pn_ss *nominal, const pn_ss *moved, const EmitParam *params,
-                             const double *step, int n_params);
+/* One compiled point of the check: the model, the runtime params' SI values there (in the
+ * order of the EmitParams), and for a probe the index of the point it was taken beside (-1
+ * for a sample): a sample s, a probe beside s and a probe beside that one give the noise. */
+typedef struct {
+	const pn_ss *model;
+	const double *values;
+	int twin;
+} EmitPoint;
+
+/* What the check found. The worst entry is the one whose departure is largest against its
+ * allowance; matrix is 0..3 for A, B, C, D. */
+typedef struct {
+	int n_bad;                /* entries beyond their allowance */
+	int matrix, row, col;     /* the worst entry */
+	double deviation;         /* its largest departure from the line over the points */
+	double scale;             /* its largest magnitude over the points */
+	double allowance;         /* EMIT_C_AFFINE_TOL scale + EMIT_C_NOISE_FACTOR noise */
+	int at;                   /* the point where it departs most */
+	double ratio;             /* deviation / allowance (0 when both are 0) */
+} EmitAffinity;
+
+/* Checks every entry of every point against M(p0) + sum_k (p_k - p0_k) M_k (params[k].slope),
+ * as above. Returns -1 when a point's model differs in size from nominal or there are more
+ * than EMIT_C_MAX_POINTS points, 0 otherwise. */
+int emit_c_affinity(const pn_ss *nominal, const EmitParam *params, int n_params,
+                    const EmitPoint *points, int n_points, EmitAffinity *out);
 
 /* Write the two files; errors on the stream are found by the caller (outfile_commit). */
 void emit_c_header(FILE *fp, const EmitC *e);

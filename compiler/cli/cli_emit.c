@@ -1,12 +1,11 @@
-/* cli_emit.c — `portnet emit-c FILE -o DIR/NAME [--param N=V]... [--runtime-param P]...`.
+/* cli_emit.c — `portnet emit-c FILE -o DIR/NAME [--param N=V]... [--runtime-param P[=MIN:MAX]]...`.
  *
- * Compiles the netlist at its values; for each runtime parameter p compiles it twice more,
- * at p0 / 2 and 2 p0 (-1 and 2 declared units when p0 = 0): Omega = 30 Hz gives 15, 30 and
- * 60 Hz. The samples keep p0's sign, so a parameter that must be positive (a mass, an
- * inertia) still compiles, and they are not symmetric about p0, so a term odd about p0,
- * like (p - p0)^3, cannot pass. From them: the check that p enters affinely and its slope
- * (emit_c.h); with several, once more with all moved at once, for cross terms p_j p_k.
- * Then writes DIR/NAME.h and DIR/NAME.c, both or neither. */
+ * Compiles the netlist at its values; for each runtime parameter p, over its range [MIN, MAX]
+ * (given, or the netlist value p0 -/+ 50 %: Omega = 30 Hz gives 15 Hz to 45 Hz; -1 to 1
+ * declared unit when p0 = 0), compiles it at the EMIT_C_SAMPLES points of emit_c.h and at two
+ * probes beside each, and checks entry by entry that p enters affinely (emit_c_affinity);
+ * with several, once more with all moved at once to either end, for cross terms p_j p_k.
+ * Then writes DIR/NAME.h and DIR/NAME.c, both or neither, and prints each range on stdout. */
 #include <errno.h>
 #include <math.h>
 #include <string.h>
@@ -51,31 +50,92 @@ static const Param *find_runtime_param(Arena *arena, Diag *diag, const Netlist *
 	return NULL;
 }
 
-/* The runtime params named on the command line, checked; returns the count or -1. */
+/* A value of p for messages: "0.0005 rad/s". */
+static const char *declared(Arena *arena, const Param *p, double si)
+{
+	return arena_printf(arena, "%.6g%s%s", si / p->unit_scale, p->unit ? " " : "", p->unit ? p->unit : "");
+}
+
+/* The default range, p0 -/+ 50 % (it keeps p0's sign, so a mass or an inertia still
+ * compiles at both ends), or -1 to 1 declared unit when p0 = 0. */
+static void default_range(EmitParam *ep)
+{
+	double p0 = ep->nominal, unit = ep->param->unit_scale;
+	ep->range[0] = p0 == 0 ? -unit : p0 > 0 ? p0 / 2 : 1.5 * p0;
+	ep->range[1] = p0 == 0 ? unit : p0 > 0 ? 1.5 * p0 : p0 / 2;
+}
+
+/* "MIN:MAX" after '=' into ep->range: 0, EXIT_USAGE when the range is wrong in itself (its
+ * shape, MIN >= MAX), EXIT_MODEL when it does not fit the netlist (units, p0 outside it). */
+static int given_range(Arena *arena, Diag *diag, const char *spec, EmitParam *ep)
+{
+	const Param *p = ep->param;
+	char *lo = arena_strdup(arena, strchr(spec, '=') + 1), *hi = strchr(lo, ':');
+	if (!hi || strchr(hi + 1, ':')) {
+		diag_error(diag, NULL, "--runtime-param needs P or P=MIN:MAX, got '%s'", spec);
+		return EXIT_USAGE;
+	}
+	*hi++ = '\0';
+	if (resolve_option_text(arena, diag, "--runtime-param", p, lo, &ep->range[0]) ||
+	    resolve_option_text(arena, diag, "--runtime-param", p, hi, &ep->range[1]))
+		return EXIT_MODEL;
+	if (!(ep->range[0] < ep->range[1])) {
+		diag_error(diag, NULL, "--runtime-param %s: MIN must be below MAX, got '%s'", p->name, spec);
+		return EXIT_USAGE;
+	}
+	if (!(ep->range[0] <= ep->nominal && ep->nominal <= ep->range[1])) {
+		diag_error(diag, &p->loc, "--runtime-param %s: the range %s to %s does not hold the netlist value %s",
+		           p->name, declared(arena, p, ep->range[0]), declared(arena, p, ep->range[1]),
+		           declared(arena, p, ep->nominal));
+		diag_note(diag, NULL, "the generated model is exact at the netlist value; move it into the range "
+		          "with --param %s=V", p->name);
+		return EXIT_MODEL;
+	}
+	ep->range_given = 1;
+	return 0;
+}
+
+/* One --runtime-param P[=MIN:MAX], checked, into *ep: 0 or the exit status. */
+static int runtime_param(Arena *arena, Diag *diag, const char *spec, const Netlist *net,
+                         const EmitParam *before, int n_before, EmitParam *ep)
+{
+	const char *eq = strchr(spec, '=');
+	const char *name = eq ? arena_strndup(arena, spec, (size_t)(eq - spec)) : spec;
+	const Param *p = find_runtime_param(arena, diag, net, name);
+	if (!p)
+		return EXIT_MODEL;
+	for (int j = 0; j < n_before; j++)
+		if (before[j].param == p) {
+			diag_error(diag, NULL, "--runtime-param %s given twice", p->name);
+			return EXIT_USAGE;
+		}
+	if (!value_is_scalar(&p->value)) {
+		diag_error(diag, &p->loc, "--runtime-param %s: param '%s' is not a scalar", p->name, p->name);
+		return EXIT_MODEL;
+	}
+	if (emit_c_valid_identifier(p->name)) {
+		diag_error(diag, &p->loc, "--runtime-param %s: '%s' is a C or C++ keyword and cannot name a field of the params struct",
+		           p->name, p->name);
+		return EXIT_MODEL;
+	}
+	memset(ep, 0, sizeof *ep);
+	ep->param = p;
+	ep->nominal = p->value.v[0];
+	if (eq)
+		return given_range(arena, diag, spec, ep);
+	default_range(ep);
+	return 0;
+}
+
+/* The runtime params named on the command line, checked; returns the count or minus the
+ * exit status. */
 static int runtime_params(Arena *arena, Diag *diag, const Options *opt, const Netlist *net,
                           EmitParam *out)
 {
 	for (int i = 0; i < opt->n_runtime_params; i++) {
-		const Param *p = find_runtime_param(arena, diag, net, opt->runtime_params[i]);
-		if (!p)
-			return -1;
-		for (int j = 0; j < i; j++)
-			if (out[j].param == p) {
-				diag_error(diag, NULL, "--runtime-param %s given twice", p->name);
-				return -1;
-			}
-		if (!value_is_scalar(&p->value)) {
-			diag_error(diag, &p->loc, "--runtime-param %s: param '%s' is not a scalar", p->name, p->name);
-			return -1;
-		}
-		if (emit_c_valid_identifier(p->name)) {
-			diag_error(diag, &p->loc, "--runtime-param %s: '%s' is a C or C++ keyword and cannot name a field of the params struct",
-			           p->name, p->name);
-			return -1;
-		}
-		memset(&out[i], 0, sizeof out[i]);
-		out[i].param = p;
-		out[i].nominal = p->value.v[0];
+		int status = runtime_param(arena, diag, opt->runtime_params[i], net, out, i, &out[i]);
+		if (status)
+			return -status;
 	}
 	return opt->n_runtime_params;
 }
@@ -99,18 +159,98 @@ static int compile_at(Arena *arena, Diag *diag, const Options *opt, const EmitPa
 	return 0;
 }
 
-/* A sample of p near si: the text the compiler is given (a bare number, in p's declared
- * unit) and the SI value that text is read as, so that the slope uses exactly the value the
+/* The text the compiler is given for p near si (full precision, in p's declared unit) and,
+ * in *at, the SI value that text is read as, so that the check uses exactly the value the
  * model was compiled at. */
-static int sample(Arena *arena, Diag *diag, EmitParam *ep, int k, double si)
+static const char *sample(Arena *arena, Diag *diag, const Param *p, double si, double *at)
 {
-	const Param *p = ep->param;
-	ep->texts[k] = resolve_value_text(arena, p, si);
-	if (isfinite(si) && !resolve_param_text(arena, diag, p, ep->texts[k], &ep->samples[k]))
-		return 0;
+	const char *text = resolve_value_text(arena, p, si);
+	if (isfinite(si) && !resolve_param_text(arena, diag, p, text, at))
+		return text;
 	diag_error(diag, &p->loc, "runtime param '%s': cannot compile at %.17g (SI) to check that it enters the model affinely",
 	           p->name, si);
-	return -1;
+	return NULL;
+}
+
+/* The points of one check: k params moved together to values[q][j] (q < n_samples), each
+ * sample followed by its three probes, 1, 2 and 3 EMIT_C_PROBE of the range's width from it
+ * towards the middle of the range (inside it, where the netlist is meant to compile). */
+typedef struct {
+	int n;
+	Model models[EMIT_C_MAX_POINTS];
+	double values[EMIT_C_MAX_POINTS][MAX_RUNTIME];
+	EmitPoint points[EMIT_C_MAX_POINTS];
+} Points;
+
+static int compile_point(Arena *arena, Diag *diag, const Options *opt, const EmitParam *const *ps, int k,
+                         const double *want, int twin, Points *pts)
+{
+	const char *texts[MAX_RUNTIME];
+	double *at = pts->values[pts->n];
+	for (int j = 0; j < k; j++)
+		if (!(texts[j] = sample(arena, diag, ps[j]->param, want[j], &at[j])))
+			return -1;
+	if (compile_at(arena, diag, opt, ps, texts, k, &pts->models[pts->n]))
+		return -1;
+	pts->points[pts->n] = (EmitPoint){&pts->models[pts->n].sys, at, twin};
+	pts->n++;
+	return 0;
+}
+
+static int compile_points(Arena *arena, Diag *diag, const Options *opt, const EmitParam *const *ps, int k,
+                          double (*values)[MAX_RUNTIME], int n_samples, Points *pts)
+{
+	pts->n = 0;
+	for (int q = 0; q < n_samples; q++) {
+		if (compile_point(arena, diag, opt, ps, k, values[q], -1, pts))
+			return -1;
+		for (int step = 1; step <= 3; step++) {
+			int twin = pts->n - 1;
+			double probe[MAX_RUNTIME];
+			for (int j = 0; j < k; j++) {
+				double mid = (ps[j]->range[0] + ps[j]->range[1]) / 2;
+				double width = ps[j]->range[1] - ps[j]->range[0];
+				double toward = values[q][j] <= mid ? 1 : -1;
+				probe[j] = values[q][j] + toward * step * EMIT_C_PROBE * width;
+			}
+			if (compile_point(arena, diag, opt, ps, k, probe, twin, pts))
+				return -1;
+		}
+	}
+	return 0;
+}
+
+static void free_points(Points *pts)
+{
+	for (int q = 0; q < pts->n; q++)
+		model_free(&pts->models[q]);
+	pts->n = 0;
+}
+
+static const char *const matrix_names[4] = {"A", "B", "C", "D"};
+
+/* "A[4,34] (row sc.hub.dqdot.rx', column angle.x1)": the entry by its place and signals. */
+static const char *entry_text(Arena *arena, const Model *m, int matrix, int row, int col)
+{
+	const char *const *rows = matrix < 2 ? m->state_names : m->output_names;
+	const char *const *cols = matrix == 0 || matrix == 2 ? m->state_names : m->input_names;
+	return arena_printf(arena, "%s[%d,%d] (row %s%s, column %s)", matrix_names[matrix], row + 1, col + 1,
+	                    rows[row], matrix < 2 ? "'" : "", cols[col]);
+}
+
+/* What the check found, in words: the worst entry and how far it departs. */
+static const char *finding(Arena *arena, const Model *m, const EmitAffinity *a, const Points *pts,
+                           const EmitParam *const *ps, int k)
+{
+	const char *where = "";
+	for (int j = 0; j < k; j++)
+		where = arena_printf(arena, "%s%s%s = %s", where, j ? ", " : "", ps[j]->param->name,
+		                     declared(arena, ps[j]->param, pts->points[a->at].values[j]));
+	return arena_printf(arena, "entry %s departs from the line by %.2e at %s, %.1e of the entry's own "
+	                    "size %.2e (allowed: %.1e); %d entr%s of A, B, C, D depart%s",
+	                    entry_text(arena, m, a->matrix, a->row, a->col), a->deviation, where,
+	                    a->deviation / a->scale, a->scale, a->allowance, a->n_bad, a->n_bad == 1 ? "y" : "ies",
+	                    a->n_bad == 1 ? "s" : "");
 }
 
 static int refuse(Diag *diag, const EmitParam *ep, const char *why)
@@ -122,71 +262,65 @@ static int refuse(Diag *diag, const EmitParam *ep, const char *why)
 	return -1;
 }
 
-/* Slope and affinity of one runtime param, the others at their nominal values. */
+/* Slope and affinity of one runtime param over its range, the others at their nominal values. */
 static int check_affine(Arena *arena, Diag *diag, const Options *opt, const Model *nominal, EmitParam *ep)
 {
-	const Param *p = ep->param;
-	double lo = ep->nominal / 2, hi = 2 * ep->nominal;
-	if (ep->nominal == 0) {
-		lo = -p->unit_scale;
-		hi = 2 * p->unit_scale;
-	}
-	if (lo > hi) {
-		double t = lo;
-		lo = hi;
-		hi = t;
-	}
-	ep->samples[1] = ep->nominal;
-	if (sample(arena, diag, ep, 0, lo) || sample(arena, diag, ep, 2, hi))
-		return -1;
-	Model low, high;
+	double values[EMIT_C_SAMPLES][MAX_RUNTIME];
+	for (int q = 0; q < EMIT_C_SAMPLES; q++)
+		values[q][0] = ep->range[0] + emit_c_sample_fractions[q] * (ep->range[1] - ep->range[0]);
+	values[0][0] = ep->range[0];
+	values[EMIT_C_SAMPLES - 1][0] = ep->range[1];
 	const EmitParam *ps[1] = {ep};
-	if (compile_at(arena, diag, opt, ps, &ep->texts[0], 1, &low))
-		return -1;
-	if (compile_at(arena, diag, opt, ps, &ep->texts[2], 1, &high)) {
-		model_free(&low);
+	Points *pts = arena_alloc(arena, sizeof *pts);
+	if (compile_points(arena, diag, opt, ps, 1, values, EMIT_C_SAMPLES, pts)) {
+		free_points(pts);
 		return -1;
 	}
-	int status = emit_c_slope(&low.sys, &nominal->sys, &high.sys, ep->samples, &ep->slope, &ep->residual);
-	model_free(&low);
-	model_free(&high);
+	int last = 4 * (EMIT_C_SAMPLES - 1);
+	for (int q = 0; q < EMIT_C_SAMPLES; q++)
+		ep->samples[q] = pts->values[4 * q][0];
+	EmitAffinity a;
+	int status = emit_c_slope(&nominal->sys, pts->points[0].model, pts->points[last].model, ep->samples[0],
+	                          ep->samples[EMIT_C_SAMPLES - 1], &ep->slope) ||
+	             emit_c_affinity(&nominal->sys, ep, 1, pts->points, pts->n, &a);
+	free_points(pts);
 	if (status)
 		return refuse(diag, ep, "the number of states, inputs or outputs changes with it");
-	if (!(ep->residual <= EMIT_C_AFFINE_TOL)) {
-		const char *unit = p->unit ? p->unit : "(SI)";
-		return refuse(diag, ep, arena_printf(arena, "at its netlist value the model departs from the line through "
-		              "its values at %s = %.6g %s and %.6g %s by %.1e of a matrix's largest entry (limit %.0e)",
-		              p->name, ep->samples[0] / p->unit_scale, unit, ep->samples[2] / p->unit_scale, unit,
-		              ep->residual, EMIT_C_AFFINE_TOL));
-	}
+	ep->residual = a.ratio;
+	if (a.n_bad)
+		return refuse(diag, ep, arena_printf(arena, "over %s to %s, %s", declared(arena, ep->param, ep->range[0]),
+		              declared(arena, ep->param, ep->range[1]), finding(arena, nominal, &a, pts, ps, 1)));
 	return 0;
 }
 
-/* All runtime params moved at once to their upper samples: the affine prediction must hold. */
+/* All runtime params moved at once to either end of their ranges: the affine prediction must
+ * hold there too. */
 static int check_cross_terms(Arena *arena, Diag *diag, const Options *opt, const Model *nominal,
                              EmitParam *eps, int k)
 {
 	const EmitParam *ps[MAX_RUNTIME];
-	const char *texts[MAX_RUNTIME];
-	double step[MAX_RUNTIME];
+	double values[2][MAX_RUNTIME];
 	for (int j = 0; j < k; j++) {
 		ps[j] = &eps[j];
-		texts[j] = eps[j].texts[2];
-		step[j] = eps[j].samples[2] - eps[j].nominal;
+		values[0][j] = eps[j].range[0];
+		values[1][j] = eps[j].range[1];
 	}
-	Model moved;
-	if (compile_at(arena, diag, opt, ps, texts, k, &moved))
+	Points *pts = arena_alloc(arena, sizeof *pts);
+	EmitAffinity a;
+	int status = compile_points(arena, diag, opt, ps, k, values, 2, pts) ? -1
+	             : emit_c_affinity(&nominal->sys, eps, k, pts->points, pts->n, &a) ? -2 : 0;
+	free_points(pts);
+	if (status == -2)
+		diag_error(diag, NULL, "runtime params moved at once: the number of states, inputs or outputs changes");
+	if (status)
 		return -1;
-	double residual = emit_c_cross_residual(&nominal->sys, &moved.sys, eps, step, k);
-	model_free(&moved);
-	if (residual <= EMIT_C_AFFINE_TOL)
+	if (!a.n_bad)
 		return 0;
 	const char *names = "";
 	for (int j = 0; j < k; j++)
 		names = arena_printf(arena, "%s%s'%s'", names, j == 0 ? "" : j + 1 < k ? ", " : " and ", eps[j].param->name);
-	diag_error(diag, NULL, "runtime params %s do not enter the model affinely together: moved at once, the "
-	           "model departs from the sum of their separate slopes by %.1e of a matrix's largest entry "
-	           "(limit %.0e): a product of them appears", names, residual, EMIT_C_AFFINE_TOL);
+	diag_error(diag, NULL, "runtime params %s do not enter the model affinely together: moved at once to the "
+	           "ends of their ranges, %s: a product of them appears", names, finding(arena, nominal, &a, pts, ps, k));
 	return -1;
 }
 
@@ -272,7 +406,15 @@ static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, 
 	if (k > 1 && check_cross_terms(arena, diag, opt, model, eps, k))
 		return EXIT_MODEL;
 	EmitC e = {name, opt->file, command_text(arena, opt, name), net, model, k, eps};
-	return write_pair(arena, opt->output, &e) ? EXIT_MODEL : 0;
+	if (write_pair(arena, opt->output, &e))
+		return EXIT_MODEL;
+	for (int j = 0; j < k; j++) {
+		const Param *p = eps[j].param;
+		printf("%s: affine over %s to %s%s\n", p->name, declared(arena, p, eps[j].range[0]),
+		       declared(arena, p, eps[j].range[1]), eps[j].range_given ? ""
+		       : " (the default range, the netlist value -/+ 50 %; state another with --runtime-param P=MIN:MAX)");
+	}
+	return 0;
 }
 
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag)
@@ -286,7 +428,7 @@ int cli_emit_c(const Options *opt, Arena *arena, Diag *diag)
 	EmitParam eps[MAX_RUNTIME];
 	int k = runtime_params(arena, diag, opt, &net, eps);
 	if (k < 0)
-		return EXIT_MODEL;
+		return -k;
 	Model model;
 	if (compile_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &model))
 		return EXIT_MODEL;

@@ -64,8 +64,8 @@ static const OptionDef options[N_OPTIONS] = {
 	[OPT_ANALYSIS] = {"--analysis", "NAME", "only the analysis block NAME", NULL, FIELD(analysis)},
 	[OPT_RTOL] = {"--rtol", "R", "relative tolerance (default 1e-9)", NULL, FIELD(rtol)},
 	[OPT_ATOL] = {"--atol", "A", "absolute tolerance (default 0)", NULL, FIELD(atol)},
-	[OPT_RUNTIME_PARAM] = {"--runtime-param", "P", "keep param P (affine, like Omega) a run-time parameter "
-	                       "(repeatable)", set_runtime_param, 0},
+	[OPT_RUNTIME_PARAM] = {"--runtime-param", "P[=MIN:MAX]", "keep param P (affine, like Omega) a run-time "
+	                       "parameter over MIN to MAX (default its value -/+ 50 %; repeatable)", set_runtime_param, 0},
 };
 #undef FIELD
 
@@ -227,8 +227,9 @@ static int set_param(Options *opt, const char *spec)
 	return 0;
 }
 
-/* NAME=START:STEP:STOP: a name and three parts, none of them empty. */
-static int is_vary_shape(const char *spec)
+/* The number of ':'-separated parts after NAME= in spec, or 0 when there is no name or a
+ * part is empty. */
+static int range_parts(const char *spec)
 {
 	const char *eq = strchr(spec, '=');
 	if (!eq || eq == spec)
@@ -243,32 +244,47 @@ static int is_vary_shape(const char *spec)
 		if (!*part)
 			break;
 	}
-	return parts == 3;
+	return parts;
+}
+
+/* The first part of NAME=A:B:... that is not a finite number in words (nan, inf), copied into
+ * text, or NULL. */
+static const char *non_finite_part(const char *spec, char *text, size_t size)
+{
+	for (const char *part = strchr(spec, '='); part; part = strchr(part + 1, ':')) {
+		size_t len = strcspn(part + 1, ":");
+		snprintf(text, size, "%.*s", (int)(len < size ? len : size - 1), part + 1);
+		if (is_non_finite_word(text))
+			return text;
+	}
+	return NULL;
 }
 
 /* --vary NAME=START:STEP:STOP is read against the netlist later (vary_parse); the values
  * that are not numbers at all are refused here, as for --param. */
 static int set_vary(Options *opt, const char *spec)
 {
-	const char *eq = strchr(spec, '=');
-	if (!is_vary_shape(spec))
+	char text[64];
+	if (range_parts(spec) != 3)
 		return usage_error("--vary needs NAME=START:STEP:STOP, got '%s'", spec);
-	for (const char *part = eq; part; part = strchr(part + 1, ':')) {
-		char text[64];
-		size_t len = strcspn(part + 1, ":");
-		snprintf(text, sizeof text, "%.*s", (int)(len < sizeof text ? len : sizeof text - 1), part + 1);
-		if (is_non_finite_word(text))
-			return usage_error("--vary %s: '%s' is not a finite number", spec, text);
-	}
+	if (non_finite_part(spec, text, sizeof text))
+		return usage_error("--vary %s: '%s' is not a finite number", spec, text);
 	opt->vary = spec;
 	return 0;
 }
 
+/* --runtime-param P or P=MIN:MAX; the range is read against the netlist by emit-c. */
 static int set_runtime_param(Options *opt, const char *value)
 {
+	char text[64];
 	int limit = (int)(sizeof opt->runtime_params / sizeof opt->runtime_params[0]);
 	if (opt->n_runtime_params == limit)
 		return usage_error("--runtime-param %s: more than %d --runtime-param options", value, limit);
+	int ranged = strchr(value, '=') != NULL;
+	if (!*value || (ranged && range_parts(value) != 2))
+		return usage_error("--runtime-param needs P or P=MIN:MAX, got '%s'", value);
+	if (ranged && non_finite_part(value, text, sizeof text))
+		return usage_error("--runtime-param %s: '%s' is not a finite number", value, text);
 	opt->runtime_params[opt->n_runtime_params++] = value;
 	return 0;
 }

@@ -15,6 +15,9 @@
  *   sizes, names     equal to the compiled model's
  *   matrices         == at the netlist's values (bit for bit: %.17g reads back exactly);
  *                    within 1e-13 of each matrix's largest entry at the other VALUEs
+ *   entries          at the other VALUEs (run.sh gives the ends, the middle and one more
+ *                    point of the range emit-c was given), every entry within 1e-12 of its
+ *                    own largest magnitude over those VALUEs
  *   freqresp         pn_fr_eval of the generated matrices against pn_fr_eval of the
  *                    compiled model: 1e-12 relative, or 10x the runtime's own noise
  *   portnet-sweep    singular values against portnet sweep's CSV, likewise
@@ -105,6 +108,34 @@ static double matrices_error(const pn_ss *a, const pn_ss *b, int bitwise)
 		}
 	}
 	return worst;
+}
+
+/* Largest |a - b| over the four matrices, each entry relative to scale's entry: the largest
+ * magnitude of that entry over the values the driver was given, which run.sh takes across
+ * the range emit-c checked (its ends, its middle, one more): emit-c's entrywise affinity
+ * promise (an entry 0 throughout counts 0). */
+static double entries_error(const pn_ss *a, const pn_ss *b, const pn_ss *scale)
+{
+	const double *x[4] = {a->A, a->B, a->C, a->D}, *y[4] = {b->A, b->B, b->C, b->D};
+	const double *z[4] = {scale->A, scale->B, scale->C, scale->D};
+	int n[4] = {b->nx * b->nx, b->nx * b->nu, b->ny * b->nx, b->ny * b->nu};
+	double worst = 0;
+	for (int k = 0; k < 4; k++)
+		for (int i = 0; i < n[k]; i++)
+			if (z[k][i] > 0)
+				worst = fmax(worst, fabs(x[k][i] - y[k][i]) / z[k][i]);
+	return worst;
+}
+
+/* scale = max(scale, |m|) entry by entry. */
+static void grow_scale(pn_ss *scale, const pn_ss *m)
+{
+	double *x[4] = {scale->A, scale->B, scale->C, scale->D};
+	const double *y[4] = {m->A, m->B, m->C, m->D};
+	int n[4] = {m->nx * m->nx, m->nx * m->nu, m->ny * m->nx, m->ny * m->nu};
+	for (int k = 0; k < 4; k++)
+		for (int i = 0; i < n[k]; i++)
+			x[k][i] = fmax(x[k][i], fabs(y[k][i]));
 }
 
 static int names_equal(const char *const *table, const char *const *names, int n)
@@ -570,12 +601,15 @@ typedef struct {              /* -s IN,OUT,DIR: portnet sweep and export output 
 	const char *dir;
 } SweepFiles;
 
-static void check_at(const void *p, const char *at, const char *label, const Model *m, int bitwise,
+static void check_at(const void *p, const char *at, const char *label, const Model *m, const pn_ss *scale,
                      const SweepFiles *sweep, unsigned long long *seed)
 {
 	pn_ss s;
+	int bitwise = scale == NULL;
 	generated(p, &s);
 	report("matrices", at, matrices_error(&s, &m->sys, bitwise), bitwise ? 0 : 1e-13);
+	if (!bitwise)
+		report("entries", at, entries_error(&s, &m->sys, scale), 1e-12);
 	double relative, ratio = freqresp_error(&s, &m->sys, &relative);
 	if (verbose)
 		printf("     freqresp: largest relative difference %.2e\n", relative);
@@ -616,20 +650,38 @@ static int check_values(Arena *arena, Diag *diag, const char *netlist, char **va
 	for (int i = 0; i < net.n_params; i++)
 		if (!strcmp(net.params[i].name, gm->param))
 			param = &net.params[i];
-	void *p = alloc(gm->params_size);
-	for (int a = 0; a < n && param; a++) {
-		ParamOverride ov = {gm->param, values[a]};
-		double si;
-		Model m;
-		if (resolve_param_text(arena, diag, param, values[a], &si) || compile_file(arena, diag, netlist, &ov, 1, &m))
-			return -1;
-		gm->default_params(p);
-		gm->set_param(p, si);
-		check_at(p, arena_printf(arena, "%s=%s", gm->param, values[a]), values[a], &m, 0, sweep, seed);
-		model_free(&m);
+	if (!param)
+		return -1;
+	Model *m = alloc(sizeof *m * (size_t)n);
+	double *si = alloc(sizeof *si * (size_t)n);
+	pn_ss scale;
+	int status = 0, compiled = 0;
+	for (; compiled < n; compiled++) {
+		ParamOverride ov = {gm->param, values[compiled]};
+		if (resolve_param_text(arena, diag, param, values[compiled], &si[compiled]) ||
+		    compile_file(arena, diag, netlist, &ov, 1, &m[compiled])) {
+			status = -1;
+			break;
+		}
 	}
+	if (!status && pn_ss_create(&scale, m[0].sys.nx, m[0].sys.nu, m[0].sys.ny))
+		exit(2);
+	for (int a = 0; a < n && !status; a++)
+		grow_scale(&scale, &m[a].sys);
+	void *p = alloc(gm->params_size);
+	for (int a = 0; a < n && !status; a++) {
+		gm->default_params(p);
+		gm->set_param(p, si[a]);
+		check_at(p, arena_printf(arena, "%s=%s", gm->param, values[a]), values[a], &m[a], &scale, sweep, seed);
+	}
+	if (!status)
+		pn_ss_destroy(&scale);
+	for (int a = 0; a < compiled; a++)
+		model_free(&m[a]);
 	free(p);
-	return param ? 0 : -1;
+	free(m);
+	free(si);
+	return status ? -1 : 0;
 }
 
 int main(int argc, char **argv)
@@ -662,7 +714,7 @@ int main(int argc, char **argv)
 	pn_ss_destroy(&s);
 	void *p = alloc(gm->params_size);
 	gm->default_params(p);
-	check_at(p, "defaults", "default", &m, 1, &sweep, &seed);
+	check_at(p, "defaults", "default", &m, NULL, &sweep, &seed);
 	free(p);
 	model_free(&m);
 	int status = check_values(&arena, &diag, argv[1], argv + first, argc - first, &sweep, &seed);

@@ -6,12 +6,15 @@
 #  2. for each paper netlist (and small.pn): emit, compile the generated .c with gcc and with
 #     clang under -std=c99 -Wall -Wextra -Werror -pedantic, and as C++ with g++, link
 #     driver.c (built with the project's flags against libpncompiler/libportnet) with each
-#     object and run it at the netlist's values and at other values of Omega; it checks
-#     matrices (also against portnet export --format json), derivatives, the frequency
+#     object and run it at the netlist's values and at other values of Omega (emit-c's range
+#     0 to 100 Hz: its ends, its middle and 10 Hz); it checks matrices (entry by entry, and
+#     also against portnet export --format json), derivatives, the frequency
 #     response (also against portnet sweep's CSV) and discretize (the tolerances and why:
 #     driver.c and docs/CODEGEN.md);
-#  3. refusals: a runtime param that is not affine, two whose product appears, an unknown
-#     one, a bad NAME, no -o; a failed run leaves the previous NAME.h in place;
+#  3. refusals: a runtime param that is not affine (an inverse, a square however small
+#     against its matrix), two whose product appears, an unknown one, a range that is wrong,
+#     a bad NAME, no -o; a failed run leaves the previous NAME.h in place; acceptances: an
+#     affine param with noisy tiny entries, a stated range recorded in the header;
 #  4. examples/harmonic.c against tests/codegen/harmonic.expected (numbers to rtol 1e-9);
 #  5. the template of the evaluation code, compiler/templates/evaluation.c, on its own: as it
 #     is and with its placeholder name replaced, with gcc, clang and g++ as in 2; and
@@ -47,7 +50,7 @@ job() {
 
 # ---- 1. golden text --------------------------------------------------------------------------
 golden() {
-	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/small" --runtime-param Omega || { fail "emit-c small.pn"; return; }
+	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/small" --runtime-param Omega > /dev/null || { fail "emit-c small.pn"; return; }
 	for ext in h c; do
 		expected=tests/codegen/small.$ext.expected
 		if [ "$UPDATE" = --update ]; then cp "$OUT/small.$ext" "$expected"; fi
@@ -70,8 +73,9 @@ model() {
 	shift 5
 	upper=$(echo "$name" | tr a-z A-Z)
 	runtime= define=
-	[ "$param" != - ] && runtime="--runtime-param $param" define="-DCG_PARAM=$param"
-	"$PORTNET" emit-c "$netlist" -o "$OUT/$name" $runtime || { fail "emit-c $netlist"; return; }
+	# the range the driver's values span (0 to 100 of the param's declared unit, Hz for Omega)
+	[ "$param" != - ] && runtime="--runtime-param $param=0:100" define="-DCG_PARAM=$param"
+	"$PORTNET" emit-c "$netlist" -o "$OUT/$name" $runtime > /dev/null || { fail "emit-c $netlist"; return; }
 	gcc $STRICT -c "$OUT/$name.c" -o "$OUT/$name.gcc.o" || { fail "gcc $name.c"; return; }
 	clang $STRICT $SANITIZE -c "$OUT/$name.c" -o "$OUT/$name.clang.o" || { fail "clang $name.c"; return; }
 	g++ -x c++ -std=c++11 -Wall -Wextra -Werror -pedantic -fsyntax-only "$OUT/$name.c" ||
@@ -118,11 +122,40 @@ refuse() {
 	pass
 }
 
+# accept STDOUT-START ARGS...: portnet exits 0 and its stdout starts with STDOUT-START
+accept() {
+	expected=$1
+	shift
+	actual=$("$PORTNET" "$@" 2>&1)
+	case $actual in
+	"$expected"*) pass;;
+	*) fail "portnet $*: $actual";;
+	esac
+}
+
 refusals() {
 	refuse 1 tests/codegen/not_affine.expected emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param J_rock
 	refuse 1 tests/codegen/cross_term.expected emit-c tests/codegen/small.pn -o "$OUT/x" \
 		--runtime-param Omega --runtime-param k_rock
 	refuse 1 tests/codegen/unknown_param.expected emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param omega
+	# entry by entry (issue 12): w_des enters pointing.pn's A as w_des^2 (2.5e-7 against A's
+	# 1.7e8); a tilt stiffness that enters squared, 1e-15 of its matrices' largest entries
+	refuse 1 tests/codegen/w_des.expected emit-c netlists/pointing.pn -o "$OUT/x" --runtime-param w_des \
+		--param w_des=5e-4rad/s
+	refuse 1 tests/codegen/squared_stiffness.expected emit-c tests/codegen/squared_stiffness.pn -o "$OUT/x" \
+		--runtime-param k_tilt
+	# z_des enters kd affinely; its entries of 1e-17, cancellation residue, pass on their
+	# measured noise; Omega over a stated range
+	accept "z_des: affine over 0.35 to 1.05 (the default range" emit-c netlists/pointing.pn -o "$OUT/zdes" \
+		--runtime-param z_des
+	accept "Omega: affine over 0 Hz to 100 Hz" emit-c netlists/pointing.pn -o "$OUT/omega" --runtime-param Omega=0:100Hz
+	grep -q '^#define OMEGA_MAX_Omega 628.31853071795865$' "$OUT/omega.h" || fail "omega.h does not record the range"
+	# the range: outside p0, the wrong unit (exit 1); its shape, MIN >= MAX, nan (exit 2)
+	refuse 1 tests/codegen/range_outside.expected emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param Omega=60:100
+	refuse 1 - emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param Omega=0:1kg
+	for bad in Omega=100:0 Omega=0:50:100 Omega=: Omega=0:nan Omega=; do
+		refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/x" --runtime-param $bad
+	done
 	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/int" --runtime-param Omega
 	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/2small"
 	refuse 2 - emit-c tests/codegen/small.pn
@@ -149,7 +182,7 @@ same_numbers() {
 }
 
 example() {
-	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$OUT/rwa_sc" --runtime-param Omega ||
+	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$OUT/rwa_sc" --runtime-param Omega > /dev/null ||
 		{ fail "emit-c for the example"; return; }
 	gcc $STRICT -I"$OUT" examples/harmonic.c "$OUT/rwa_sc.c" -lm -o "$OUT/harmonic" || { fail "building examples/harmonic.c"; return; }
 	"$OUT/harmonic" > "$OUT/harmonic.out" || { fail "examples/harmonic failed"; return; }
@@ -197,13 +230,13 @@ template() {
 
 job golden golden
 driver_object || fail "compiling tests/codegen/driver.c"
-job small model tests/codegen/small.pn small Omega d T 0 10 100
-job rwa model netlists/rwa.pn rwa Omega d F 0 10 100
+job small model tests/codegen/small.pn small Omega d T 0 10 50 100
+job rwa model netlists/rwa.pn rwa Omega d F 0 10 50 100
 wait
-job rwa_isolator model netlists/rwa_isolator.pn rwa_isolator Omega d F 0 10 100
-job rwa_on_spacecraft model netlists/rwa_on_spacecraft.pn rwa_on_spacecraft Omega d acc 0 10 100
+job rwa_isolator model netlists/rwa_isolator.pn rwa_isolator Omega d F 0 10 50 100
+job rwa_on_spacecraft model netlists/rwa_on_spacecraft.pn rwa_on_spacecraft Omega d acc 0 10 50 100
 wait
-job rwa_isolator_on_spacecraft model netlists/rwa_isolator_on_spacecraft.pn rwa_isolator_on_spacecraft Omega d acc 0 10 100
+job rwa_isolator_on_spacecraft model netlists/rwa_isolator_on_spacecraft.pn rwa_isolator_on_spacecraft Omega d acc 0 10 50 100
 job spacecraft model netlists/spacecraft.pn spacecraft - T acc
 wait
 job refusals refusals
