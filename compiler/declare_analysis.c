@@ -9,7 +9,8 @@
  *   analysis campbell NAME { vary; [band]; [set...]; [output]; [plot] }
  *   analysis pointing NAME { from; to; freq; coefficients; normalisation; eps_max; [t_delta];
  *                            [speed]; [vary]; [output]; [plot] }
- *   analysis harmonic NAME { from; to; Us; Ud; [alpha_z]; vary; [output]; [plot] } */
+ *   analysis harmonic NAME { from; to; Us; Ud; [alpha_z]; vary; [output]; [plot] }
+ * and in every kind, for `portnet test`: [golden]; [rtol]; [atol]; [golden_every]. */
 #include "declare_analysis.h"
 
 #include <math.h>
@@ -260,13 +261,43 @@ static int read_set(Resolver *r, BlockValues *bv, LocalField *q)
 	return 0;
 }
 
+/* rtol = R; atol = A;  a tolerance of portnet test: finite, not negative */
+static int read_tolerance(Resolver *r, BlockValues *bv, LocalField *f)
+{
+	Analysis *a = bv->target;
+	double v = f->value.v[0];
+	if (!(v >= 0.0) || isinf(v)) {
+		diag_error(r->diag, &f->loc, "%s: %s must be a finite number >= 0", bv->what, f->name);
+		return -1;
+	}
+	if (!strcmp(f->name, "rtol")) {
+		a->rtol = v;
+		a->has_rtol = 1;
+	} else {
+		a->atol = v;
+		a->has_atol = 1;
+	}
+	return 0;
+}
+
+/* golden_every = N;  the golden keeps rows 1, 1 + N, 1 + 2N, ... of the result */
+static int read_golden_every(Resolver *r, BlockValues *bv, LocalField *f)
+{
+	Analysis *a = bv->target;
+	return whole_number(r, bv, f->item->value, "golden_every", 1, 1000000, &a->golden_every);
+}
+
 /* ---- the kinds ------------------------------------------------------------------------------ */
 #define FROM {"from", "an input of the netlist", 0, 0, 1, FIELD_NAME, NULL}
 #define TO {"to", "an output of the netlist", 0, 0, 1, FIELD_NAME, NULL}
 #define FREQ {"freq", "log(START, STOP, N) or lin(START, STOP, N)", 0, 0, 1, FIELD_FORM, read_freq}
 #define VARY(required) {"vary", "vary PARAM = START : STEP : STOP;", 0, 0, required, FIELD_QUALIFIED, read_vary}
 #define SET {"set", "set PARAM = VALUE;", 0, 0, 0, FIELD_QUALIFIED, read_set}
-#define FILES {"output", "NAME.csv", 0, 0, 0, FIELD_FILE, NULL}, {"plot", "NAME.svg", 0, 0, 0, FIELD_FILE, NULL}
+#define FILES {"output", "NAME.csv", 0, 0, 0, FIELD_FILE, NULL}, {"plot", "NAME.svg", 0, 0, 0, FIELD_FILE, NULL}, GOLDEN
+/* portnet test: the golden file and its tolerances (atol in the units of the CSV's columns,
+ * which are SI and Hz: any dimension) */
+#define GOLDEN {"golden", "NAME.csv", 0, 0, 0, FIELD_FILE, NULL}, {"rtol", "1", 1, 1, 0, FIELD_VALUE, read_tolerance}, \
+	{"atol", "*", 1, 1, 0, FIELD_VALUE, read_tolerance}, {"golden_every", "1", 1, 1, 0, FIELD_FORM, read_golden_every}
 
 /* Table order is the order of the checks, hence of the messages. */
 static const FieldSpec sweep_fields[] = {
@@ -418,6 +449,11 @@ int declare_analysis_block(Resolver *r, Scope *s, const Block *b)
 	const LocalField *output = fields_get(bv, "output"), *plot = fields_get(bv, "plot");
 	a.output = text(bv, "output");
 	a.plot = text(bv, "plot");
+	a.golden = text(bv, "golden");
+	if (a.golden)
+		a.golden_loc = fields_get(bv, "golden")->loc;
+	if (!a.golden_every)
+		a.golden_every = 1;
 	if (output)
 		a.output_loc = output->loc;
 	if (plot)

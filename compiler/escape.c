@@ -187,3 +187,17 @@ void escape_c_comment(FILE *fp, const char *s)
 		}
 	}
 }
+
+void escape_xml(FILE *fp, const char *s)
+{
+	while (*s) {
+		unsigned char c = (unsigned char)*s;
+		const char *entity = c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '"' ? "&quot;"
+		                   : c == '\'' ? "&apos;" : c == '\t' ? "&#9;" : c == '\n' ? "&#10;" : c == '\r' ? "&#13;" : NULL;
+		if (entity) {
+			fputs(entity, fp);
+			s++;
+		} else
+			put_shown(fp, &s);   /* other control characters cannot appear in XML 1.0 at all */
+	}
+}

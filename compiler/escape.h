@@ -45,6 +45,12 @@ void escape_json(FILE *fp, const char *s);
  * Other bytes pass through: CSV has no escapes. */
 void escape_csv(FILE *fp, const char *s);
 
+/* Text for an XML 1.0 element or attribute value (either quote): & < > " ' as entities, tab,
+ * line feed and carriage return as character references (kept even in an attribute); the other
+ * control characters, which XML 1.0 cannot hold even as references, and invalid UTF-8 are
+ * shown as \ooo. (JUnit reports, cli_test.c.) */
+void escape_xml(FILE *fp, const char *s);
+
 /* A C string literal, quotes included: " and \ escaped, every byte outside printable ASCII as
  * a three-digit octal escape (so a following digit cannot join it), and ? after ? as \? (no
  * trigraph such as ??/ can form, even under -trigraphs or -std=c99). */

@@ -212,6 +212,14 @@ typedef struct {
 	int has_speed;
 	double speed;            /* pointing: rad/s */
 	double Us, Ud, alpha_z;  /* harmonic: kg*m, kg*m^2, 1 */
+	/* portnet test (every kind): the golden file (NULL: the output's name), relative to the
+	 * golden folder; the tolerances (has_*: declared, else the test's defaults); the golden
+	 * keeps every golden_every-th row of the result (1: all of them) */
+	const char *golden;
+	Loc golden_loc;
+	int has_rtol, has_atol;
+	double rtol, atol;
+	int golden_every;
 } Analysis;
 
 typedef struct Netlist {

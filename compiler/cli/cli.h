@@ -8,6 +8,7 @@
 
 enum { EXIT_MODEL = 1, EXIT_USAGE = 2 };
 enum { CLI_MAX_OVERRIDES = 64, CLI_MAX_NAME = 128 };   /* --param options, bytes of a name + 1 */
+enum { CLI_MAX_NETLISTS = 256 };                       /* netlists of one `portnet test` */
 
 typedef struct {
 	const char *command;
@@ -24,6 +25,15 @@ typedef struct {
 	const char *plot;            /* --plot FILE.svg */
 	const char *analysis;        /* --analysis NAME: run only that analysis block */
 	const char *rtol, *atol;     /* compare tolerances, as typed */
+	const char *key, *columns;   /* compare: --key COLS, --columns COLS */
+	const char *golden;          /* test: --golden DIR */
+	const char *junit;           /* test: --junit FILE */
+	const char *only;            /* test: --only NAME[,NAME...] */
+	int update;                  /* test: --update */
+	int quiet;                   /* set by `portnet test` for the runs it makes: no report lines,
+	                                no plots (run, pointing) */
+	int n_netlists;              /* test: every netlist named (file is the first) */
+	const char *netlists[CLI_MAX_NETLISTS];
 	int sigma, peak, worst;      /* --sigma, --peak, --worst */
 	int threads;                 /* --threads N; 0: one per online processor */
 	int json;
@@ -42,6 +52,10 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag);
 int cli_campbell(const Options *opt, Arena *arena, Diag *diag);
 int cli_export(const Options *opt, Arena *arena, Diag *diag);
 int cli_compare(const Options *opt, Arena *arena, Diag *diag);
+int cli_test(const Options *opt, Arena *arena, Diag *diag);     /* cli_test.c */
+/* A tolerance as typed (text NULL: fallback) into *out: 0, or -1 after a message naming
+ * what (cli_compare.c; test reads its --rtol and --atol alike). */
+int cli_tolerance(const char *text, const char *what, double fallback, double *out);
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */

@@ -348,7 +348,8 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 		if (status || (k == 0 && open_csv(run, job, varied ? vary.name : NULL, "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n")))
 			return EXIT_MODEL;
 		const char *step = varied ? arena_printf(run->arena, "%s = %.6g %s", vary.name, vary.declared[k], vary.unit ? vary.unit : "(SI)") : "";
-		print_budget(job, &b, step);
+		if (!run->opt->quiet)   /* portnet test compares the CSV and prints its own line */
+			print_budget(job, &b, step);
 		for (int i = 0; i < job->n_freq; i++) {
 			if (varied)
 				fprintf(run->csv.fp, "%.12e,", vary.declared[k]);
@@ -622,6 +623,8 @@ static int run_harmonic(Run *run, const Job *job, const Netlist *first)
 	if (vary_of(run, job, first, &vary) < 0 || open_csv(run, job, job->vary->param->name, "theta_x,theta_y,theta_z\n")
 	    || harmonic_worst(run, job, &vary, &w))
 		return EXIT_MODEL;
+	if (run->opt->quiet)
+		return 0;
 	printf("harmonic '%s': fundamental of eq. 18 (Us %.4g kg*m, Ud %.4g kg*m^2, alpha_z %.3g), %d wheel speeds, "
 	       "%d more resolving the crossings with modes\n",
 	       job->name, job->Us, job->Ud, job->alpha_z, vary.n, w.n_extra);
@@ -653,7 +656,7 @@ static int run_block(Run *run, const Analysis *a, const Netlist *net)
 	}
 	if (outfile_commit(&run->csv))
 		return EXIT_MODEL;
-	const char *plot = run->opt->plot ? run->opt->plot : job.plot;
+	const char *plot = run->opt->quiet ? NULL : run->opt->plot ? run->opt->plot : job.plot;
 	if (plot && strcmp(b->keyword, "harmonic") && plot_write_svg(&run->fig, plot))
 		return EXIT_MODEL;
 	return 0;

@@ -107,6 +107,8 @@ static void files(const Run *run, const Analysis *a, const char **csv, const cha
 		*csv = run->opt->output;
 	if (run->single && run->opt->plot)
 		*svg = run->opt->plot;
+	if (run->opt->quiet)   /* portnet test compares the CSV only */
+		*svg = NULL;
 }
 
 /* After a job: a failed one spoils the figure it shares (drawn at the end); a finished one
@@ -115,7 +117,7 @@ static int job_done(Run *run, const Analysis *a, NamedFigure *named, const char 
 {
 	if (status && named)
 		named->failed = 1;
-	if (!status)
+	if (!status && !run->opt->quiet)
 		printf("%s: wrote %s%s%s\n", a->name, csv, svg ? " (plot " : "", svg ? arena_printf(run->arena, "%s)", svg) : "");
 	return status;
 }

@@ -22,7 +22,8 @@
 enum {
 	OPT_END, OPT_PARAM, OPT_OUTPUT, OPT_PLOT, OPT_VARY, OPT_FORCE, OPT_THREADS, OPT_FORMAT,
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
-	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, N_OPTIONS
+	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
+	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, N_OPTIONS
 };
 
 typedef struct {
@@ -64,6 +65,14 @@ static const OptionDef options[N_OPTIONS] = {
 	[OPT_ANALYSIS] = {"--analysis", "NAME", "only the analysis block NAME", NULL, FIELD(analysis)},
 	[OPT_RTOL] = {"--rtol", "R", "relative tolerance (default 1e-9)", NULL, FIELD(rtol)},
 	[OPT_ATOL] = {"--atol", "A", "absolute tolerance (default 0)", NULL, FIELD(atol)},
+	[OPT_KEY] = {"--key", "COLS", "pair the rows by these columns (Omega,freq_hz), not line by line", NULL, FIELD(key)},
+	[OPT_COLUMNS] = {"--columns", "COLS", "compare only these columns (sigma_1,sigma_2)", NULL, FIELD(columns)},
+	[OPT_GOLDEN] = {"--golden", "DIR", "the folder of the goldens (default: golden/ beside each netlist)", NULL, FIELD(golden)},
+	[OPT_UPDATE] = {"--update", NULL, "write the goldens that are missing or fail, whole or not at all, and say what changed",
+	                NULL, FIELD(update)},
+	[OPT_JUNIT] = {"--junit", "FILE", "also write the results as JUnit XML", NULL, FIELD(junit)},
+	[OPT_ONLY] = {"--only", "NAME", "only the results NAME (an analysis block, or modes; NAME,NAME for several)", NULL,
+	              FIELD(only)},
 	[OPT_RUNTIME_PARAM] = {"--runtime-param", "P[=MIN:MAX]", "keep param P (affine, like Omega) a run-time "
 	                       "parameter over MIN to MAX (default its value -/+ 50 %; repeatable)", set_runtime_param, 0},
 };
@@ -82,7 +91,7 @@ enum { MAX_COMMAND_OPTIONS = 14 };
 typedef struct {
 	const char *name;
 	int (*run)(const Options *, Arena *, Diag *);
-	int n_files;               /* 1: a netlist; 2: compare's two CSV files */
+	int n_files;               /* 1: a netlist; 2: compare's two CSV files; -1: netlists (test) */
 	const char *args;
 	const char *summary;
 	CommandOption options[MAX_COMMAND_OPTIONS];
@@ -113,7 +122,12 @@ static const Command commands[] = {
 	  {OPT_FROM, 0, NULL, "keep only the input group IN"}, {OPT_TO, 0, NULL, "keep only the output group OUT"},
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"compare", cli_compare, 2, "A.csv B.csv", "numeric comparison of two CSV files (a golden test)",
-	 {{OPT_RTOL, 0, NULL, NULL}, {OPT_ATOL, 0, NULL, NULL}}},
+	 {{OPT_RTOL, 0, NULL, NULL}, {OPT_ATOL, 0, NULL, NULL}, {OPT_KEY, 0, NULL, NULL}, {OPT_COLUMNS, 0, NULL, NULL}}},
+	{"test", cli_test, -1, "NETLIST...", "every analysis block (and the modes) against its golden: PASS/FAIL",
+	 {{OPT_GOLDEN, 0, NULL, NULL}, {OPT_UPDATE, 0, NULL, NULL}, {OPT_JUNIT, 0, "FILE.xml", NULL}, {OPT_ONLY, 0, NULL, NULL},
+	  {OPT_RTOL, 0, NULL, "relative tolerance where a block declares none, and of the modes (default 1e-9)"},
+	  {OPT_ATOL, 0, NULL, "absolute tolerance where a block declares none, and of the modes (default 0)"},
+	  {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}}},
 	{"run", cli_run, 1, "FILE", "the netlist's analysis blocks, each writing the files it names",
 	 {{OPT_ANALYSIS, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, NULL, "with --analysis: write its CSV file to FILE instead"},
@@ -355,6 +369,13 @@ static int store(Options *opt, const OptionDef *def, const char *value)
 /* The words after the command are its files. */
 static int add_file(Options *opt, const Command *cmd, const char *word)
 {
+	if (cmd->n_files < 0) {   /* test: any number of netlists; file is the first */
+		if (opt->n_netlists == CLI_MAX_NETLISTS)
+			return usage_error("more than %d netlists", CLI_MAX_NETLISTS);
+		opt->netlists[opt->n_netlists++] = word;
+		opt->file = opt->file ? opt->file : word;
+		return 0;
+	}
 	if (!opt->file)
 		opt->file = word;
 	else if (cmd->n_files == 2 && !opt->file2)
