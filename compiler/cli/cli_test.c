@@ -142,6 +142,7 @@ static void print_result(Result *r)
 	printf("%s %s %s: %s\n", word[r->status], r->netlist, r->name, r->summary);
 	if (r->detail && r->status != RESULT_PASS)
 		printf("  %s\n", r->detail);
+	fflush(stdout);   /* in order with the diagnostics of the runs, on stderr */
 	r->printed = 1;
 }
 
@@ -209,6 +210,7 @@ static int write_golden(Test *t, Result *r, const CsvTable *result, const char *
 		return -1;
 	t->n_written++;
 	printf("UPDATED %s %s: wrote '%s' (%s)\n", r->netlist, r->name, r->golden, why);
+	fflush(stdout);
 	return 0;
 }
 

@@ -1,0 +1,82 @@
+# Mode tables compared as modes, and rows by key (portnet compare and portnet test, csvdiff.c).
+# rwa.pn and rwa_rotated.pn (the same model turned as a whole) have the same modes, but their
+# tables differ in the number of zero-frequency lines (2 and 1) and in the dominant states, so a
+# line-by-line comparison fails; as modes (zero lines left out, frequency and damping compared at
+# rtol 1e-9) they agree, at rest as at speed and for every value of a --vary. A near-degenerate
+# pair listed in the other order still pairs; a damping moved by 1e-6 fails at that mode. Keyed
+# rows: shuffled rows agree by --key, a moved cell is named with its key, a duplicate key and a
+# missing row fail, --columns leaves the other columns alone.
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "compare_modes: $*"; exit 1; }
+P=$PORTNET
+$P modes netlists/rwa.pn --format csv > "$dir/a.csv" && $P modes tests/golden/data/rwa_rotated.pn --format csv > "$dir/b.csv" ||
+	fail "portnet modes failed"
+[ "$(wc -l < "$dir/a.csv")" -eq 8 ] && [ "$(wc -l < "$dir/b.csv")" -eq 7 ] ||
+	fail "the tables must differ in their zero lines (8 and 7 lines): $(wc -l "$dir/a.csv" "$dir/b.csv")"
+$P compare "$dir/a.csv" "$dir/b.csv" > "$dir/out" 2>&1 || fail "the rotated model's modes must compare equal: $(cat "$dir/out")"
+grep -q "0 cells of 10 numbers differ: none (rtol 1e-09, atol 0); compared as modes" "$dir/out" &&
+	grep -q "rigid-body lines (frequency within atol of 0) left out: 2 here, 1 in" "$dir/out" ||
+	fail "as modes, 10 numbers and the zero lines counted: $(cat "$dir/out")"
+$P compare "$dir/a.csv" "$dir/b.csv" --key mode > /dev/null 2>&1 && fail "line by line (--key mode) the tables must differ"
+# the same under a --vary, one group of modes per value
+$P modes netlists/rwa.pn --vary Omega=0Hz:25Hz:50Hz --format csv > "$dir/va.csv" &&
+	$P modes tests/golden/data/rwa_rotated.pn --vary Omega=0Hz:25Hz:50Hz --format csv > "$dir/vb.csv" || fail "modes --vary failed"
+$P compare "$dir/va.csv" "$dir/vb.csv" > "$dir/out" 2>&1 && grep -q "0 cells of 30 numbers differ" "$dir/out" ||
+	fail "the rotated model's modes under --vary: $(cat "$dir/out")"
+# portnet test: the rotated model against the golden of the unrotated one.
+mkdir "$dir/golden" && cp "$dir/a.csv" "$dir/golden/rwa_rotated.modes.csv"
+$P test tests/golden/data/rwa_rotated.pn --only modes --golden "$dir/golden" > "$dir/out" 2>&1 &&
+	grep -q "^PASS tests/golden/data/rwa_rotated.pn modes: 10 numbers as modes agree (rtol 1e-09, atol 0);.*rigid-body lines left out: 1 now, 2 in the golden$" "$dir/out" ||
+	fail "portnet test of the rotated model: $(cat "$dir/out")"
+# A near-degenerate pair (1e-10 apart) in the other order pairs by damping.
+cat > "$dir/pair_a.csv" <<'CSV'
+mode,freq_hz,damping,dominant,cond
+1,0.000000000000e+00,0.000000000000e+00,a,1
+2,1.000000000000e+02,1.000000000000e-03,a,1
+3,1.000000000100e+02,2.000000000000e-03,b,1
+4,2.000000000000e+02,3.000000000000e-03,c,1
+CSV
+cat > "$dir/pair_b.csv" <<'CSV'
+mode,freq_hz,damping,dominant,cond
+1,1.000000000000e+02,2.000000000000e-03,b,1
+2,1.000000000100e+02,1.000000000000e-03,a,1
+3,2.000000000000e+02,3.000000000000e-03,c,1
+CSV
+$P compare "$dir/pair_a.csv" "$dir/pair_b.csv" > "$dir/out" 2>&1 || fail "a swapped near-degenerate pair must pair: $(cat "$dir/out")"
+sed 's/^2,1.000000000100e+02,1.000000000000e-03/2,1.000000000100e+02,1.000001000000e-03/' "$dir/pair_b.csv" > "$dir/pair_c.csv"
+$P compare "$dir/pair_a.csv" "$dir/pair_c.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "pair_a.csv:3: error: worst cell, column 3 (damping), mode 2: 1.000000000000e-03 here, 1.000001000000e-03 in '.*pair_c.csv' (line 3)" "$dir/err" &&
+	grep -q "1 cell of 6 numbers differ" "$dir/err" || fail "a damping moved by 1e-6 must fail at mode 2: $(cat "$dir/err")"
+head -4 "$dir/pair_a.csv" > "$dir/pair_short.csv"
+$P compare "$dir/pair_a.csv" "$dir/pair_short.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "pair_a.csv:5: error: mode 4 (2.000000000000e+02 Hz) has no partner" "$dir/err" ||
+	fail "a missing mode must fail, named: $(cat "$dir/err")"
+# Keyed rows.
+cat > "$dir/s.csv" <<'CSV'
+Omega,freq_hz,sigma_1,sigma_2
+1.0e+01,1.0e+00,3.0e-04,2.0e-04
+1.0e+01,2.0e+00,3.5e-04,2.5e-04
+2.0e+01,1.0e+00,4.0e-04,3.0e-04
+2.0e+01,2.0e+00,4.5e-04,3.5e-04
+CSV
+{ head -1 "$dir/s.csv"; tail -n +2 "$dir/s.csv" | sort -r; } > "$dir/shuffled.csv"
+$P compare "$dir/s.csv" "$dir/shuffled.csv" > /dev/null 2>&1 && fail "shuffled rows differ line by line"
+$P compare "$dir/s.csv" "$dir/shuffled.csv" --key Omega,freq_hz > "$dir/out" 2>&1 &&
+	grep -q "0 cells of 16 numbers differ: none (rtol 1e-09, atol 0); rows paired by key" "$dir/out" ||
+	fail "shuffled rows agree by key: $(cat "$dir/out")"
+sed 's/4.0e-04,3.0e-04/4.0e-04,3.1e-04/' "$dir/shuffled.csv" > "$dir/moved.csv"
+$P compare "$dir/s.csv" "$dir/moved.csv" --key Omega,freq_hz 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "s.csv:4: error: worst cell, column 4 (sigma_2), Omega=2.0e+01, freq_hz=1.0e+00: 3.000000000000e-04 here, 3.100000000000e-04" "$dir/err" &&
+	grep -q "1 cell of 16 numbers differ" "$dir/err" || fail "a moved cell, named by its key: $(cat "$dir/err")"
+$P compare "$dir/s.csv" "$dir/moved.csv" --key Omega,freq_hz --columns sigma_1 > "$dir/out" 2>&1 &&
+	grep -q "0 cells of 4 numbers differ" "$dir/out" || fail "--columns sigma_1 leaves sigma_2 alone: $(cat "$dir/out")"
+$P compare "$dir/s.csv" "$dir/moved.csv" --columns sigma_3 2> "$dir/err"
+[ $? -eq 2 ] && grep -q "has no column 'sigma_3'" "$dir/err" || fail "an unknown column is bad usage: $(cat "$dir/err")"
+$P compare "$dir/s.csv" "$dir/s.csv" --key Omega 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "the key Omega=1.0e+01 is not unique" "$dir/err" || fail "a duplicate key must fail: $(cat "$dir/err")"
+head -4 "$dir/shuffled.csv" > "$dir/three.csv"
+$P compare "$dir/s.csv" "$dir/three.csv" --key Omega,freq_hz 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "s.csv:2: error: the row Omega=1.0e+01, freq_hz=1.0e+00 has no partner" "$dir/err" ||
+	fail "a missing row must fail, named: $(cat "$dir/err")"
+exit 0
