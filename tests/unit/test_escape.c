@@ -125,6 +125,18 @@ static void test_csv(void **state)
 	expect(escape_csv, "", "");
 }
 
+/* XML 1.0 (section 2.4, 2.2): & < > " ' as entities; tab, LF, CR as references (an attribute
+ * value would normalise them to spaces); other C0 characters are not Chars at all. */
+static void test_xml(void **state)
+{
+	(void)state;
+	expect(escape_xml, "a<b>&c\"d'e", "a&lt;b&gt;&amp;c&quot;d&apos;e");
+	expect(escape_xml, "tab\tlf\ncr\r", "tab&#9;lf&#10;cr&#13;");
+	expect(escape_xml, "x\001y\037z", "x\\001y\\037z");
+	expect(escape_xml, "caf\xc3\xa9 \xff \xef\xbf\xbe", "caf\xc3\xa9 \\377 \\357\\277\\276");
+	expect(escape_xml, "]]>", "]]&gt;");
+}
+
 static void test_c_string(void **state)
 {
 	(void)state;
@@ -213,6 +225,7 @@ int main(void)
 		cmocka_unit_test(test_octave_comment),
 		cmocka_unit_test(test_json),
 		cmocka_unit_test(test_csv),
+		cmocka_unit_test(test_xml),
 		cmocka_unit_test(test_c_string),
 		cmocka_unit_test(test_c_comment),
 		cmocka_unit_test(test_c_compiled),
