@@ -5,6 +5,7 @@
 # --update writes only what failed, and then it passes; --only, a missing golden, two results
 # with one golden, a golden that is the netlist (refused), and JUnit of hostile names.
 case $PORTNET in /*) ;; *) PORTNET=$(pwd)/$PORTNET ;; esac
+root=$(pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "test_command: $*"; exit 1; }
@@ -78,6 +79,16 @@ sed 's/  rtol = 1e-8;/  rtol = 1e-8; golden = "..\/self.pn";/' mount.pn > self.p
 cp self.pn "$dir/self.before"
 "$PORTNET" test self.pn --only base_x --update > "$dir/out" 2>&1
 [ $? -eq 1 ] && cmp -s self.pn "$dir/self.before" || fail "--update must not write over the netlist: $(cat "$dir/out")"
+# A pointing block: its CSV is the one portnet run writes, and no budget report is printed.
+cd "$root" || exit 1
+"$PORTNET" test tests/golden/data/pointing_zero_coefficients.pn --golden "$dir/pz" --update > "$dir/out" 2>&1 &&
+	"$PORTNET" test tests/golden/data/pointing_zero_coefficients.pn --golden "$dir/pz" > "$dir/out" 2>&1 ||
+	fail "a pointing block: $(cat "$dir/out")"
+grep -q "^PASS tests/golden/data/pointing_zero_coefficients.pn rpe: " "$dir/out" && ! grep -q "axis\|^pointing" "$dir/out" ||
+	fail "a pointing block passes, quietly: $(cat "$dir/out")"
+"$PORTNET" run tests/golden/data/pointing_zero_coefficients.pn --analysis rpe -o "$dir/rpe.csv" > /dev/null 2>&1 &&
+	cmp -s "$dir/rpe.csv" "$dir/pz/rpe.csv" || fail "the pointing golden is not what portnet run writes"
+cd "$dir/project" || exit 1
 # JUnit escapes what a name holds: & < > " ' and a control character.
 hostile=$(printf 'a&b<c>"d'"'"'\001.pn')
 sed 's/^param c = 40 N\*s\/m;/param c = 41 N*s\/m;/' mount.pn > "$hostile"
