@@ -13,7 +13,7 @@ dir=$BUILD/bench
 mkdir -p "$dir"
 net=netlists/rwa_isolator_on_spacecraft.pn
 cc -std=c11 -D_POSIX_C_SOURCE=200809L -O2 -Iruntime -Icompiler -Icompiler/cli -o "$dir/sweep_bench" \
-	bench/sweep_bench.c "$BUILD/libpncli.a" "$BUILD/libpncompiler.a" "$BUILD/libportnet.a" -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig -llapacke -llapack -lblas -lm -pthread
+	bench/sweep_bench.c "$BUILD/libpncli.a" "$BUILD/libpncompiler.a" "$BUILD/libportnet.a" -lslicot -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig -llapacke -llapack -lblas -lm -pthread
 "$dir/sweep_bench" "$net" 2000 2 | tee "$dir/sweep_bench.txt"
 if ! command -v octave-cli > /dev/null 2>&1 || ! octave-cli --no-gui --eval "pkg load control" > /dev/null 2>&1; then
 	echo "octave-cli with the control package is not installed: the Octave sigma() comparison is skipped"

@@ -50,7 +50,8 @@ enum {
 	PN_ESINGULAR = 2,   /* D block of an inverted channel is singular (rcond below tolerance) */
 	PN_EILLPOSED = 3,   /* interconnection: I - D M is singular (algebraic loop with no solution) */
 	PN_ELAPACK = 4,     /* a LAPACK routine reported failure (e.g. dgeev did not converge) */
-	PN_EPOLE = 5        /* a frequency lies on (or numerically at) a pole */
+	PN_EPOLE = 5,       /* a frequency lies on (or numerically at) a pole */
+	PN_ECERT = 6        /* a mu certificate fails its check (pn_mu_certify) */
 };
 
 const char *pn_strerror(int status);
@@ -398,6 +399,187 @@ int pn_extremum_max(pn_extremum_fn f, void *ctx, const pn_extremum_opts *opts, i
  * response: center Im lambda, half_width |Re lambda|. */
 #define PN_RESONANCE_POINTS 11
 int pn_resonance_points(double center, double half_width, double lo, double hi, double *points);
+
+/* ---- structured singular value and worst-case gain (mu.c, mu_descent.c, mu_upper.c,
+ * mu_lower.c, mu_slicot.c, mu_worst.c, mu_worst_lower.c; docs/ROBUST.md) -------------------
+ * The loop is w = Delta z, z = M w. Delta = blockdiag(Delta_1, ..., Delta_m), in the order of
+ * the blocks given, block k of size r_k:
+ *   PN_MU_REAL     delta_k I_{r_k}, delta_k real (a repeated real scalar: an uncertain param)
+ *   PN_MU_COMPLEX  delta_k I_{r_k}, delta_k complex (a repeated complex scalar)
+ *   PN_MU_FULL     a full complex r_k x r_k block (unmodelled dynamics, a performance block)
+ * n = r_1 + ... + r_m. mu(M) = 1 / min{ sigma_max(Delta) : Delta structured, det(I - M Delta)
+ * = 0 } (0 when no structured Delta makes I - M Delta singular).
+ * Matrices are complex, interleaved, column-major as in the frequency response section: M
+ * (n x n) element (i, j) is M[2 (i + n j)] + j M[2 (i + n j) + 1]; leading dimension n.
+ *
+ * Certificate (Fan, Tits & Doyle 1991; Young, Newlin & Doyle 1995): beta with D, G (n x n,
+ * same layout) such that
+ *     M^H D M + j (G M - M^H G) - beta^2 D  <=  0                                  (LMI)
+ * where D is Hermitian positive definite and G Hermitian, both block-diagonal in the
+ * structure: on a PN_MU_REAL block D_k and G_k are any Hermitian r_k x r_k blocks; on a
+ * PN_MU_COMPLEX block D_k is any Hermitian positive definite r_k x r_k block and G_k = 0; on a
+ * PN_MU_FULL block D_k = d_k I (d_k > 0) and G_k = 0; every entry outside the diagonal
+ * blocks is 0. (LMI) implies mu(M) <= beta: a bound, whatever the optimiser did, once it is
+ * checked. "Certified" means: pn_mu_certify accepted it. Every upper bound these functions
+ * return has been through pn_mu_certify (or, for a gain, pn_worst_gain_certify) before it
+ * is returned.
+ * Threads: every pn_mu_* and pn_worst_* call uses LAPACK (zheevd; zgesvd, zgeev, zpotrf,
+ * zgetrf and SLICOT's AB13MD as stated below), so the rule of the LAPACK list at the top of
+ * this header applies to them. They keep no state between calls. */
+
+enum { PN_MU_REAL = 1, PN_MU_COMPLEX = 2, PN_MU_FULL = 3 };
+
+typedef struct {
+	int type;   /* PN_MU_REAL, PN_MU_COMPLEX or PN_MU_FULL */
+	int size;   /* r_k >= 1 */
+} pn_mu_block;
+
+/* A certificate. D and G are the caller's, 2 n^2 doubles each (n x n complex). */
+typedef struct {
+	double beta;
+	double *D, *G;
+} pn_mu_cert;
+
+/* How far above the claimed beta pn_mu_certify may move it to absorb rounding: a
+ * certificate tight to the last bit (beta = sigma_max for one full block) has lambda_max of
+ * (LMI) at 0 up to rounding, and is accepted at beta (1 + PN_MU_CERT_SLACK) at most. */
+#define PN_MU_CERT_SLACK 1e-8
+
+/* Options; NULL means every field 0 (the defaults). */
+typedef struct {
+	int method;       /* PN_MU_METHOD_*: the upper-bound optimiser */
+	int warm;         /* 1: cert->D and cert->G on entry hold a start (a certificate of a
+	                     nearby matrix: the previous frequency); 0: start from scratch */
+	int max_iter;     /* optimiser iterations at most; 0: 300 */
+	unsigned seed;    /* the random starts and samples of the lower bounds (reproducible) */
+	int samples;      /* pn_worst_gain_lower: random points in the box; 0: 64 */
+	int vertices_log2;/* pn_worst_gain_lower: all 2^k vertices when k <= this (at most 16);
+	                     0: 10. Beyond, 2^this vertices at random */
+} pn_mu_opts;
+
+enum {
+	PN_MU_METHOD_AUTO = 0,   /* own D-G descent (mu_upper.c) for every structure */
+	PN_MU_METHOD_OWN = 1,    /* the same, explicitly */
+	PN_MU_METHOD_SLICOT = 2  /* SLICOT AB13MD (Fan-Tits-Doyle), which takes real blocks of
+	                            size 1 and PN_MU_FULL blocks only (PN_EARG otherwise): the
+	                            cross-check of the own optimiser; its D, G still go through
+	                            pn_mu_certify */
+};
+
+/* Doubles of work that any pn_mu_* call on this structure needs (pn_mu_upper with
+ * PN_MU_METHOD_SLICOT included); 0 for an invalid structure. work may also be NULL in every
+ * call: it is then allocated and freed (PN_ENOMEM when that fails). */
+size_t pn_mu_work_size(int n_blocks, const pn_mu_block *blocks);
+
+/* The independent check of a certificate. Checks, in this order and exactly (bit for bit):
+ * the structure of D and G (zero outside the blocks, Hermitian, d_k I on full blocks,
+ * G = 0 off the real blocks); D > 0 (each block's smallest eigenvalue, zheevd, above its
+ * rounding margin); then (LMI) at beta: H = the left side is formed in double precision,
+ * congruence-scaled by S = diag(2^-e_i) (e_i = round(log2 D_ii / 2): exact, so H <= 0 iff
+ * S H S <= 0), and its largest eigenvalue (zheevd) must satisfy
+ *     lambda_max(S H S) + margin <= 0,
+ *     margin = 4 (n + 2) eps || S (|M|^T|D||M| + |G||M| + (|G||M|)^T + beta^2|D|) S ||_F
+ *              + 2 n eps ||S H S||_F
+ * (the first term bounds the rounding of forming H entry by entry, the second zheevd's
+ * backward error; eps = DBL_EPSILON). When the test fails by less than the slack, beta is
+ * raised to the smallest value that the eigenvalues say passes, at most
+ * beta (1 + PN_MU_CERT_SLACK), and the whole test is run again there.
+ * PN_OK: *beta_checked (>= cert->beta) is a proven upper bound of mu(M). PN_ECERT: the
+ * certificate is wrong (structure, D not positive definite, or the LMI fails), and
+ * *beta_checked is INFINITY. PN_EARG for a bad structure, NULL, a non-finite entry or a
+ * negative beta; PN_ELAPACK when zheevd fails. */
+int pn_mu_certify(int n_blocks, const pn_mu_block *blocks, const double *M,
+                  const pn_mu_cert *cert, double *beta_checked, double *work);
+
+/* An upper bound of mu(M) with its certificate: cert->beta, cert->D, cert->G are written,
+ * and cert->beta is the bound pn_mu_certify returned for them (certified). The scalings are
+ * searched over D diagonal (d_i per index on scalar blocks, d_k I on full blocks) and G
+ * diagonal real: a subset of the admissible ones, so the bound is valid, possibly not the
+ * least one the full D-G set gives (see docs/ROBUST.md). When the search's certificate fails
+ * the check at beta (1 + r) for every r of 0, 1e-9, 1e-8, .., 1e-3 (a certificate at the
+ * edge of the scalings' range is tight only to what forming the LMI rounds), the unscaled
+ * one (D = I, G = 0, beta = sigma_max(M)) is certified instead. Statuses as
+ * pn_mu_certify's; PN_ECERT only when no certificate passed. */
+int pn_mu_upper(int n_blocks, const pn_mu_block *blocks, const double *M,
+                const pn_mu_opts *opts, pn_mu_cert *cert, double *work);
+
+/* A lower bound of mu(M), attained: *lower = 1 / sigma_max(Delta) for the structured Delta
+ * written to delta (n x n complex, 2 n^2 doubles; may be NULL) at which I - M Delta is
+ * singular, checked: sigma_min(I - M Delta) <= PN_MU_LOWER_TOL (1 + ||M||_2 ||Delta||_2)
+ * (zgesvd). scalars (2 n_blocks doubles, interleaved; may be NULL) receives each scalar
+ * block's delta_k (real blocks: imaginary part 0) and 0 for full blocks. When no such Delta
+ * was found, *lower = 0 (a valid bound) and delta, scalars are 0. Method: a power iteration
+ * of Young & Doyle's kind for mixed mu (mu_lower.c) from opts->seed's starts. Real mu is not
+ * continuous in M: on a purely real structure a complex M generically has real mu 0, and 0
+ * is then the right answer. */
+#define PN_MU_LOWER_TOL 1e-8
+int pn_mu_lower(int n_blocks, const pn_mu_block *blocks, const double *M,
+                const pn_mu_opts *opts, double *lower, double *delta, double *scalars,
+                double *work);
+
+/* ---- worst-case gain over a box of real parameters (mu_worst.c, mu_worst_lower.c) ----
+ * M = [M11 M12; M21 M22] at one frequency: (n + n_out) x (n + n_in) complex, interleaved,
+ * column-major, leading dimension n + n_out; M11 is n x n with n = sum of the block sizes,
+ * M22 (n_out x n_in) the nominal response from the n_in inputs to the n_out outputs. The
+ * uncertain response at Delta (the structure's blocks; for parameters all PN_MU_REAL with
+ * delta_k in [-1, 1]) is
+ *     Fu(M, Delta) = M22 + M21 Delta (I - M11 Delta)^-1 M12,
+ * and its gain sigma_max(Fu) (|Fu| for n_out = n_in = 1, one channel).
+ *
+ * The upper bound gamma: sigma_max(Fu(M, Delta)) <= gamma for every structured Delta with
+ * sigma_max(Delta) < 1 (every delta in the open box (-1, 1)^m, and by continuity in the
+ * closed one wherever I - M11 Delta stays invertible), and I - M11 Delta is invertible
+ * there. By the main loop theorem it is certified as mu of the augmented problem: with
+ * p = max(n_out, n_in), the square matrix of order N = n + p
+ *     M_gamma = [M11  M12; M21/gamma  M22/gamma]   padded with zero rows (n_out < n_in) or
+ *               zero columns (n_in < n_out) of the performance part to N x N,
+ * and the structure (blocks, then one PN_MU_FULL block of size p), the certificate is
+ * (beta = 1, D, G) for M_gamma (N x N each; D's last block is gamma^2 I, G's 0): what
+ * pn_mu_certify accepts. pn_worst_gain_certify does that construction and check. */
+
+/* Doubles of work for pn_worst_gain_upper, _lower and _certify on this problem; 0 for an
+ * invalid one. work may be NULL as for pn_mu_* (allocated and freed). */
+size_t pn_worst_work_size(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in);
+
+/* Checks that (1, cert->D, cert->G) certifies gamma (cert->beta is ignored): builds M_gamma
+ * and calls pn_mu_certify on it. When the check passes at 1 (1 + s) only (s <= the slack),
+ * gamma is raised to the value at which it passes at 1 exactly, and checked again there.
+ * PN_OK: *gamma_checked (>= gamma) is a proven bound of the gain. PN_ECERT otherwise
+ * (*gamma_checked = INFINITY). gamma must be finite and > 0. */
+int pn_worst_gain_certify(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in,
+                          const double *M, double gamma, const pn_mu_cert *cert,
+                          double *gamma_checked, double *work);
+
+/* The least gamma the search finds with its certificate: *gamma is what
+ * pn_worst_gain_certify returned for (gamma, cert), so certified; cert->D and cert->G
+ * (N x N, N = n + max(n_out, n_in)) are written and cert->beta = 1. The scalings: D diagonal
+ * as for pn_mu_upper on the parameter blocks, G diagonal real; gamma is minimised directly
+ * (the LMI is linear in D, G and gamma^2: one Schur complement per step, no bisection).
+ * When robust stability itself cannot be certified (mu of M11 not below 1 by the same
+ * scalings: the box may contain a singular point), *gamma = INFINITY, cert->beta = INFINITY,
+ * and PN_OK is returned: an infinite bound is the honest answer there. PN_ECERT (gamma
+ * INFINITY) when the search's certificate fails the check even at gamma (1 + 1e-3). The
+ * search keeps a relative margin of 1e-7 of robust stability (mu_descent.c), and the
+ * certified gamma may sit up to 1e-5 above the least one the scalings reach where that is
+ * approached only as a d_i -> 0 (a parameter whose worst value is inside its range:
+ * measured on the mass-spring-damper of tests/unit/test_mu_worst.c). opts->warm: cert
+ * holds the scalings of a previous successful call on the same structure (the previous
+ * frequency's); a cert with beta INFINITY is not a start. */
+int pn_worst_gain_upper(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in,
+                        const double *M, const pn_mu_opts *opts, double *gamma,
+                        pn_mu_cert *cert, double *work);
+
+/* An attained gain: *gain = sigma_max(Fu(M, Delta)) at the deltas written to deltas
+ * (n_blocks values in [-1, 1]), which are the best of: every vertex of the box (2^m of them
+ * for m <= opts->vertices_log2, else that many at random), the centre, opts->samples uniform
+ * random points (seeded: reproducible), then a local search (coordinate steps, halved when
+ * nothing improves) from the best of those. Every block must be PN_MU_REAL (PN_EARG
+ * otherwise). *gain <= the certified upper bound always (a test). PN_EILLPOSED when a
+ * visited point makes I - M11 Delta singular (rcond below PN_RCOND_TOL): deltas then holds
+ * that point and *gain = INFINITY (the box is not robustly stable). */
+int pn_worst_gain_lower(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in,
+                        const double *M, const pn_mu_opts *opts, double *gain,
+                        double *deltas, double *work);
 
 #ifdef __cplusplus
 }

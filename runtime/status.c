@@ -11,6 +11,7 @@ const char *pn_strerror(int status)
 	case PN_EILLPOSED: return "interconnection is ill-posed: I - D M is singular (algebraic loop)";
 	case PN_ELAPACK:   return "a LAPACK routine failed to converge";
 	case PN_EPOLE:     return "frequency lies on a pole: j*omega*I - A is singular";
+	case PN_ECERT:     return "mu certificate rejected: its matrix inequality does not hold";
 	default:           return "unknown status";
 	}
 }

@@ -28,7 +28,7 @@ OUT=$BUILD/codegen
 # they carry the sanitizers, which then also go into the clang build of the generated code).
 CC=${CODEGEN_CC:-cc}
 CFLAGS=${CODEGEN_CFLAGS:--O2 -g}
-LDLIBS=${CODEGEN_LDLIBS:--llapacke -llapack -lblas -lm}
+LDLIBS=${CODEGEN_LDLIBS:--lslicot -llapacke -llapack -lblas -lm}
 STRICT="-std=c99 -Wall -Wextra -Werror -pedantic -O2"
 SANITIZE=
 case $CFLAGS in *-fsanitize*) SANITIZE=$CFLAGS;; esac
