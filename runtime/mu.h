@@ -87,6 +87,7 @@ typedef struct {
 	const pni_mu_layout *L;
 	int max_iter;              /* 0: 300 */
 	double stop_below;         /* > 0: stop as soon as the value is below it */
+	int warm;                  /* 1: d, h are a previous optimum (skip the coarse stages) */
 } pni_mu_problem;
 
 size_t pni_mu_descent_need(const pni_mu_problem *P);

@@ -21,6 +21,7 @@
 #include "mu.h"
 #include "storage.h"
 
+#include <cblas.h>
 #include <complex.h>
 #include <lapacke.h>
 #include <math.h>
@@ -104,12 +105,12 @@ static void form_phi(engine *e, const double *v)
 	for (int j = 0; j < nw; j++)
 		for (int i = 0; i < nz; i++)
 			e->Mt[i + (size_t)nz * j] = P->M[i + (size_t)nz * j] * (e->sq[i] / e->sq[j]);
+	/* Mt^H Mt by zherk (upper triangle), then the G term and the lower triangle. */
+	cblas_zherk(CblasColMajor, CblasUpper, CblasConjTrans, nw, nz, 1.0, e->Mt, nz, 0.0,
+	            e->Phi, nw);
 	for (int j = 0; j < nw; j++)
 		for (int i = 0; i <= j; i++) {
-			double complex a = 0;
-			const double complex *ci = e->Mt + (size_t)nz * i, *cj = e->Mt + (size_t)nz * j;
-			for (int k = 0; k < nz; k++)
-				a += conj(ci[k]) * cj[k];
+			double complex a = e->Phi[i + (size_t)nw * j];
 			if (i < n)
 				a += I * e->hd[i] * e->Mt[i + (size_t)nz * j];
 			if (j < n)
@@ -339,7 +340,7 @@ static int bfgs_stage(engine *e, bfgs *b, double t, int iters)
 		if (!(ft <= f + 1e-4 * alpha * slope))
 			break;
 		keep_best(b, nv, b->vt, exact);
-		quiet = (f - ft <= 1e-10 * fabs(f)) ? quiet + 1 : 0;
+		quiet = (f - ft <= 1e-9 * fabs(f)) ? quiet + 1 : 0;
 		f = ft;
 		bfgs_update(nv, b);             /* turns vt, gt into the steps s, y */
 		for (int i = 0; i < nv; i++) {
@@ -420,12 +421,15 @@ int pni_mu_descent(pni_mu_pool *pool, const pni_mu_problem *P, double *d, double
 	double exact, f = evaluate(&e, b.v, 1.0, NULL, &exact);
 	keep_best(&b, e.nv, b.v, exact);
 	if (isfinite(f) && e.nv > 0) {
-		int budget = P->max_iter > 0 ? P->max_iter : 300;
+		int budget = P->max_iter > 0 ? P->max_iter : P->warm ? 100 : 300;
 		double scale = exact > 0 ? exact : 1.0;
 		/* Sharpness relative to the value: 30 spreads the weight over eigenvalues within
 		 * some 10 % of the top, 3e5 within 1e-5. */
 		static const double sharp[] = {30.0, 3e2, 3e3, 3e4, 3e5};
-		for (int st = 0; st < 5 && budget > 0 && !(b.best_exact < P->stop_below); st++) {
+		/* From a warm start (the previous frequency's optimum) the coarse stages would
+		 * only blur what is already found. */
+		for (int st = P->warm ? 3 : 0; st < 5 && budget > 0 && !(b.best_exact < P->stop_below);
+		     st++) {
 			memcpy(b.v, b.best, sizeof *b.v * (size_t)e.nv);
 			budget -= bfgs_stage(&e, &b, sharp[st] / scale, budget / (5 - st) + 1);
 		}

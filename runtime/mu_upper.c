@@ -12,7 +12,7 @@
 
 static pni_mu_problem problem_of(const pni_mu_layout *L, const double complex *M, int iters)
 {
-	pni_mu_problem P = {L->n, L->n, L->n, 0, M, L, iters, 0.0};
+	pni_mu_problem P = {L->n, L->n, L->n, 0, M, L, iters, 0.0, 0};
 	return P;
 }
 
@@ -37,8 +37,9 @@ static void diagonal_certificate(int n, const double *d, const double *h, double
 	}
 }
 
-/* The start: the caller's certificate's diagonal (warm), or Osborne balancing. */
-static void start_point(const pni_mu_problem *P, int warm, const double complex *D,
+/* The start: the caller's certificate's diagonal (warm), or Osborne balancing; 1 when
+ * warm. */
+static int start_point(const pni_mu_problem *P, int warm, const double complex *D,
                         const double complex *G, double *d, double *h)
 {
 	int n = P->n;
@@ -50,7 +51,7 @@ static void start_point(const pni_mu_problem *P, int warm, const double complex 
 		pni_mu_descent_start(P, d);
 		for (int i = 0; i < n; i++)
 			h[i] = 0.0;
-		return;
+		return 0;
 	}
 	for (int i = 0; i < n; i++) {
 		d[i] = creal(D[i * ((size_t)n + 1)]);
@@ -58,6 +59,7 @@ static void start_point(const pni_mu_problem *P, int warm, const double complex 
 		if (!isfinite(h[i]))
 			h[i] = 0.0;
 	}
+	return 1;
 }
 
 typedef struct {
@@ -74,7 +76,7 @@ static int own_search(pni_mu_pool *pool, const pni_mu_layout *L, upper_call *c, 
 	double complex *D = (double complex *)c->cert->D, *G = (double complex *)c->cert->G;
 	double *d = pool_take(pool, (size_t)n), *h = pool_take(pool, (size_t)n), value;
 	pni_mu_problem P = problem_of(L, c->M, c->opts.max_iter);
-	start_point(&P, c->opts.warm, D, G, d, h);
+	P.warm = start_point(&P, c->opts.warm, D, G, d, h);
 	int status = pni_mu_descent(pool, &P, d, h, &value);
 	if (status)
 		return status;

@@ -82,7 +82,7 @@ static void carve_check(pni_mu_pool *pool, int N)
 static pni_mu_problem gain_problem(const pni_mu_layout *L, int n_out, int n_in,
                                    const double complex *M, int iters)
 {
-	pni_mu_problem P = {L->n + n_out, L->n + n_in, L->n, 1, M, L, iters, 0.0};
+	pni_mu_problem P = {L->n + n_out, L->n + n_in, L->n, 1, M, L, iters, 0.0, 0};
 	return P;
 }
 static pni_mu_problem stability_problem(const pni_mu_layout *L, const double complex *M11,
@@ -90,7 +90,7 @@ static pni_mu_problem stability_problem(const pni_mu_layout *L, const double com
 {
 	/* Far enough inside for the gain search to start from, not an optimum: driven further,
 	 * a real block whose diagonal is not real takes G without bound (its real mu is 0). */
-	pni_mu_problem P = {L->n, L->n, L->n, 0, M11, L, iters, 0.25};
+	pni_mu_problem P = {L->n, L->n, L->n, 0, M11, L, iters, 0.25, 0};
 	return P;
 }
 
@@ -202,8 +202,8 @@ static int stability_start(pni_mu_pool *pool, const pni_mu_layout *L, int n_out,
 	return 1;
 }
 
-static void warm_or_cold(const pni_mu_problem *P, const worst_call *c, int N, double *d,
-                         double *h)
+static int warm_or_cold(const pni_mu_problem *P, const worst_call *c, int N, double *d,
+                        double *h)
 {
 	int n = P->n, usable = c->opts.warm;
 	const double *D = c->cert->D, *G = c->cert->G;
@@ -220,6 +220,7 @@ static void warm_or_cold(const pni_mu_problem *P, const worst_call *c, int N, do
 		if (!isfinite(h[i]))
 			h[i] = 0.0;
 	}
+	return usable;
 }
 
 static void gain_certificate(int n, int N, const double *d, const double *h, double gamma,
@@ -245,11 +246,12 @@ static int upper_run(void *ctx, double *work)
 	int n = L.n, N = La.n;
 	double *d = pool_take(&pool, (size_t)n), *h = pool_take(&pool, (size_t)n), value;
 	pni_mu_problem P = gain_problem(&L, c->n_out, c->n_in, c->M, c->opts.max_iter);
-	warm_or_cold(&P, c, N, d, h);
+	P.warm = warm_or_cold(&P, c, N, d, h);
 	pni_mu_descent(&pool, &P, d, h, &value);
 	if (!isfinite(value)) {
 		if (!stability_start(&pool, &L, c->n_out, c->M, c->opts.max_iter, d, h))
 			return PN_OK;               /* not robustly stable by this test: gamma = inf */
+		P.warm = 0;
 		pni_mu_descent(&pool, &P, d, h, &value);
 		if (!isfinite(value))
 			return PN_OK;

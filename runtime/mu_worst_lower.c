@@ -57,6 +57,18 @@ static double uniform(uint64_t *state)           /* in [-1, 1) */
 	return (double)(z >> 11) * 0x1.0p-52 - 1.0;
 }
 
+/* min |u_ii| / max |u_ii| of the LU factors in A (n x n). */
+static double pivot_ratio(int n, const double complex *A)
+{
+	double lo = INFINITY, hi = 0.0;
+	for (int i = 0; i < n; i++) {
+		double a = cabs(A[i * ((size_t)n + 1)]);
+		lo = a < lo ? a : lo;
+		hi = a > hi ? a : hi;
+	}
+	return hi > 0 ? lo / hi : 0.0;
+}
+
 /* sigma_max(Fu) at delta (one value per block); -1 on a numerical failure. */
 static double gain_at(search *s, const double *delta)
 {
@@ -73,10 +85,14 @@ static double gain_at(search *s, const double *delta)
 			s->X[i + (size_t)n * j] = M[i + (size_t)ld * (n + j)];
 	if (n > 0) {
 		double norm = LAPACKE_zlange_work(LAPACK_COL_MAJOR, '1', n, n, s->A, n, s->lu_rwork);
-		double rcond = 0.0;
+		double rcond = 1.0;
 		lapack_int info = LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, n, n, s->A, n, s->ipiv);
-		if (info == 0 && LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', n, s->A, n, norm, &rcond,
-		                                     s->lu_work, s->lu_rwork))
+		/* zgecon (four triangular solves, as much as the LU here) only where the pivots
+		 * say the matrix may be near singular: their smallest over their largest is above
+		 * rcond up to the growth of partial pivoting, and 1e-6 leaves that room. */
+		if (info == 0 && pivot_ratio(n, s->A) < 1e-6 &&
+		    LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', n, s->A, n, norm, &rcond, s->lu_work,
+		                        s->lu_rwork))
 			return -1.0;
 		if (info != 0 || rcond < PN_RCOND_TOL) {
 			s->singular = 1;
@@ -140,25 +156,52 @@ static int samples(search *s, int n_samples)
 	return 0;
 }
 
+/* Evaluates the best point moved to x along parameter k; the gain in *g (-1: not moved,
+ * x being the same). 1 to stop. */
+static int probe(search *s, int k, double x, double *g)
+{
+	int m = s->L->m;
+	x = x > 1.0 ? 1.0 : x < -1.0 ? -1.0 : x;
+	*g = -1.0;
+	if (x == s->best_delta[k])
+		return 0;
+	memcpy(s->trial, s->best_delta, sizeof *s->trial * (size_t)m);
+	s->trial[k] = x;
+	double value = gain_at(s, s->trial);
+	if (value < 0)
+		return 1;
+	*g = value;
+	if (value > s->best || s->singular) {
+		s->best = value;
+		memcpy(s->best_delta, s->trial, sizeof *s->trial * (size_t)m);
+	}
+	return s->singular;
+}
+
 /* Coordinate search from the best point: steps +-h along each parameter (clipped to the
- * box), h halved after a pass without gain, down to 1e-6. */
+ * box); when neither side gains, one step to the vertex of the parabola through the three
+ * values (a smooth maximum inside the box is then found to far below h); h halved after a
+ * pass without gain, down to 1e-2. */
 static int coordinate_search(search *s)
 {
 	int m = s->L->m;
-	for (double h = 0.25; h >= 1e-6;) {
+	for (double h = 0.25; h >= 1e-2;) {
 		int improved = 0;
-		for (int k = 0; k < m; k++)
-			for (int sign = -1; sign <= 1; sign += 2) {
-				memcpy(s->trial, s->best_delta, sizeof *s->trial * (size_t)m);
-				double v = s->trial[k] + sign * h;
-				s->trial[k] = v > 1.0 ? 1.0 : v < -1.0 ? -1.0 : v;
-				if (s->trial[k] == s->best_delta[k])
-					continue;
-				double before = s->best;
-				if (visit(s, s->trial))
-					return 1;
-				improved |= s->best > before;
+		for (int k = 0; k < m; k++) {
+			double x = s->best_delta[k], f0 = s->best, up, down, g;
+			if (probe(s, k, x + h, &up) || probe(s, k, x - h, &down))
+				return 1;
+			if (s->best > f0 * (1.0 + 1e-9)) {
+				improved = 1;
+				continue;
 			}
+			double curve = up - 2.0 * f0 + down;
+			if (up >= 0 && down >= 0 && curve < 0 &&
+			    probe(s, k, x + 0.5 * h * (down - up) / curve, &g))
+				return 1;
+			/* the parabola's vertex refines, it does not count as a gain: else each pass
+			 * finds another 1e-12 and h never shrinks */
+		}
 		if (!improved)
 			h *= 0.5;
 	}
