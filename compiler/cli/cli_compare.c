@@ -20,7 +20,7 @@ static const char *how_text(const CsvDiff *d)
 	return d->how == CSVDIFF_MODES ? "; compared as modes" : d->how == CSVDIFF_KEYED ? "; rows paired by key" : "";
 }
 
-static void report(FILE *fp, const char *pa, const char *pb, const CsvDiffSpec *spec, const CsvDiff *d)
+static void report(FILE *fp, Arena *arena, const char *pa, const char *pb, const CsvDiffSpec *spec, const CsvDiff *d)
 {
 	if (d->text_a)
 		fprintf(fp, "%s:%d: error: column %d: '%s' here, '%s' in '%s'\n", pa, d->text_line, d->text_col, d->text_a,
@@ -38,6 +38,8 @@ static void report(FILE *fp, const char *pa, const char *pb, const CsvDiffSpec *
 		        d->zeros_a, d->zeros_b, pb);
 	fprintf(fp, "portnet: compare: %ld cell%s of %ld numbers differ%s (rtol %g, atol %g)", d->bad,
 	        d->bad == 1 ? "" : "s", d->numbers, d->bad ? "" : ": none", spec->rtol, spec->atol);
+	if (d->bad)
+		fprintf(fp, " [%s]", csvdiff_columns_text(arena, d));
 	if (d->unpaired)
 		fprintf(fp, "; %ld without a partner", d->unpaired);
 	if (d->nans)
@@ -77,6 +79,6 @@ int cli_compare(const Options *opt, Arena *arena, Diag *diag)
 		return EXIT_MODEL;
 	}
 	int failed = csvdiff_failed(&d);
-	report(failed ? stderr : stdout, opt->file, opt->file2, &spec, &d);
+	report(failed ? stderr : stdout, arena, opt->file, opt->file2, &spec, &d);
 	return failed ? EXIT_MODEL : 0;
 }

@@ -169,13 +169,15 @@ static void describe(Test *t, Result *r, const CsvDiff *d, const CsvDiffSpec *sp
 	}
 	if (r->status == RESULT_PASS)   /* the worst cell, briefly: where it is and how close */
 		r->summary = arena_printf(arena, "%ld numbers%s agree (%s)%s%s", d->numbers, how, tolerances(arena, spec),
-		                          d->line ? arena_printf(arena, "; worst line %d, column %d (%s)%s%s: %.3g of the tolerance",
-		                                                 d->line, d->col, d->name, d->row ? ", " : "", d->row ? d->row : "",
-		                                                 d->worst) : "", zeros);
+		                          d->line && d->worst > 0
+		                          ? arena_printf(arena, "; worst line %d, column %d (%s)%s%s: %.3g of the tolerance",
+		                                         d->line, d->col, d->name, d->row ? ", " : "", d->row ? d->row : "", d->worst)
+		                          : d->line ? "; every number as in the golden" : "", zeros);
 	else
-		r->summary = arena_printf(arena, "%ld of %ld cells differ%s (%s)%s%s%s%s", d->bad, d->numbers, how,
-		                          tolerances(arena, spec), d->unpaired ? arena_printf(arena, ", %ld rows without a partner", d->unpaired) : "",
-		                          worst ? "; worst " : "", worst ? worst : "", zeros);
+		r->summary = arena_printf(arena, "%ld of %ld cells differ%s%s%s (%s)%s%s%s", d->bad, d->numbers,
+		                          d->bad ? arena_printf(arena, " [%s]", csvdiff_columns_text(arena, d)) : "", how,
+		                          d->unpaired ? arena_printf(arena, ", %ld rows without a partner", d->unpaired) : "",
+		                          tolerances(arena, spec), worst ? "; worst " : "", worst ? worst : "", zeros);
 	const char *text = d->text_a ? arena_printf(arena, "line %d, column %d: '%s' now, '%s' in the golden", d->text_line,
 	                                            d->text_col, d->text_a, d->text_b) : NULL;
 	if (text && d->unpaired_text)

@@ -184,6 +184,7 @@ static void tally(const CsvDiffSpec *spec, CsvDiff *d, const CellPair *p)
 		}
 		double ratio = ratio_of(spec->rtol, spec->atol, a, b);
 		d->bad += !(ratio <= 1.0);
+		d->bad_in_col[p->col - 1] += !(ratio <= 1.0);
 		if (ratio > d->worst || d->line == 0) {
 			d->worst = ratio;
 			d->line = p->line;
@@ -196,6 +197,7 @@ static void tally(const CsvDiffSpec *spec, CsvDiff *d, const CellPair *p)
 		}
 	} else if (strcmp(p->a, p->b)) {
 		d->bad++;
+		d->bad_in_col[p->col - 1]++;
 		if (!d->text_a) {
 			d->text_a = p->a;
 			d->text_b = p->b;
@@ -671,6 +673,10 @@ int csvdiff_compare(Arena *arena, const CsvTable *a, const CsvTable *b, const Cs
 	memset(d, 0, sizeof *d);
 	if (check_shape(arena, a, d) || check_shape(arena, b, d))
 		return 0;
+	d->n_cols = a->n_cols;
+	d->bad_in_col = arena_alloc(arena, sizeof *d->bad_in_col * (size_t)(a->n_cols + 1));
+	memset(d->bad_in_col, 0, sizeof *d->bad_in_col * (size_t)(a->n_cols + 1));
+	d->col_name = (const char *const *)a->header;
 	Columns cols, key;
 	ModeTable ma, mb;
 	const char *key_list = spec->key ? spec->key : campbell_key(arena, a, b);
@@ -695,6 +701,15 @@ int csvdiff_compare(Arena *arena, const CsvTable *a, const CsvTable *b, const Cs
 	else
 		by_rows(arena, a, b, spec, &cols, d);
 	return 0;
+}
+
+const char *csvdiff_columns_text(Arena *arena, const CsvDiff *d)
+{
+	const char *text = NULL;
+	for (int c = 0; c < d->n_cols; c++)
+		if (d->bad_in_col[c])
+			text = arena_printf(arena, "%s%s%s %ld", text ? text : "", text ? ", " : "", d->col_name[c], d->bad_in_col[c]);
+	return text;
 }
 
 int csvdiff_failed(const CsvDiff *d)

@@ -69,11 +69,16 @@ typedef struct {
 	const char *row;          /* keyed: the key's values; modes: "mode N"; else NULL */
 	const char *text_a, *text_b;   /* the first text cell that differs */
 	int text_line, text_col;
+	int n_cols;               /* the columns of a, and how many cells of each differ */
+	long *bad_in_col;
+	const char *const *col_name;
 } CsvDiff;
 
 /* Compares a with b under spec into *d. Returns 0 (d says whether they agree), or -1 after a
  * message when the spec cannot apply (a column or key the tables do not have). */
 int csvdiff_compare(Arena *arena, const CsvTable *a, const CsvTable *b, const CsvDiffSpec *spec, CsvDiff *d);
+/* "sigma_1 80, sigma_2 87": the columns where cells differ and how many, or NULL. */
+const char *csvdiff_columns_text(Arena *arena, const CsvDiff *d);
 /* 1 when d records any difference. */
 int csvdiff_failed(const CsvDiff *d);
 /* "line 12, column 3 (freq_hz), mode 4: 1.2e+02 here, 1.2e+02 in B: |diff| 3e-07, 12 of the

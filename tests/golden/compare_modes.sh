@@ -47,7 +47,7 @@ $P compare "$dir/pair_a.csv" "$dir/pair_b.csv" > "$dir/out" 2>&1 || fail "a swap
 sed 's/^2,1.000000000100e+02,1.000000000000e-03/2,1.000000000100e+02,1.000001000000e-03/' "$dir/pair_b.csv" > "$dir/pair_c.csv"
 $P compare "$dir/pair_a.csv" "$dir/pair_c.csv" 2> "$dir/err"
 [ $? -eq 1 ] && grep -q "pair_a.csv:3: error: worst cell, column 3 (damping), mode 2: 1.000000000000e-03 here, 1.000001000000e-03 in '.*pair_c.csv' (line 3)" "$dir/err" &&
-	grep -q "1 cell of 6 numbers differ" "$dir/err" || fail "a damping moved by 1e-6 must fail at mode 2: $(cat "$dir/err")"
+	grep -q "1 cell of 6 numbers differ (rtol 1e-09, atol 0) \[damping 1\]" "$dir/err" || fail "a damping moved by 1e-6 must fail at mode 2: $(cat "$dir/err")"
 head -4 "$dir/pair_a.csv" > "$dir/pair_short.csv"
 $P compare "$dir/pair_a.csv" "$dir/pair_short.csv" 2> "$dir/err"
 [ $? -eq 1 ] && grep -q "pair_a.csv:5: error: mode 4 (2.000000000000e+02 Hz) has no partner" "$dir/err" ||
@@ -68,7 +68,7 @@ $P compare "$dir/s.csv" "$dir/shuffled.csv" --key Omega,freq_hz > "$dir/out" 2>&
 sed 's/4.0e-04,3.0e-04/4.0e-04,3.1e-04/' "$dir/shuffled.csv" > "$dir/moved.csv"
 $P compare "$dir/s.csv" "$dir/moved.csv" --key Omega,freq_hz 2> "$dir/err"
 [ $? -eq 1 ] && grep -q "s.csv:4: error: worst cell, column 4 (sigma_2), Omega=2.0e+01, freq_hz=1.0e+00: 3.000000000000e-04 here, 3.100000000000e-04" "$dir/err" &&
-	grep -q "1 cell of 16 numbers differ" "$dir/err" || fail "a moved cell, named by its key: $(cat "$dir/err")"
+	grep -q "1 cell of 16 numbers differ (rtol 1e-09, atol 0) \[sigma_2 1\]" "$dir/err" || fail "a moved cell, named by its key: $(cat "$dir/err")"
 $P compare "$dir/s.csv" "$dir/moved.csv" --key Omega,freq_hz --columns sigma_1 > "$dir/out" 2>&1 &&
 	grep -q "0 cells of 4 numbers differ" "$dir/out" || fail "--columns sigma_1 leaves sigma_2 alone: $(cat "$dir/out")"
 $P compare "$dir/s.csv" "$dir/moved.csv" --columns sigma_3 2> "$dir/err"

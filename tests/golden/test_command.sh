@@ -49,7 +49,8 @@ grep "^FAIL mount.pn modes: " "$dir/out" | awk '{
 		v[i] = w[2] == "freq_hz" ? sqrt(2 * k / m) / (2 * pi) : 2 * c / (2 * sqrt(2 * k * m))
 	}
 	if (((now - v[1]) / v[1]) ^ 2 > 1e-18 || ((was - v[0]) / v[0]) ^ 2 > 1e-18) { print w[2] ": " now " now, " was " before; closed form " v[1] ", " v[0]; exit 1 }
-	if (!match($0, /10 of 12 cells differ/)) { print "the count: " $0; exit 1 }
+	# every mode but the torsion about z (its stiffness is not k) moves, in both columns
+	if (!match($0, /10 of 12 cells differ \[freq_hz 5, damping 5\] as modes/)) { print "the counts: " $0; exit 1 }
 }' || fail "the moved numbers are not those of the closed form"
 xmllint --noout "$dir/fail.xml" && [ "$(xmllint --xpath 'count(//failure)' "$dir/fail.xml")" = 2 ] ||
 	fail "the JUnit report must hold 2 failures: $(cat "$dir/fail.xml")"
