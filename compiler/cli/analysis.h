@@ -25,6 +25,7 @@ typedef struct {
 	                              shared with other analyses (run), else NULL */
 	const char *from, *to;     /* input and output group names */
 	int channel_in, channel_out; /* 1-based within the groups; 0: singular values */
+	int sigma_max;             /* the largest singular value only (PN_SWEEP_SIGMA_MAX) */
 	int peak;                  /* one row per parameter value: the refined peak gain */
 	int worst;                 /* with peak and vary: one more row, the worst value of the
 	                              param, found between the steps (cli_sweep_worst.c) */

@@ -34,7 +34,8 @@ typedef struct {
 	                                no plots (run, pointing) */
 	int n_netlists;              /* test: every netlist named (file is the first) */
 	const char *netlists[CLI_MAX_NETLISTS];
-	int sigma, peak, worst;      /* --sigma, --peak, --worst */
+	int sigma, sigma_max;        /* --sigma, --sigma-max */
+	int peak, worst;             /* --peak, --worst */
 	int threads;                 /* --threads N; 0: one per online processor */
 	int json;
 	int force;                   /* --force: past the soft limits on sweep sizes */

@@ -5,12 +5,15 @@
  *
  * CSV columns (a contract: scripts read them):
  *   --sigma    [PARAM,]freq_hz,sigma_1,...,sigma_k      (descending, k = min(#IN, #OUT))
+ *   --sigma-max [PARAM,]freq_hz,sigma_max              (σ̄ alone: cheaper than all k)
  *   --channel  [PARAM,]freq_hz,re,im,mag,phase_deg
  *   --peak     [PARAM,]peak_freq_hz,peak_gain          (σ̄, or |G_IJ| with --channel)
  * PARAM is the --vary name, its values in the param's declared unit; rows go parameter
- * value by parameter value, frequencies ascending. Numbers %.12e. With --peak --vary
+ * value by parameter value, frequencies ascending. Numbers %.12e (numfmt.c: the same bytes,
+ * formatted on the threads in row order). With --peak --vary
  * --worst, one more row last: the worst value of PARAM, found between the steps. */
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,12 +21,18 @@
 #include "analysis.h"
 #include "declare_analysis.h"
 #include "escape.h"
+#include "numfmt.h"
 #include "resolve.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
 
-/* Models swept at a time: at least this many, and four per thread. */
-enum { MIN_BATCH = 64 };
+/* Models swept at a time: at least this many, and four per thread. With the rows streamed
+ * to the output, fewer when their points would pass CHUNK_POINTS, and a model's grid cut
+ * into chunks of CHUNK_POINTS when it alone passes it: memory does not grow with the number
+ * of frequencies (nor of steps). */
+enum { MIN_BATCH = 64, CHUNK_POINTS = 65536 };
+/* Rows a formatting thread takes at least (fewer: not worth a thread). */
+enum { MIN_ROWS_PER_THREAD = 512 };
 
 typedef struct {           /* what every step shares, from the first */
 	int n;                  /* steps computed */
@@ -35,10 +44,19 @@ typedef struct {           /* what every step shares, from the first */
 typedef struct {
 	double *hz, *omega;     /* the grid */
 	int width;              /* doubles per point */
-	double *values;         /* n_models * n_freq * width */
+	double *values;         /* held: n_models * n_freq * width (arena); streamed: one chunk (malloc) */
 	double *peak_hz, *peak_gain;
 	SweepWorst worst;       /* job->worst */
 } Results;
+
+/* The CSV, its rows formatted on threads (numfmt.c), each thread a run of rows into its own
+ * buffer, the buffers then written in row order: the bytes do not depend on the threads. */
+typedef struct {
+	OutFile out;
+	int open;
+	int threads;
+	NumfmtBuf *bufs;        /* one per thread */
+} Csv;
 
 /* Finds the groups and checks the channel against them (first step only: every step has
  * the same structure). */
@@ -85,6 +103,165 @@ static int build_step(const SweepJob *job, Arena *arena, Arena *scratch, Diag *d
 	return 0;
 }
 
+/* ---- the CSV -------------------------------------------------------------------------- */
+
+static int what_of(const SweepJob *job)
+{
+	return job->channel_in ? PN_SWEEP_RESPONSE : job->sigma_max ? PN_SWEEP_SIGMA_MAX : PN_SWEEP_SIGMA;
+}
+
+static void write_header(FILE *fp, const SweepJob *job, int width)
+{
+	if (job->vary) {
+		escape_csv(fp, job->vary->name);
+		fputc(',', fp);
+	}
+	if (job->peak)
+		fprintf(fp, "peak_freq_hz,peak_gain\n");
+	else if (job->channel_in)
+		fprintf(fp, "freq_hz,re,im,mag,phase_deg\n");
+	else if (job->sigma_max)
+		fprintf(fp, "freq_hz,sigma_max\n");
+	else {
+		fprintf(fp, "freq_hz");
+		for (int i = 1; i <= width; i++)
+			fprintf(fp, ",sigma_%d", i);
+		fprintf(fp, "\n");
+	}
+}
+
+/* Opens the output and writes the header; 0, or EXIT_MODEL after a message. */
+static int csv_open(Csv *csv, const SweepJob *job, int width)
+{
+	if (outfile_open_held(&csv->out, job->output))
+		return EXIT_MODEL;
+	csv->open = 1;
+	csv->threads = analysis_threads(job->opt);
+	csv->bufs = calloc((size_t)csv->threads, sizeof *csv->bufs);
+	if (!csv->bufs)
+		die("out of memory");
+	write_header(csv->out.fp, job, width);
+	return 0;
+}
+
+/* Commits (or, after a failure, aborts) the output; returns status, or EXIT_MODEL when the
+ * commit fails. */
+static int csv_close(Csv *csv, int status)
+{
+	for (int t = 0; csv->bufs && t < csv->threads; t++)
+		free(csv->bufs[t].text);
+	free(csv->bufs);
+	csv->bufs = NULL;
+	if (!csv->open)
+		return status;
+	csv->open = 0;
+	if (status) {
+		outfile_abort(&csv->out);
+		return status;
+	}
+	return outfile_commit(&csv->out) ? EXIT_MODEL : 0;
+}
+
+typedef struct {           /* a run of rows of one block of results */
+	const SweepJob *job;
+	const Results *r;
+	const double *values;   /* the block: row j at values + j width */
+	int first_model, first_freq, n_freq;   /* row j is model first_model + j / n_freq,
+	                                          frequency first_freq + j % n_freq */
+	size_t lo, hi;          /* rows lo .. hi-1 */
+	NumfmtBuf *buf;
+} RowRun;
+
+static void format_rows(const RowRun *run)
+{
+	const SweepJob *job = run->job;
+	const Results *r = run->r;
+	NumfmtBuf *b = run->buf;
+	b->len = 0;
+	for (size_t j = run->lo; j < run->hi; j++) {
+		int m = run->first_model + (int)(j / (size_t)run->n_freq);
+		int k = run->first_freq + (int)(j % (size_t)run->n_freq);
+		const double *v = run->values + j * (size_t)r->width;
+		if (job->vary) {
+			numfmt_buf_e12(b, job->vary->declared[m]);
+			numfmt_buf_char(b, ',');
+		}
+		numfmt_buf_e12(b, r->hz[k]);
+		if (job->channel_in) {
+			double mag, phase;
+			pn_mag_phase(v[0], v[1], &mag, &phase);
+			double cols[4] = {v[0], v[1], mag, phase};
+			for (int i = 0; i < 4; i++) {
+				numfmt_buf_char(b, ',');
+				numfmt_buf_e12(b, cols[i]);
+			}
+		} else {
+			for (int i = 0; i < r->width; i++) {
+				numfmt_buf_char(b, ',');
+				numfmt_buf_e12(b, v[i]);
+			}
+		}
+		numfmt_buf_char(b, '\n');
+	}
+}
+
+static void *format_thread(void *run)
+{
+	format_rows(run);
+	return NULL;
+}
+
+/* Rows lo .. hi-1 of a block, formatted on up to csv->threads threads and written in order. */
+static void write_run(Csv *csv, RowRun run, size_t lo, size_t hi)
+{
+	size_t rows = hi - lo;
+	int threads = csv->threads;
+	while (threads > 1 && rows / (size_t)threads < MIN_ROWS_PER_THREAD)
+		threads--;
+	RowRun runs[threads];
+	pthread_t ids[threads];
+	int started[threads];
+	for (int t = 0; t < threads; t++) {
+		runs[t] = run;
+		runs[t].lo = lo + rows * (size_t)t / (size_t)threads;
+		runs[t].hi = lo + rows * (size_t)(t + 1) / (size_t)threads;
+		runs[t].buf = &csv->bufs[t];
+		started[t] = t > 0 && pthread_create(&ids[t], NULL, format_thread, &runs[t]) == 0;
+	}
+	format_rows(&runs[0]);
+	for (int t = 1; t < threads; t++) {
+		if (started[t])
+			pthread_join(ids[t], NULL);
+		else
+			format_rows(&runs[t]);   /* no thread to be had: formatted here */
+	}
+	for (int t = 0; t < threads; t++)
+		fwrite(csv->bufs[t].text ? csv->bufs[t].text : "", 1, csv->bufs[t].len, csv->out.fp);
+}
+
+/* The rows of a block: models first_model .. first_model + n_models - 1 at frequencies
+ * first_freq .. first_freq + n_freq - 1, values in pn_sweep's order; CHUNK_POINTS at a time,
+ * so that the text held does not grow with the block. */
+static void write_block(Csv *csv, const SweepJob *job, const Results *r, const double *values,
+                        int first_model, int n_models, int first_freq, int n_freq)
+{
+	RowRun run = {job, r, values, first_model, first_freq, n_freq, 0, 0, NULL};
+	size_t rows = (size_t)n_models * (size_t)n_freq;
+	for (size_t lo = 0; lo < rows; lo += CHUNK_POINTS)
+		write_run(csv, run, lo, rows - lo < CHUNK_POINTS ? rows : lo + CHUNK_POINTS);
+}
+
+static void write_peak_rows(FILE *fp, const SweepJob *job, const Steps *st, const Results *r)
+{
+	for (int m = 0; m < st->n; m++) {
+		if (job->vary)
+			fprintf(fp, "%.12e,", job->vary->declared[m]);
+		fprintf(fp, "%.12e,%.12e\n", r->peak_hz[m], r->peak_gain[m]);
+		if (job->worst && m == st->n - 1)
+			fprintf(fp, "%.12e,%.12e,%.12e\n", r->worst.declared, r->worst.peak_hz, r->worst.peak_gain);
+	}
+}
+
 /* ---- computing ------------------------------------------------------------------------ */
 
 static int report_failure(const SweepJob *job, Arena *arena, Diag *diag, int status, int model,
@@ -102,14 +279,27 @@ static int report_failure(const SweepJob *job, Arena *arena, Diag *diag, int sta
 	return EXIT_MODEL;
 }
 
-static int what_of(const SweepJob *job)
+typedef struct {           /* how the steps are cut into batches, and a batch's grid into chunks */
+	int batch;              /* models per batch */
+	int chunk;              /* frequencies per pn_sweep call */
+	Csv *csv;               /* NULL: the results are held for the figure */
+} Plan;
+
+static Plan plan_of(const SweepJob *job, int n, Csv *csv)
 {
-	return job->channel_in ? PN_SWEEP_RESPONSE : PN_SWEEP_SIGMA;
+	int threads = analysis_threads(job->opt), nf = job->freq.n;
+	int batch = 4 * threads > MIN_BATCH ? 4 * threads : MIN_BATCH;
+	if (csv && !job->peak && batch > CHUNK_POINTS / nf)
+		batch = CHUNK_POINTS / nf > 0 ? CHUNK_POINTS / nf : 1;
+	batch = batch < n ? batch : n;
+	int chunk = csv && !job->peak && batch == 1 && nf > CHUNK_POINTS ? CHUNK_POINTS : nf;
+	return (Plan){batch, chunk, csv};
 }
 
 /* The grid, and the result arrays for n models like model (every step's subsystem has its
- * inputs and outputs). They stay in arena: the figure draws from them. */
-static void start_results(const SweepJob *job, Arena *arena, int n, const pn_ss *model, Results *r)
+ * inputs and outputs). Held, they stay in arena: the figure draws from them. */
+static void start_results(const SweepJob *job, Arena *arena, int n, const pn_ss *model, const Plan *plan,
+                          Results *r)
 {
 	int nf = job->freq.n;
 	r->hz = arena_alloc(arena, sizeof(double) * (size_t)nf);
@@ -123,7 +313,11 @@ static void start_results(const SweepJob *job, Arena *arena, int n, const pn_ss 
 		return;
 	}
 	r->width = pn_sweep_width(what_of(job), model->ny, model->nu);
-	r->values = arena_alloc(arena, sizeof(double) * (size_t)n * (size_t)nf * (size_t)r->width);
+	size_t points = plan->csv ? (size_t)plan->batch * (size_t)plan->chunk : (size_t)n * (size_t)nf;
+	size_t bytes = sizeof(double) * points * (size_t)r->width;
+	r->values = plan->csv ? malloc(bytes) : arena_alloc(arena, bytes);
+	if (!r->values)
+		die("out of memory");
 }
 
 typedef struct {           /* the first failing point: its status, step and frequency */
@@ -131,31 +325,42 @@ typedef struct {           /* the first failing point: its status, step and freq
 	double hz;
 } Failure;
 
-/* Sweeps the nm models sys[], which are steps first .. first+nm-1, into r; on a failure
- * fills *f and returns its status. */
-static int sweep_batch(const SweepJob *job, int first, int nm, const pn_ss *sys, Results *r,
-                       Failure *f)
+static int sweep_peaks(const SweepJob *job, int first, int nm, const pn_ss *sys, Results *r, Failure *f)
 {
-	int nf = job->freq.n, threads = analysis_threads(job->opt), bad_model, bad_freq, status;
-	double bad_hz;
-	if (job->peak) {
-		double bad_omega;
-		int channel = job->channel_in ? 0 : -1;
-		pn_sweep_peak_opts po = {channel, channel, threads};
-		status = pn_sweep_peak(nm, sys, nf, r->omega, &po, r->peak_hz + first, r->peak_gain + first, &bad_model,
-		                       &bad_omega);
-		for (int m = first; !status && m < first + nm; m++)
-			r->peak_hz[m] /= two_pi;
-		bad_hz = status ? bad_omega / two_pi : 0.0;
-	} else {
-		pn_sweep_opts o = {what_of(job), 0, threads};
-		status = pn_sweep(nm, sys, nf, r->omega, &o, r->values + (size_t)first * nf * (size_t)r->width, NULL,
-		                  &bad_model, &bad_freq);
-		bad_hz = status && bad_freq >= 0 ? r->hz[bad_freq] : 0.0;
-	}
+	int threads = analysis_threads(job->opt), bad_model, channel = job->channel_in ? 0 : -1;
+	double bad_omega;
+	pn_sweep_peak_opts po = {channel, channel, threads};
+	int status = pn_sweep_peak(nm, sys, job->freq.n, r->omega, &po, r->peak_hz + first, r->peak_gain + first,
+	                           &bad_model, &bad_omega);
+	for (int m = first; !status && m < first + nm; m++)
+		r->peak_hz[m] /= two_pi;
 	if (status)
-		*f = (Failure){status, bad_model >= 0 ? first + bad_model : -1, bad_hz};
+		*f = (Failure){status, bad_model >= 0 ? first + bad_model : -1, bad_omega / two_pi};
 	return status;
+}
+
+/* Sweeps the nm models sys[], which are steps first .. first+nm-1, into r, a chunk of the
+ * grid at a time, streaming each chunk's rows when the plan has a CSV; on a failure fills *f
+ * and returns its status. */
+static int sweep_batch(const SweepJob *job, const Plan *plan, int first, int nm, const pn_ss *sys,
+                       Results *r, Failure *f)
+{
+	if (job->peak)
+		return sweep_peaks(job, first, nm, sys, r, f);
+	int nf = job->freq.n, bad_model, bad_freq;
+	pn_sweep_opts o = {what_of(job), 0, analysis_threads(job->opt)};
+	for (int f0 = 0; f0 < nf; f0 += plan->chunk) {
+		int fc = nf - f0 < plan->chunk ? nf - f0 : plan->chunk;
+		double *values = plan->csv ? r->values : r->values + (size_t)first * nf * (size_t)r->width;
+		int status = pn_sweep(nm, sys, fc, r->omega + f0, &o, values, NULL, &bad_model, &bad_freq);
+		if (status) {
+			*f = (Failure){status, bad_model >= 0 ? first + bad_model : -1, bad_freq >= 0 ? r->hz[f0 + bad_freq] : 0.0};
+			return status;
+		}
+		if (plan->csv)
+			write_block(plan->csv, job, r, values, first, nm, f0, fc);
+	}
+	return 0;
 }
 
 /* Models are built and swept a batch at a time, each step compiled into a scratch arena
@@ -164,14 +369,13 @@ static int sweep_batch(const SweepJob *job, int first, int nm, const pn_ss *sys,
  * depend on the batching (pn_sweep's are bitwise independent of how its work is cut). As
  * when every model was built before any was swept, a step that fails to compile is reported
  * rather than an earlier step's failing point: after a failing batch the remaining steps are
- * still compiled, no longer swept. */
-static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, Steps *st, Results *r,
-                           SweepTracks **tracks)
+ * still compiled, no longer swept. With a CSV in the plan, the output opens once the first
+ * step has compiled and the rows go to it batch by batch. */
+static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, const Plan *plan, Steps *st,
+                           Results *r, SweepTracks **tracks)
 {
 	memset(st, 0, sizeof *st);
-	int n = job->vary ? job->vary->n : 1, threads = analysis_threads(job->opt);
-	int batch = 4 * threads > MIN_BATCH ? 4 * threads : MIN_BATCH;
-	batch = batch < n ? batch : n;
+	int n = job->vary ? job->vary->n : 1, batch = plan->batch;
 	pn_ss *sys = calloc((size_t)batch, sizeof *sys);
 	if (!sys)
 		die("out of memory");
@@ -186,16 +390,21 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, Steps 
 			arena_free(&scratch);
 		}
 		built -= status != 0;   /* the failed step made no model */
-		if (!status && first == 0)
-			start_results(job, arena, n, &sys[0], r);
+		if (!status && first == 0) {
+			start_results(job, arena, n, &sys[0], plan, r);
+			if (plan->csv)
+				status = csv_open(plan->csv, job, r->width);
+		}
 		if (!status && !failed.status)
-			sweep_batch(job, first, nm, sys, r, &failed);
+			sweep_batch(job, plan, first, nm, sys, r, &failed);
 		for (int m = 0; !status && job->worst && m < nm; m++)
 			cli_sweep_worst_follow(tracks, n, first + m, &sys[m]);
 		for (int m = 0; m < built; m++)
 			pn_ss_destroy(&sys[m]);
 	}
 	free(sys);
+	if (plan->csv)
+		free(r->values);
 	if (!status && failed.status)
 		status = report_failure(job, arena, diag, failed.status, failed.model, failed.hz);
 	st->n = status ? 0 : n;
@@ -203,74 +412,26 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, Steps 
 }
 
 /* The job's models swept into r, and for --worst the worst value of the param. */
-static int compute(const SweepJob *job, Arena *arena, Diag *diag, Steps *st, Results *r)
+static int compute(const SweepJob *job, Arena *arena, Diag *diag, const Plan *plan, Steps *st, Results *r)
 {
 	SweepTracks *tracks = NULL;
-	int status = build_and_sweep(job, arena, diag, st, r, &tracks);
+	int status = build_and_sweep(job, arena, diag, plan, st, r, &tracks);
 	if (!status && job->worst)
 		status = cli_sweep_worst(job, arena, diag, tracks, r->omega, r->peak_gain, &r->worst);
 	cli_sweep_worst_tracks_free(tracks);
 	return status;
 }
 
-/* ---- the CSV -------------------------------------------------------------------------- */
-
-static void write_header(FILE *fp, const SweepJob *job, int width)
+/* The held results (a figure's, or --peak's one row a step) written whole. */
+static int write_held(const SweepJob *job, const Steps *st, const Results *r)
 {
-	if (job->vary) {
-		escape_csv(fp, job->vary->name);
-		fputc(',', fp);
-	}
-	if (job->peak)
-		fprintf(fp, "peak_freq_hz,peak_gain\n");
-	else if (job->channel_in)
-		fprintf(fp, "freq_hz,re,im,mag,phase_deg\n");
-	else {
-		fprintf(fp, "freq_hz");
-		for (int i = 1; i <= width; i++)
-			fprintf(fp, ",sigma_%d", i);
-		fprintf(fp, "\n");
-	}
-}
-
-static void write_rows(FILE *fp, const SweepJob *job, const Steps *st, const Results *r)
-{
-	int nf = job->freq.n;
-	for (int m = 0; m < st->n; m++) {
-		if (job->peak) {
-			if (job->vary)
-				fprintf(fp, "%.12e,", job->vary->declared[m]);
-			fprintf(fp, "%.12e,%.12e\n", r->peak_hz[m], r->peak_gain[m]);
-			if (job->worst && m == st->n - 1)
-				fprintf(fp, "%.12e,%.12e,%.12e\n", r->worst.declared, r->worst.peak_hz, r->worst.peak_gain);
-			continue;
-		}
-		for (int k = 0; k < nf; k++) {
-			const double *v = r->values + ((size_t)m * nf + (size_t)k) * (size_t)r->width;
-			if (job->vary)
-				fprintf(fp, "%.12e,", job->vary->declared[m]);
-			fprintf(fp, "%.12e", r->hz[k]);
-			if (job->channel_in) {
-				double mag, phase;
-				pn_mag_phase(v[0], v[1], &mag, &phase);
-				fprintf(fp, ",%.12e,%.12e,%.12e,%.12e", v[0], v[1], mag, phase);
-			} else {
-				for (int i = 0; i < r->width; i++)
-					fprintf(fp, ",%.12e", v[i]);
-			}
-			fprintf(fp, "\n");
-		}
-	}
-}
-
-static int write_csv(const SweepJob *job, const Steps *st, const Results *r)
-{
-	OutFile out;
-	if (outfile_open(&out, job->output))
-		return EXIT_MODEL;
-	write_header(out.fp, job, r->width);
-	write_rows(out.fp, job, st, r);
-	return outfile_commit(&out) ? EXIT_MODEL : 0;
+	Csv csv = {0};
+	int status = csv_open(&csv, job, r->width);
+	if (!status && job->peak)
+		write_peak_rows(csv.out.fp, job, st, r);
+	else if (!status)
+		write_block(&csv, job, r, r->values, 0, st->n, 0, job->freq.n);
+	return csv_close(&csv, status);
 }
 
 /* ---- the figure ------------------------------------------------------------------------ */
@@ -393,9 +554,15 @@ int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig
 		return EXIT_MODEL;
 	Steps st;
 	Results r = {0};
-	int status = compute(job, arena, diag, &st, &r);
-	if (!status)
-		status = write_csv(job, &st, &r);
+	Csv csv = {0};
+	/* rows are streamed as they are computed, unless the figure needs them all, or --peak
+	 * (one row a step, --worst's last) */
+	Plan plan = plan_of(job, job->vary ? job->vary->n : 1, fig || job->peak ? NULL : &csv);
+	int status = compute(job, arena, diag, &plan, &st, &r);
+	if (plan.csv)
+		status = csv_close(&csv, status);
+	else if (!status)
+		status = write_held(job, &st, &r);
 	if (!status && fig) {
 		if (job->peak)
 			peak_figure(arena, job, &st, &r, fig);
@@ -444,8 +611,10 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 		return usage("sweep needs --from IN and --to OUT (an input and an output of the netlist)");
 	if (!opt->freq)
 		return usage("sweep needs --freq START:STOP:N[:log|:lin] (Hz)");
-	if (opt->sigma && opt->channel)
-		return usage("--sigma and --channel exclude each other");
+	if (opt->sigma + opt->sigma_max + (opt->channel != NULL) > 1)
+		return usage("--sigma, --sigma-max and --channel exclude each other");
+	if (opt->sigma_max && opt->peak)
+		return usage("--peak is the peak of the largest singular value already: drop --sigma-max");
 	if (opt->worst && (!opt->peak || !opt->vary))
 		return usage("--worst needs --peak and --vary (it is the worst value of the varied param)");
 	SweepJob job = {0};
@@ -453,6 +622,7 @@ int cli_sweep(const Options *opt, Arena *arena, Diag *diag)
 	job.from = opt->from;
 	job.to = opt->to;
 	job.peak = opt->peak;
+	job.sigma_max = opt->sigma_max;
 	job.worst = opt->worst;
 	job.opt = opt;
 	job.output = opt->output;

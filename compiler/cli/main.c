@@ -23,7 +23,7 @@ enum {
 	OPT_END, OPT_PARAM, OPT_OUTPUT, OPT_PLOT, OPT_VARY, OPT_FORCE, OPT_THREADS, OPT_FORMAT,
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
-	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, N_OPTIONS
+	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, N_OPTIONS
 };
 
 typedef struct {
@@ -56,7 +56,9 @@ static const OptionDef options[N_OPTIONS] = {
 	[OPT_TO] = {"--to", "OUT", "the output group", NULL, FIELD(to)},
 	[OPT_FREQ] = {"--freq", "START:STOP:N[:log|:lin]", "frequencies in Hz (or with a unit: 1kHz); log "
 	              "spacing by default", NULL, FIELD(freq)},
-	[OPT_SIGMA] = {"--sigma", NULL, "the singular values (the default)", NULL, FIELD(sigma)},
+	[OPT_SIGMA] = {"--sigma", NULL, "all the singular values (the default)", NULL, FIELD(sigma)},
+	[OPT_SIGMA_MAX] = {"--sigma-max", NULL, "only the largest singular value (cheaper than all of them)", NULL,
+	                   FIELD(sigma_max)},
 	[OPT_CHANNEL] = {"--channel", "I,J", "one channel: input I of IN to output J of OUT (1-based)", NULL, FIELD(channel)},
 	[OPT_PEAK] = {"--peak", NULL, "one row per param value: the peak gain, refined around every peak", NULL, FIELD(peak)},
 	[OPT_WORST] = {"--worst", NULL, "with --peak --vary: a last row, the worst param value, found between the steps",
@@ -86,7 +88,7 @@ typedef struct {
 	const char *metavar, *help;/* NULL: the option's own */
 } CommandOption;
 
-enum { MAX_COMMAND_OPTIONS = 14 };
+enum { MAX_COMMAND_OPTIONS = 16 };
 
 typedef struct {
 	const char *name;
@@ -109,7 +111,7 @@ static const Command commands[] = {
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"sweep", cli_sweep, 1, "FILE", "frequency response (Hz): singular values, one channel, or the peak gain",
 	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_SIGMA, 0, NULL, NULL},
-	  {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_WORST, 0, NULL, NULL},
+	  {OPT_SIGMA_MAX, 0, NULL, NULL}, {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_WORST, 0, NULL, NULL},
 	  {OPT_VARY, 0, NULL, "one curve per value of the top-level param P"},
 	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},

@@ -296,7 +296,35 @@ int outfile_open(OutFile *out, const char *path)
 	return 0;
 }
 
+int outfile_open_held(OutFile *out, const char *path)
+{
+	if (path && strcmp(path, "-"))
+		return outfile_open(out, path);
+	memset(out, 0, sizeof *out);
+	out->slot = -1;
+	if (!(out->fp = outfile_scratch())) {
+		fprintf(stderr, "portnet: error: cannot make a scratch file for standard output: %s\n", strerror(errno));
+		return -1;
+	}
+	out->held = 1;
+	return 0;
+}
+
 /* ---- committing ---------------------------------------------------------------------------- */
+
+/* The held text (a scratch file) copied to standard output, the scratch file closed. */
+static int release_held(OutFile *out)
+{
+	int failed = fflush(out->fp) || ferror(out->fp) || fseek(out->fp, 0, SEEK_SET);
+	char buf[1 << 16];
+	size_t n;
+	while (!failed && (n = fread(buf, 1, sizeof buf, out->fp)) > 0)
+		failed = fwrite(buf, 1, n, stdout) != n;
+	failed |= ferror(out->fp);
+	fclose(out->fp);
+	out->fp = NULL;
+	return failed ? -1 : 0;
+}
 
 /* Copies the nameless file fd into a named temporary (where it cannot be linked: no /proc). */
 static int copy_to_named(OutFile *out, int fd)
@@ -349,7 +377,7 @@ static int name_nameless(OutFile *out, int fd)
 int outfile_commit(OutFile *out)
 {
 	if (!out->path) {
-		if (fflush(stdout) || ferror(stdout)) {
+		if ((out->held && release_held(out)) || fflush(stdout) || ferror(stdout)) {
 			fprintf(stderr, "portnet: error: writing standard output failed: %s\n", strerror(errno));
 			return -1;
 		}
@@ -381,6 +409,10 @@ int outfile_commit(OutFile *out)
 
 void outfile_abort(OutFile *out)
 {
+	if (out->held && out->fp) {
+		fclose(out->fp);
+		out->fp = NULL;
+	}
 	if (!out->path || !out->fp)
 		return;
 	fclose(out->fp);

@@ -36,6 +36,7 @@ typedef struct {
 	int direct;            /* writing straight to a device or a pipe */
 	int nameless;          /* an O_TMPFILE: linked to tmp only at the commit */
 	int slot;              /* its entry in the list the signal handler removes, or -1 */
+	int held;              /* standard output held in a scratch file until the commit */
 } OutFile;
 
 /* Begins a run: its Diag's files are the inputs, refusals at a netlist field go through it,
@@ -49,6 +50,10 @@ int outfile_check_named(void);
 
 /* Returns 0, or -1 with a message printed to stderr (the guard's refusals included). */
 int outfile_open(OutFile *out, const char *path);
+/* As outfile_open, but standard output too is written whole or not at all: for a writer that
+ * streams its rows as it computes them (and may still fail), the text goes to a scratch file
+ * (outfile_scratch) that outfile_commit copies to standard output. */
+int outfile_open_held(OutFile *out, const char *path);
 /* Flushes, checks for write errors (a full disk), renames. Returns 0, or -1 with a message. */
 int outfile_commit(OutFile *out);
 void outfile_abort(OutFile *out);
