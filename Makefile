@@ -18,6 +18,15 @@ INC_TESTS    := $(INC_COMPILER) -Icompiler/cli
 RUNTIME_SRC  := $(wildcard runtime/*.c)
 COMPILER_SRC := $(wildcard compiler/*.c)
 CLI_SRC      := $(filter-out compiler/cli/main.c,$(wildcard compiler/cli/*.c))
+# make MPI=1: parameter studies split across MPI ranks (compiler/cli/mpi_split.c, README
+# "Running on a cluster"), built with Open MPI's mpicc, best into a build directory of its own
+# (make MPI=1 BUILD=build/mpi; tests/golden/mpi.sh does so when mpicc and mpirun are there).
+ifeq ($(MPI),1)
+override CC := mpicc
+CPPFLAGS += -DPORTNET_MPI
+else
+CLI_SRC := $(filter-out compiler/cli/mpi_split.c,$(CLI_SRC))
+endif
 GEN_SRC      := $(BUILD)/gen/parser.c $(BUILD)/gen/lexer.c
 GEN_HDR      := $(BUILD)/gen/parser.h $(BUILD)/gen/lexer.h
 UNIT_SRC     := $(wildcard tests/unit/test_*.c)

@@ -6,6 +6,7 @@
 #include "analysis.h"
 #include "escape.h"
 #include "cli.h"
+#include "mpi_split.h"
 #include "resolve.h"
 
 static const char *dominant_text(Arena *arena, const Model *m, const pn_mode *md)
@@ -91,9 +92,25 @@ static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *va
 	return 0;
 }
 
-/* Step k, compiled into scratch and printed; the first step opens the output. */
+/* Opens the output (an MPI rank other than 0: a scratch file that mpi_split_join sends to
+ * rank 0) and, on rank 0, writes the header. */
+static int open_output(const Options *opt, Arena *arena, const Vary *vary, OutFile *out)
+{
+	if (mpi_split_rank() > 0) {
+		memset(out, 0, sizeof *out);
+		out->held = 1;   /* outfile_abort closes it */
+		return (out->fp = mpi_split_sink()) ? 0 : EXIT_MODEL;
+	}
+	if (outfile_open(out, opt->output))
+		return EXIT_MODEL;
+	print_header(out->fp, arena, opt, vary);
+	return 0;
+}
+
+/* Step k, compiled into scratch and printed; the first step (of this MPI rank's) opens the
+ * output. */
 static int modes_step(const Options *opt, Arena *arena, Arena *scratch, Diag *diag, const Vary *vary,
-                      int k, OutFile *out)
+                      int k, int first, OutFile *out)
 {
 	Model model;
 	pn_mode *modes;
@@ -101,11 +118,8 @@ static int modes_step(const Options *opt, Arena *arena, Arena *scratch, Diag *di
 	if (modes_of(scratch, diag, opt, vary, k, &model, &modes, &count))
 		return EXIT_MODEL;
 	int status = 0;
-	if (k == 0) {   /* nothing is written before the first model compiles */
-		status = outfile_open(out, opt->output) ? EXIT_MODEL : 0;
-		if (!status)
-			print_header(out->fp, arena, opt, vary);
-	}
+	if (k == first)   /* nothing is written before the first model compiles */
+		status = open_output(opt, arena, vary, out);
 	if (!status)
 		print_modes(out->fp, scratch, opt, &model, modes, count, vary, k);
 	model_free(&model);
@@ -130,12 +144,14 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 	OutFile out = {0};
 	Arena scratch;   /* one step's compile, released after the step */
 	arena_init(&scratch);
-	int status = 0, n_points = vp ? vp->n : 1;
-	for (int k = 0; !status && k < n_points; k++) {
-		status = modes_step(opt, arena, &scratch, diag, vp, k, &out);
+	int status = 0, first, last;
+	mpi_split_range(vp ? vp->n : 1, &first, &last);   /* all the steps in one process */
+	for (int k = first; !status && k < last; k++) {
+		status = modes_step(opt, arena, &scratch, diag, vp, k, first, &out);
 		arena_free(&scratch);
 	}
-	if (status) {
+	status = mpi_split_join(out.fp, status);
+	if (status || mpi_split_rank() > 0) {
 		outfile_abort(&out);
 		return status;
 	}

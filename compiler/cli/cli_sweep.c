@@ -21,6 +21,7 @@
 #include "analysis.h"
 #include "declare_analysis.h"
 #include "escape.h"
+#include "mpi_split.h"
 #include "numfmt.h"
 #include "resolve.h"
 
@@ -36,6 +37,7 @@ enum { MIN_ROWS_PER_THREAD = 512 };
 
 typedef struct {           /* what every step shares, from the first */
 	int n;                  /* steps computed */
+	int first;              /* the first step computed here (MPI: this rank's first) */
 	Netlist net;            /* of the first step: the units of the signals */
 	const SignalGroup *in, *out;
 	const char *in_label, *out_label;   /* "d", "acc" or "d.Tx", "acc.rx" */
@@ -85,9 +87,10 @@ static int build_step(const SweepJob *job, Arena *arena, Arena *scratch, Diag *d
 {
 	Netlist net;
 	Model model;
-	if (analysis_compile_step(k ? scratch : arena, diag, job->file, job->opt, job->vary, k, &net, &model))
+	if (analysis_compile_step(k != st->first ? scratch : arena, diag, job->file, job->opt, job->vary, k, &net,
+	                          &model))
 		return EXIT_MODEL;
-	if (k == 0) {
+	if (k == st->first) {
 		st->net = net;
 		if (check_signals(job, diag, &model, st)) {
 			model_free(&model);
@@ -130,17 +133,22 @@ static void write_header(FILE *fp, const SweepJob *job, int width)
 	}
 }
 
-/* Opens the output and writes the header; 0, or EXIT_MODEL after a message. */
+/* Opens the output and writes the header; 0, or EXIT_MODEL after a message. An MPI rank
+ * other than 0 writes its rows to a scratch file instead, which mpi_split_join sends to 0. */
 static int csv_open(Csv *csv, const SweepJob *job, int width)
 {
-	if (outfile_open_held(&csv->out, job->output))
+	int rank = mpi_split_rank();
+	memset(&csv->out, 0, sizeof csv->out);
+	csv->out.held = rank > 0;
+	if (rank > 0 ? !(csv->out.fp = mpi_split_sink()) : outfile_open_held(&csv->out, job->output) != 0)
 		return EXIT_MODEL;
 	csv->open = 1;
 	csv->threads = analysis_threads(job->opt);
 	csv->bufs = calloc((size_t)csv->threads, sizeof *csv->bufs);
 	if (!csv->bufs)
 		die("out of memory");
-	write_header(csv->out.fp, job, width);
+	if (rank == 0)
+		write_header(csv->out.fp, job, width);
 	return 0;
 }
 
@@ -155,7 +163,7 @@ static int csv_close(Csv *csv, int status)
 	if (!csv->open)
 		return status;
 	csv->open = 0;
-	if (status) {
+	if (status || mpi_split_rank() > 0) {   /* a rank's scratch file has been sent */
 		outfile_abort(&csv->out);
 		return status;
 	}
@@ -375,7 +383,9 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, const 
                            Results *r, SweepTracks **tracks)
 {
 	memset(st, 0, sizeof *st);
-	int n = job->vary ? job->vary->n : 1, batch = plan->batch;
+	int n = job->vary ? job->vary->n : 1, batch = plan->batch, last = n;
+	if (plan->csv)   /* streamed: this MPI rank's steps (all of them in one process) */
+		mpi_split_range(n, &st->first, &last);
 	pn_ss *sys = calloc((size_t)batch, sizeof *sys);
 	if (!sys)
 		die("out of memory");
@@ -383,14 +393,14 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, const 
 	arena_init(&scratch);
 	Failure failed = {0};
 	int status = 0;
-	for (int first = 0; !status && first < n; first += batch) {
-		int nm = n - first < batch ? n - first : batch, built;
+	for (int first = st->first; !status && first < last; first += batch) {
+		int nm = last - first < batch ? last - first : batch, built;
 		for (built = 0; !status && built < nm; built++) {
 			status = build_step(job, arena, &scratch, diag, first + built, st, &sys[built]);
 			arena_free(&scratch);
 		}
 		built -= status != 0;   /* the failed step made no model */
-		if (!status && first == 0) {
+		if (!status && first == st->first) {
 			start_results(job, arena, n, &sys[0], plan, r);
 			if (plan->csv)
 				status = csv_open(plan->csv, job, r->width);
@@ -558,9 +568,11 @@ int cli_sweep_job_run(const SweepJob *job, Arena *arena, Diag *diag, Figure *fig
 	/* rows are streamed as they are computed, unless the figure needs them all, or --peak
 	 * (one row a step, --worst's last) */
 	Plan plan = plan_of(job, job->vary ? job->vary->n : 1, fig || job->peak ? NULL : &csv);
+	if (!plan.csv && mpi_split_alone())
+		return 0;   /* held results are not split across MPI ranks: rank 0 computes them all */
 	int status = compute(job, arena, diag, &plan, &st, &r);
 	if (plan.csv)
-		status = csv_close(&csv, status);
+		status = csv_close(&csv, mpi_split_join(csv.open ? csv.out.fp : NULL, status));
 	else if (!status)
 		status = write_held(job, &st, &r);
 	if (!status && fig) {

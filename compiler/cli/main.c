@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "mpi_split.h"
 #include "portnet.h"
 
 /* ---- the options ---------------------------------------------------------------------------- */
@@ -435,7 +436,14 @@ static const char *scan(int argc, char **argv, int *special)
 	return command;
 }
 
-int main(int argc, char **argv)
+/* The commands that split their --vary steps across MPI ranks (mpi_split.h); every other
+ * command runs on rank 0 alone. */
+static int splits(const Command *cmd)
+{
+	return !strcmp(cmd->name, "sweep") || !strcmp(cmd->name, "modes");
+}
+
+static int run(int argc, char **argv)
 {
 	int special;
 	const char *name = scan(argc, argv, &special);
@@ -456,6 +464,8 @@ int main(int argc, char **argv)
 		print_command_usage(stdout, cmd);
 		return 0;
 	}
+	if (!splits(cmd) && mpi_split_alone())
+		return 0;
 	Options opt;
 	int status = parse_options(argc, argv, cmd, &opt);
 	if (status)
@@ -478,4 +488,10 @@ int main(int argc, char **argv)
 	diag_free(&diag);
 	arena_free(&arena);
 	return status;
+}
+
+int main(int argc, char **argv)
+{
+	mpi_split_init(&argc, &argv);
+	return mpi_split_finish(run(argc, argv));
 }
