@@ -56,10 +56,11 @@ if command -v mpicc > /dev/null 2>&1 && command -v mpirun > /dev/null 2>&1 &&
 	env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -j2 MPI=1 BUILD=build/mpi build/mpi/portnet > "$dir/mpi_build" 2>&1; then
 	export OMPI_MCA_btl_vader_single_copy_mechanism=none
 	mpirun="mpirun --allow-run-as-root --oversubscribe -n 2 build/mpi/portnet"
-	measure mpi1 build/mpi/portnet $paper --sigma --threads 1 -o "$dir/paper.csv"
-	measure mpi2 $mpirun $paper --sigma --threads 1 -o "$dir/paper_mpi.csv"
-	"$PORTNET" $paper --sigma --threads 1 -o "$dir/paper.csv"
-	cmp -s "$dir/paper.csv" "$dir/paper_mpi.csv" && same="byte-identical" || same="DIFFERENT BYTES"
+	# ten times the paper's speeds (401): a study worth the ranks' start-up
+	study="sweep $net --from d --to acc --freq 1:1000:2000 --vary Omega=10Hz:0.1Hz:50Hz --sigma --threads 1"
+	measure mpi1 build/mpi/portnet $study -o "$dir/study.csv"
+	measure mpi2 $mpirun $study -o "$dir/study_mpi.csv"
+	cmp -s "$dir/study.csv" "$dir/study_mpi.csv" && same="byte-identical" || same="DIFFERENT BYTES"
 	mpi=1
 else
 	echo "(no mpicc/mpirun or the MPI build failed: the MPI row is skipped)"
@@ -77,7 +78,7 @@ if [ -n "$octave" ]; then
 	    run(sprintf('$dir/paper_%d.m', s)); sys = ss(A, B, C, D);
 	    t0 = cputime; sv = sigma(sys, w); t = t + cputime - t0;
 	  end
-	  printf('%.4f', t);")
+	  printf('%.4f', t);" 2> "$dir/octave.err")
 fi
 awk -v c1=$(cpu sigma1) -v w1=$(wall sigma1) -v w2=$(wall sigma2) -v m1=$(cpu max1) -v mw1=$(wall max1) \
 	-v mw2=$(wall max2) -v oct="$oct_paper" 'BEGIN {
@@ -91,7 +92,7 @@ awk -v c1=$(cpu sigma1) -v w1=$(wall sigma1) -v w2=$(wall sigma2) -v m1=$(cpu ma
 	printf "| --sigma-max, --threads 2 | | %.3f s (%.2fx) | | |\n", mw2, mw1 / mw2
 }'
 [ -n "$mpi" ] && awk -v w1=$(wall mpi1) -v w2=$(wall mpi2) -v same="$same" 'BEGIN {
-	printf "| --sigma, MPI build: 1 process / mpirun -n 2, --threads 1 | | %.3f s / %.3f s (%.2fx; %s) | | |\n", w1, w2, w1 / w2, same }'
+	printf "| --sigma, 401 speeds, MPI build: 1 process / mpirun -n 2, --threads 1 | | %.3f s / %.3f s (%.2fx; %s) | | |\n", w1, w2, w1 / w2, same }'
 
 # ---- the big models ----------------------------------------------------------------------------
 echo
@@ -110,7 +111,7 @@ for modes in 25 100 250 500; do
 		  pkg load control; w = 2 * pi * logspace(0, 3, 200); run('$dir/app_$states.m'); sys = ss(A, B, C, D);
 		  t0 = cputime; g = freqresp(sys(4, 4), w); t1 = cputime - t0;
 		  t0 = cputime; sv = sigma(sys, w); t2 = cputime - t0;
-		  printf('%.4f %.4f', t1, t2);")
+		  printf('%.4f %.4f', t1, t2);" 2> "$dir/octave.err")
 		och=$1; osg=$2
 	fi
 	echo "$states $(cpu ch_$states) $(cpu sg_$states) $och $osg" >> "$dir/fit"
