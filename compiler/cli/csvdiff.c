@@ -581,6 +581,18 @@ static void surplus(Arena *arena, CsvDiff *d, const ModeTable *m, const int *row
 		         other);
 }
 
+/* Groups ga and gb are for the same param values (numbers under the tolerance, text exactly). */
+static int same_group(const CsvDiffSpec *spec, const ModeTable *ma, Group ga, const ModeTable *mb, Group gb)
+{
+	for (int c = 0; c < ma->n_group_cols; c++) {
+		const char *x = ma->t->cells[ga.first][c], *y = mb->t->cells[gb.first][c];
+		double u, v;
+		if (number(x, &u) && number(y, &v) ? !(ratio_of(spec->rtol, spec->atol, u, v) <= 1.0) : strcmp(x, y) != 0)
+			return 0;
+	}
+	return 1;
+}
+
 static void by_modes(Arena *arena, const ModeTable *ma, const ModeTable *mb, const CsvDiffSpec *spec, const Columns *cols,
                      CsvDiff *d)
 {
@@ -592,6 +604,12 @@ static void by_modes(Arena *arena, const ModeTable *ma, const ModeTable *mb, con
 			Group g = ga.n ? ga : gb;
 			structure(arena, d, arena_printf(arena, "%s:%d: error: the modes%s have no partner in '%s'", m->t->path,
 			                                 m->t->line_of[g.first], group_text(arena, m, g), (ga.n ? mb : ma)->t->path));
+			return;
+		}
+		if (!same_group(spec, ma, ga, mb, gb)) {
+			structure(arena, d, arena_printf(arena, "%s:%d: error: the modes%s have no partner in '%s' (its line %d has the modes%s)",
+			                                 ma->t->path, ma->t->line_of[ga.first], group_text(arena, ma, ga), mb->t->path,
+			                                 mb->t->line_of[gb.first], group_text(arena, mb, gb)));
 			return;
 		}
 		int *ra, *rb;

@@ -48,6 +48,15 @@ sed 's/^2,1.000000000100e+02,1.000000000000e-03/2,1.000000000100e+02,1.000001000
 $P compare "$dir/pair_a.csv" "$dir/pair_c.csv" 2> "$dir/err"
 [ $? -eq 1 ] && grep -q "pair_a.csv:3: error: worst cell, column 3 (damping), mode 2: 1.000000000000e-03 here, 1.000001000000e-03 in '.*pair_c.csv' (line 3)" "$dir/err" &&
 	grep -q "1 cell of 6 numbers differ (rtol 1e-09, atol 0) \[damping 1\]" "$dir/err" || fail "a damping moved by 1e-6 must fail at mode 2: $(cat "$dir/err")"
+# Three modes within 1e-11 of each other, listed in another order: the best of the 6 pairings.
+printf 'mode,freq_hz,damping,dominant,cond\n1,5.0e+01,1.0e-03,a,1\n2,5.0e+01,2.0e-03,b,1\n3,5.0e+01,3.0e-03,c,1\n' > "$dir/three_a.csv"
+printf 'mode,freq_hz,damping,dominant,cond\n1,5.0e+01,3.0e-03,c,1\n2,5.0e+01,1.0e-03,a,1\n3,5.0e+01,2.0e-03,b,1\n' > "$dir/three_b.csv"
+$P compare "$dir/three_a.csv" "$dir/three_b.csv" > "$dir/out" 2>&1 || fail "three degenerate modes in another order: $(cat "$dir/out")"
+# Under a --vary, the groups are the param's values: another value is not paired.
+sed '1!s/^0.000000000000e+00,/1.000000000000e+00,/' "$dir/vb.csv" > "$dir/vc.csv"
+$P compare "$dir/va.csv" "$dir/vc.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "error: the modes at Omega=0.000000000000e+00 have no partner" "$dir/err" ||
+	fail "modes at another param value must not pair: $(cat "$dir/err")"
 head -4 "$dir/pair_a.csv" > "$dir/pair_short.csv"
 $P compare "$dir/pair_a.csv" "$dir/pair_short.csv" 2> "$dir/err"
 [ $? -eq 1 ] && grep -q "pair_a.csv:5: error: mode 4 (2.000000000000e+02 Hz) has no partner" "$dir/err" ||
