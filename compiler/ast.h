@@ -26,14 +26,17 @@ typedef enum {
 } ExprKind;
 
 typedef struct Path Path;
+typedef struct Expr Expr;
 struct Path {            /* a.b.c */
 	int n;
 	const char **names;
 	Loc *locs;           /* location of each part */
+	Expr **index;        /* NULL, or n entries: part i written names[i][index[i]] (NULL: none);
+	                      * an index is an expression, or in a wire a channel range (EX_RANGE
+	                      * of two parts: first, last) */
 	Loc loc;             /* the whole path */
 };
 
-typedef struct Expr Expr;
 struct Expr {
 	ExprKind kind;
 	Loc loc;             /* whole expression */
@@ -95,7 +98,8 @@ typedef enum {
 	ST_INPUT,     /* input NAME [= a]; */
 	ST_OUTPUT,    /* output NAME = a; */
 	ST_WIRE,      /* wire from -> to;  (signal side: from an output, to an input) */
-	ST_FREE       /* free a;  (a part meant to float free of the rest of the model) */
+	ST_FREE,      /* free a;  (a part meant to float free of the rest of the model) */
+	ST_FOR        /* for NAME in value { body }: name, value, module->stmts (no formals) */
 } StmtKind;
 
 typedef struct {          /* a signal and the channels taken from it: acc, acc[4], acc[4:6] */
@@ -136,10 +140,11 @@ struct Stmt {
 	Loc loc;               /* whole statement */
 	const char *name;      /* param, module, instance, clamp, motor, port, input, output; include: file text */
 	Loc name_loc;
-	Expr *value;           /* ST_PARAM */
+	Expr *name_index;      /* instance, clamp, motor, port, input, output: the [i] of `rw[i]`, or NULL */
+	Expr *value;           /* ST_PARAM; ST_FOR: what the loop runs over */
 	Block *block;          /* ST_ELEMENT, ST_FRAME, ST_ANALYSIS */
 	Path *a, *b;           /* connect a -- b; clamp = a; motor a on b; port/input/output = a */
-	Module *module;        /* ST_MODULE */
+	Module *module;        /* ST_MODULE; ST_FOR: the loop body */
 	const char *module_name; /* ST_INSTANCE */
 	Loc module_loc;
 	int n_args;            /* ST_INSTANCE actuals */

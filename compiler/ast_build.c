@@ -222,11 +222,42 @@ Path *ast_path(ParseCtx *ctx, Span span, const char *name)
 
 Path *ast_path_add(ParseCtx *ctx, Path *path, Span whole, Span span, const char *name)
 {
-	int n = path->n;
+	int n = path->n, k = path->n;
 	PUSH(ctx, path->names, n, name);
+	if (path->index)
+		PUSH(ctx, path->index, k, NULL);
 	PUSH(ctx, path->locs, path->n, ast_loc(ctx, span));
 	path->loc = ast_loc(ctx, whole);
 	return path;
+}
+
+Path *ast_path_index(ParseCtx *ctx, Path *path, Span whole, Expr *index)
+{
+	if (!path->index) {   /* as grow() would have sized it, every part so far without an index */
+		int cap = 4;
+		while (cap < path->n)
+			cap *= 2;
+		path->index = arena_alloc(ctx->arena, sizeof *path->index * (size_t)cap);
+	}
+	path->index[path->n - 1] = index;
+	path->loc = ast_loc(ctx, whole);
+	return path;
+}
+
+Expr *ast_channels(ParseCtx *ctx, Span span, Expr *first, Expr *last)
+{
+	return operands(ctx, expr_new(ctx, EX_RANGE, span), 2, first, last, NULL);
+}
+
+const char *ast_indexed_name(ParseCtx *ctx, const char *name, Span number_span, const Number *number)
+{
+	double v = number->value;
+	if (!(v >= 0 && v <= 1e9 && v == (double)(long)v)) {
+		Loc loc = ast_loc(ctx, number_span);
+		diag_error(ctx->diag, &loc, "an index must be a whole number from 0, found '%s'", number->text);
+		v = 0;
+	}
+	return arena_printf(ctx->arena, "%s[%ld]", name, (long)v);
 }
 
 /* ---- blocks and items ------------------------------------------------------------- */
@@ -382,6 +413,42 @@ void ast_open_module(ParseCtx *ctx, Span opener, const char *name, Span name_spa
 	push_open(ctx, open);
 }
 
+void ast_open_for(ParseCtx *ctx, Span opener, const char *name, Span name_span, const char *in_word,
+                  Span in_span, Expr *value)
+{
+	if (strcmp(in_word, "in")) {
+		Loc loc = ast_loc(ctx, in_span);
+		diag_error(ctx->diag, &loc, "syntax error: expected 'in' after 'for %s', found '%s'", name, in_word);
+	}
+	Stmt *s = stmt_new(ctx, ST_FOR, opener);
+	s->name = name;
+	s->name_loc = ast_loc(ctx, name_span);
+	s->value = value;
+	s->module = arena_alloc(ctx->arena, sizeof *s->module);
+	OpenBlock open = { arena_printf(ctx->arena, "for %s", name), ast_loc(ctx, opener), NULL, s };
+	push_open(ctx, open);
+}
+
+Stmt *ast_for(ParseCtx *ctx, Span span)
+{
+	Stmt *s = pop_open(ctx, 1).module;
+	s->loc = ast_loc(ctx, span);
+	return s;
+}
+
+Stmt *ast_named(ParseCtx *ctx, Stmt *stmt, Path *name)
+{
+	stmt->name = name->names[0];
+	stmt->name_loc = name->locs[0];
+	stmt->name_index = name->index ? name->index[0] : NULL;
+	if (name->n > 1)
+		diag_error(ctx->diag, &name->loc, "a name is declared without dots: '%s' is not '%s.%s'", name->names[0],
+		           name->names[0], name->names[1]);
+	else if (stmt->name_index && stmt->name_index->kind == EX_RANGE)
+		diag_error(ctx->diag, &stmt->name_index->loc, "an index is one whole number, not a range");
+	return stmt;
+}
+
 Stmt *ast_module(ParseCtx *ctx, Span span, Span close)
 {
 	Stmt *s = pop_open(ctx, 1).module;
@@ -405,29 +472,40 @@ Stmt *ast_instance(ParseCtx *ctx, Span span, const char *name, Span name_span,
 	return s;
 }
 
-/* A channel number must be a whole number >= 1; a bad one is reported and taken as 1. */
-static int channel_number(ParseCtx *ctx, Span span, const Number *n)
+/* A channel number must be a whole number >= 1 written as a number; a bad one is reported
+ * and taken as 1. */
+static int channel_number(ParseCtx *ctx, const Expr *e)
 {
-	if (n->value >= 1 && n->value <= 1e6 && n->value == (double)(int)n->value)
-		return (int)n->value;
-	Loc loc = ast_loc(ctx, span);
-	diag_error(ctx->diag, &loc, "channel '%s' must be a whole number from 1", n->text);
+	if (e->kind == EX_NUM && e->num >= 1 && e->num <= 1e6 && e->num == (double)(int)e->num)
+		return (int)e->num;
+	if (e->kind == EX_NUM)
+		diag_error(ctx->diag, &e->loc, "channel '%s' must be a whole number from 1", e->text);
+	else
+		diag_error(ctx->diag, &e->loc, "a channel of a wire is written as a number: acc[4], acc[4:6]");
 	return 1;
 }
 
-Selection *ast_selection(ParseCtx *ctx, Span span, Path *path, const Number *first, const Number *last)
+Selection *ast_selection(ParseCtx *ctx, Span span, Path *path)
 {
 	Selection *sel = arena_alloc(ctx->arena, sizeof *sel);
 	sel->path = path;
 	sel->loc = ast_loc(ctx, span);
-	if (first) {
-		sel->first = channel_number(ctx, span, first);
-		sel->last = last ? channel_number(ctx, span, last) : sel->first;
-		if (sel->last < sel->first) {
-			diag_error(ctx->diag, &sel->loc, "channel range [%d:%d] runs backwards", sel->first, sel->last);
-			sel->last = sel->first;
-		}
+	Expr *index = path->index ? path->index[path->n - 1] : NULL;
+	if (!index)
+		return sel;
+	int range = index->kind == EX_RANGE;
+	sel->first = channel_number(ctx, range ? index->a[0] : index);
+	sel->last = range ? channel_number(ctx, index->a[1]) : sel->first;
+	if (sel->last < sel->first) {
+		diag_error(ctx->diag, &sel->loc, "channel range [%d:%d] runs backwards", sel->first, sel->last);
+		sel->last = sel->first;
 	}
+	path->index[path->n - 1] = NULL;
+	int any = 0;
+	for (int i = 0; i < path->n; i++)
+		any |= path->index[i] != NULL;
+	if (!any)
+		path->index = NULL;
 	return sel;
 }
 

@@ -92,6 +92,12 @@ Expr *ast_matrix_end(ParseCtx *ctx, Span span, Expr *matrix);
 
 Path *ast_path(ParseCtx *ctx, Span span, const char *name);
 Path *ast_path_add(ParseCtx *ctx, Path *path, Span whole, Span span, const char *name);
+/* The last part of path carries the index [index]: rw[k]. */
+Path *ast_path_index(ParseCtx *ctx, Path *path, Span whole, Expr *index);
+/* The channel range [first : last] of a signal in a wire (an EX_RANGE of two parts). */
+Expr *ast_channels(ParseCtx *ctx, Span span, Expr *first, Expr *last);
+/* "m[1]": the name of a port item written `port m[1] = ...` (a whole number literal). */
+const char *ast_indexed_name(ParseCtx *ctx, const char *name, Span number_span, const Number *number);
 
 /* ---- blocks and items --------------------------------------------------------------
  * ast_open pushes a block on ctx->open when its '{' has been read; ast_item_add appends to
@@ -121,11 +127,18 @@ Stmt *ast_include(ParseCtx *ctx, Span span, const char *text, Span text_span);
 void ast_open_module(ParseCtx *ctx, Span opener, const char *name, Span name_span,
                      ArgList *formals);
 Stmt *ast_module(ParseCtx *ctx, Span span, Span close);
+/* for NAME in VALUE { body }: in_word must be "in" (not a keyword: `in` names block ports). */
+void ast_open_for(ParseCtx *ctx, Span opener, const char *name, Span name_span, const char *in_word,
+                  Span in_span, Expr *value);
+Stmt *ast_for(ParseCtx *ctx, Span span);
+/* The statement declares the one-part path `name` or `name[index]`: sets its name. */
+Stmt *ast_named(ParseCtx *ctx, Stmt *stmt, Path *name);
 Stmt *ast_instance(ParseCtx *ctx, Span span, const char *name, Span name_span,
                    const char *module, Span module_span, ArgList *args, PlacementList *placements);
 /* connect, clamp, motor, port, input, output: a name (or NULL) and one or two paths. */
-/* first/last NULL: every channel; last NULL: the one channel first. */
-Selection *ast_selection(ParseCtx *ctx, Span span, Path *path, const Number *first, const Number *last);
+/* A wire's end: an index on the last part of path selects channels ([4], [4:6], whole
+ * numbers written as such); it is taken off the path. */
+Selection *ast_selection(ParseCtx *ctx, Span span, Path *path);
 Stmt *ast_wire(ParseCtx *ctx, Span span, Selection *from, Selection *to);
 Stmt *ast_link(ParseCtx *ctx, Span span, StmtKind kind, const char *name, Span name_span,
                Path *a, Path *b);

@@ -46,6 +46,8 @@ static int read_frame_field(Resolver *r, Scope *s, const Block *b, BlockValues *
 			continue;
 		const Expr *e = it->value;
 		Symbol *f = e->kind == EX_NAME && e->path->n == 1 ? scope_find(s, e->path->names[0]) : NULL;
+		if (f && f->poisoned)
+			return -1;   /* the frame's own error says why */
 		if (!f || f->kind != SYM_FRAME) {
 			diag_error(r->diag, &e->loc, "%s: 'frame' must name a frame declared before", bv->what);
 			return -1;

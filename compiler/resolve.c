@@ -173,6 +173,7 @@ static int resolve_param(Resolver *r, Scope *s, const Stmt *st, int top)
 	sym->param.value = v;
 	sym->param.loc = st->name_loc;
 	declared_unit(st->value, &sym->param);
+	top &= !s->owner;   /* a loop body's params are the iteration's, not the netlist's */
 	const ParamOverride *ov = top ? find_override(r, st->name) : NULL;
 	if (ov && apply_override(r, s, ov, &sym->param))
 		return -1;
@@ -488,10 +489,48 @@ static int bind_arguments(Resolver *r, Scope *caller, Scope *inner, const Stmt *
 	return status;
 }
 
+/* The placement clauses compose in one way only (LANGUAGE.md, Placement): `frame F` first, as
+ * it sets the whole frame; `at` once (the origin, in the caller's coordinates); any number of
+ * `rotate`, each about the instance origin in the caller's axes (so `rotate A rotate B` is
+ * B A); `mate` once, and not with `at`, as it moves the instance where its port must go.
+ * Every other combination would drop or override a clause without a word: refused. */
+static int check_placements(Resolver *r, const Stmt *st)
+{
+	const Placement *first[4] = {NULL, NULL, NULL, NULL};
+	static const char *const word[] = {"at", "rotate", "frame", "mate"};
+	for (int i = 0; i < st->n_placements; i++) {
+		const Placement *pl = &st->placements[i];
+		const Placement *before = NULL;
+		const char *why = NULL;
+		if (pl->kind == PL_IN_FRAME && (first[PL_AT] || first[PL_ROTATE] || first[PL_IN_FRAME])) {
+			before = first[PL_IN_FRAME] ? first[PL_IN_FRAME] : first[PL_AT] && (!first[PL_ROTATE] ||
+			         first[PL_AT] < first[PL_ROTATE]) ? first[PL_AT] : first[PL_ROTATE];
+			why = "'frame' sets the whole placement and would discard the clause before it: write 'frame' first";
+		} else if ((pl->kind == PL_AT || pl->kind == PL_MATE) && first[pl->kind]) {
+			before = first[pl->kind];
+			why = pl->kind == PL_AT ? "an instance has one origin: 'at' is written once"
+			                        : "an instance is moved by one 'mate': connect its other ports";
+		} else if ((pl->kind == PL_MATE && first[PL_AT]) || (pl->kind == PL_AT && first[PL_MATE])) {
+			before = first[pl->kind == PL_AT ? PL_MATE : PL_AT];
+			why = "'mate' moves the instance so that its port lands on the target: an 'at' has no effect with it";
+		}
+		if (why) {
+			diag_error(r->diag, &pl->loc, "instance '%s': %s", st->name, why);
+			diag_note(r->diag, &before->loc, "the '%s' here", word[before->kind]);
+			return -1;
+		}
+		if (!first[pl->kind])
+			first[pl->kind] = pl;
+	}
+	return 0;
+}
+
 /* at/rotate/frame clauses, in order, give the instance frame in the caller's coordinates. */
 static int place_instance(Resolver *r, Scope *caller, const Stmt *st, Transform *local)
 {
 	transform_identity(local);
+	if (check_placements(r, st))
+		return -1;
 	for (int i = 0; i < st->n_placements; i++) {
 		const Placement *pl = &st->placements[i];
 		Value v;
@@ -499,6 +538,8 @@ static int place_instance(Resolver *r, Scope *caller, const Stmt *st, Transform 
 			continue;
 		if (pl->kind == PL_IN_FRAME) {
 			Symbol *f = scope_find(caller, pl->name);
+			if (f && f->poisoned)
+				return -1;   /* reported where it was declared */
 			if (!f || f->kind != SYM_FRAME) {
 				scope_error_unknown(r, caller, &pl->name_loc, "frame", pl->name);
 				return -1;
@@ -527,7 +568,7 @@ static int place_instance(Resolver *r, Scope *caller, const Stmt *st, Transform 
 			double R[9];
 			if (declare_rotation(r, &pl->value->loc, &v, R))
 				return -1;
-			mat3_mul(R, local->R, local->R);
+			mat3_mul(R, local->R, local->R);   /* about the origin, in the caller's axes */
 		}
 	}
 	return 0;
@@ -542,6 +583,8 @@ static int mate_instance(Resolver *r, Scope *caller, Scope *inner, const Stmt *s
 			continue;
 		Symbol *own = scope_find_local(inner, pl->name);
 		PortRef target;
+		if (own && own->poisoned)
+			return -1;   /* reported where it was declared */
 		if (!own || own->kind != SYM_PORT) {
 			scope_error_unknown(r, inner, &pl->name_loc, "exported port", pl->name);
 			return -1;
@@ -600,8 +643,10 @@ static int resolve_instance(Resolver *r, Scope *s, const Stmt *st)
 	if (!sym)
 		return -1;
 	sym->instance = inner;
-	if (bind_arguments(r, s, inner, st, m))
+	if (bind_arguments(r, s, inner, st, m)) {
+		sym->poisoned = 1;   /* its body was never read: no "unknown name" for what it declares */
 		return -1;
+	}
 	int first = r->net->n_elements, errors = r->diag->errors;
 	if (!s->prefix[0]) {
 		Netlist *net = r->net;
@@ -675,10 +720,8 @@ static int resolve_analysis(Resolver *r, const Stmt *st, int top)
 	return 0;
 }
 
-static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
+static int resolve_stmt_as_named(Resolver *r, Scope *s, const Stmt *st, int top)
 {
-	if (over_budget(r, st))
-		return -1;
 	switch (st->kind) {
 	case ST_PARAM:
 		return resolve_param(r, s, st, top);
@@ -716,8 +759,49 @@ static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
 		return resolve_free(r, s, st);
 	case ST_ANALYSIS:
 		return resolve_analysis(r, st, top);
+	case ST_FOR:
+		break;   /* resolve_pass runs loops */
 	}
 	die("unknown statement kind %d", (int)st->kind);
+}
+
+/* After a statement is refused, the name it declares is still entered, unusable: its uses
+ * fail without a word instead of "unknown name 'rw1' (did you mean 'rwa'?)". Elements, signal
+ * blocks and params do this themselves. */
+static void poison(Resolver *r, Scope *s, const Stmt *st)
+{
+	static const struct { StmtKind stmt; SymbolKind sym; } kinds[] = {
+		{ST_INSTANCE, SYM_INSTANCE}, {ST_CLAMP, SYM_CLAMP}, {ST_MOTOR, SYM_MOTOR}, {ST_PORT, SYM_PORT},
+		{ST_INPUT, SYM_INPUT}, {ST_OUTPUT, SYM_OUTPUT}, {ST_FRAME, SYM_FRAME},
+	};
+	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+		if (kinds[i].stmt == st->kind && st->name && !scope_find_local(s, st->name)) {
+			Symbol *sym = scope_add(r, s, st->name, kinds[i].sym, &st->name_loc);
+			if (sym) {
+				sym->poisoned = 1;
+				sym->index = -1;
+			}
+		}
+}
+
+/* A statement whose name carries an index (`instance rw[k]`) declares the name with the index
+ * evaluated: "rw[2]". */
+static int resolve_stmt(Resolver *r, Scope *s, const Stmt *st, int top)
+{
+	if (over_budget(r, st))
+		return -1;
+	Stmt named;
+	if (st->name_index) {
+		named = *st;
+		named.name_index = NULL;
+		if (!(named.name = scope_declared_name(r, s, st->name, st->name_index)))
+			return -1;
+		st = &named;
+	}
+	if (resolve_stmt_as_named(r, s, st, top) == 0)
+		return 0;
+	poison(r, s, st);
+	return -1;
 }
 
 /* Wiring statements name things; they run after every declaration of their statement list,
@@ -729,14 +813,133 @@ static int is_wiring(StmtKind kind)
 	       kind == ST_INPUT || kind == ST_OUTPUT || kind == ST_WIRE || kind == ST_FREE;
 }
 
-static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)
+static int resolve_pass(Resolver *r, Scope *s, Stmt **stmts, int n, int top, int pass);
+
+/* ---- for loops ---------------------------------------------------------------------------- */
+struct LoopRun {          /* one loop of a scope: its iterations, for the wiring pass */
+	const Stmt *stmt;
+	int n, ok;             /* iterations; those whose declarations resolved */
+	Scope **iterations;
+	LoopRun *next;
+};
+
+/* What a loop runs over: a range start : step : stop (its step's sign decides the direction,
+ * and stop is reached within a rounding), or any value, taken entry by entry. */
+static int loop_values(Resolver *r, Scope *s, const Expr *e, Value *out)
+{
+	if (e->kind != EX_RANGE)
+		return scope_eval(r, s, &s->frame, NULL, 0, e, out);
+	Value v[3];
+	for (int i = 0; i < 3; i++)
+		if (scope_eval(r, s, &s->frame, NULL, 0, e->a[i], &v[i]))
+			return -1;
+	for (int i = 0; i < 3; i++)
+		if (!value_is_scalar(&v[i]) || !dim_equal(v[i].dim[0], v[0].dim[0])) {
+			diag_error(r->diag, &e->a[i]->loc, "the parts of a range are scalars of one unit");
+			return -1;
+		}
+	double start = v[0].v[0], step = v[1].v[0], stop = v[2].v[0];
+	double count = step != 0 ? floor((stop - start) / step + 1e-9) + 1 : 0;
+	if (!(count >= 1) || !isfinite(count)) {
+		diag_error(r->diag, &e->loc, "the range %s: it has no value", step == 0 ? "has a step of 0" :
+		           "runs away from its stop");
+		return -1;
+	}
+	if (count > BUDGET_MAX_STATEMENTS) {
+		diag_error(r->diag, &e->loc, "the range has %.0f values, more than the loop limit %d", count, BUDGET_MAX_STATEMENTS);
+		return -1;
+	}
+	*out = value_matrix(r->arena, (int)count, 1);
+	for (int i = 0; i < (int)count; i++) {
+		out->v[i] = start + i * step;
+		out->dim[i] = v[0].dim[0];
+	}
+	return 0;
+}
+
+/* "k = 2", "az = 2.35619449 rad": the loop variable of the iteration a note names. */
+static const char *iteration_text(Resolver *r, const Param *p)
+{
+	char buf[64];
+	const char *unit = units_si_text(p->value.dim[0], buf, sizeof buf);
+	return arena_printf(r->arena, "%s = %.10g%s%s", p->name, p->value.v[0], unit && *unit ? " " : "", unit ? unit : "");
+}
+
+static LoopRun *start_loop(Resolver *r, Scope *s, const Stmt *st)
+{
+	LoopRun *run = arena_alloc(r->arena, sizeof *run);
+	run->stmt = st;
+	run->next = s->loops;
+	s->loops = run;
+	Value v;
+	if (over_budget(r, st) || loop_values(r, s, st->value, &v))
+		return run;
+	if (v.rows != 1 && v.cols != 1) {
+		diag_error(r->diag, &st->value->loc, "a loop runs over a list (a, b, c), a vector or a range start : step : stop, not a %dx%d matrix",
+		           v.rows, v.cols);
+		return run;
+	}
+	run->n = v.rows * v.cols;
+	run->iterations = arena_alloc(r->arena, sizeof *run->iterations * (size_t)run->n);
+	for (int i = 0; i < run->n; i++) {
+		Scope *it = arena_alloc(r->arena, sizeof *it);
+		it->lexical = it->owner = s;
+		it->prefix = s->prefix;
+		it->frame = s->frame;
+		Symbol *var = scope_add(r, it, st->name, SYM_PARAM, &st->name_loc);
+		if (!var) {
+			run->n = 0;
+			return run;
+		}
+		var->param = (Param){st->name, value_scalar(r->arena, v.v[i], v.dim[i]), NULL, 1, st->name_loc};
+		run->iterations[i] = it;
+	}
+	return run;
+}
+
+/* The body once per value, declarations with the declarations of the scope, wiring with its
+ * wiring. An iteration that fails is named in a note; the loop stops there (the next ones
+ * would most likely repeat the error). */
+static int resolve_for(Resolver *r, Scope *s, const Stmt *st, int top, int pass)
+{
+	LoopRun *run = s->loops;
+	while (pass && run && run->stmt != st)
+		run = run->next;
+	if (!pass)
+		run = start_loop(r, s, st);
+	if (!run)
+		die("loop at line %d has no run", st->loc.line);
+	int status = run->n ? 0 : -1, last = pass ? run->ok : run->n;
+	for (int i = 0; i < last; i++) {
+		int errors = r->diag->errors;
+		if (resolve_pass(r, run->iterations[i], st->module->stmts, st->module->n_stmts, top, pass) == 0) {
+			run->ok = pass ? run->ok : i + 1;
+			continue;
+		}
+		if (r->diag->errors > errors)
+			diag_note(r->diag, &st->name_loc, "in iteration %d of %d of 'for %s', %s", i + 1, run->n, st->name,
+			          iteration_text(r, &scope_find_local(run->iterations[i], st->name)->param));
+		status = -1;
+		break;
+	}
+	return status;
+}
+
+static int resolve_pass(Resolver *r, Scope *s, Stmt **stmts, int n, int top, int pass)
 {
 	int status = 0;
-	for (int pass = 0; pass < 2; pass++)
-		for (int i = 0; i < n; i++)
-			if (is_wiring(stmts[i]->kind) == pass && resolve_stmt(r, s, stmts[i], top))
-				status = -1;
+	for (int i = 0; i < n; i++)
+		if (stmts[i]->kind == ST_FOR)
+			status |= resolve_for(r, s, stmts[i], top, pass);
+		else if (is_wiring(stmts[i]->kind) == pass && resolve_stmt(r, s, stmts[i], top))
+			status = -1;
 	return status;
+}
+
+static int resolve_stmts(Resolver *r, Scope *s, Stmt **stmts, int n, int top)
+{
+	int status = resolve_pass(r, s, stmts, n, top, 0);
+	return resolve_pass(r, s, stmts, n, top, 1) | status;
 }
 
 /* ---- entry point ------------------------------------------------------------------------ */

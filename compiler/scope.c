@@ -41,12 +41,14 @@ static void slots_reserve(Resolver *r, Scope *s)
 
 Symbol *scope_find_local(Scope *s, const char *name)
 {
-	if (!s->n_slots)
-		return NULL;
-	unsigned mask = (unsigned)s->n_slots - 1;
-	for (unsigned i = name_hash(name) & mask; s->slots[i]; i = (i + 1) & mask)
-		if (!strcmp(s->symbols[s->slots[i] - 1].name, name))
-			return &s->symbols[s->slots[i] - 1];
+	for (; s; s = s->owner) {
+		if (!s->n_slots)
+			continue;
+		unsigned mask = (unsigned)s->n_slots - 1;
+		for (unsigned i = name_hash(name) & mask; s->slots[i]; i = (i + 1) & mask)
+			if (!strcmp(s->symbols[s->slots[i] - 1].name, name))
+				return &s->symbols[s->slots[i] - 1];
+	}
 	return NULL;
 }
 
@@ -76,11 +78,18 @@ void *scope_push(Resolver *r, void **array, int *n, int *cap, size_t size)
 Symbol *scope_add(Resolver *r, Scope *s, const char *name, SymbolKind kind, const Loc *loc)
 {
 	Symbol *old = scope_find_local(s, name);
+	if (old && s->owner && old->loc.file == loc->file && old->loc.line == loc->line && old->loc.col == loc->col) {
+		diag_error(r->diag, loc, "'%s' is declared again by the next iteration of the loop: index it with the loop variable, %s[i]",
+		           name, name);
+		return NULL;
+	}
 	if (old) {
 		diag_error(r->diag, loc, "'%s' is already defined in this scope", name);
 		diag_note(r->diag, &old->loc, "'%s' was defined here", name);
 		return NULL;
 	}
+	while (s->owner && kind != SYM_PARAM)   /* a loop body's names belong where the loop is */
+		s = s->owner;
 	slots_reserve(r, s);
 	Symbol *sym = scope_push(r, (void **)&s->symbols, &s->n_symbols, &s->cap, sizeof *sym);
 	sym->name = name;
@@ -111,6 +120,55 @@ void scope_error_unknown(Resolver *r, Scope *s, const Loc *loc, const char *what
 		diag_error(r->diag, loc, "unknown %s '%s' (did you mean '%s'?)", what, name, near);
 	else
 		diag_error(r->diag, loc, "unknown %s '%s'", what, name);
+}
+
+/* ---- indexed names ---------------------------------------------------------------------- */
+/* An index is a whole number without a unit, evaluated where the name is written. */
+static int eval_index(Resolver *r, Scope *s, const Expr *index, long *out)
+{
+	if (index->kind == EX_RANGE) {
+		diag_error(r->diag, &index->loc, "a range [a:b] selects channels of a signal in a wire; an index is one whole number");
+		return -1;
+	}
+	Value v;
+	if (scope_eval(r, s, &s->frame, NULL, 0, index, &v))
+		return -1;
+	double x = v.v[0];
+	if (!value_is_scalar(&v) || !dim_is_none(v.dim[0]) || !(x >= 0 && x <= 1e9) || x != (double)(long)x) {
+		char dim[64];
+		if (value_is_scalar(&v) && !dim_is_none(v.dim[0]))
+			diag_error(r->diag, &index->loc, "an index must be a whole number without a unit, found a value in %s",
+			           dim_format(v.dim[0], dim, sizeof dim));
+		else if (value_is_scalar(&v))
+			diag_error(r->diag, &index->loc, "an index must be a whole number from 0, found %.17g", x);
+		else
+			diag_error(r->diag, &index->loc, "an index must be a whole number, found a %dx%d value", v.rows, v.cols);
+		return -1;
+	}
+	*out = (long)x;
+	return 0;
+}
+
+const char *scope_declared_name(Resolver *r, Scope *s, const char *name, const Expr *index)
+{
+	long i;
+	if (!index)
+		return name;
+	return eval_index(r, s, index, &i) ? NULL : arena_printf(r->arena, "%s[%ld]", name, i);
+}
+
+const Path *scope_bind(Resolver *r, Scope *s, const Path *p)
+{
+	if (!p->index)
+		return p;
+	Path *bound = arena_alloc(r->arena, sizeof *bound);
+	*bound = *p;
+	bound->index = NULL;
+	bound->names = arena_alloc(r->arena, sizeof *bound->names * (size_t)p->n);
+	for (int i = 0; i < p->n; i++)
+		if (!(bound->names[i] = scope_declared_name(r, s, p->names[i], p->index[i])))
+			return NULL;
+	return bound;
 }
 
 /* ---- paths ---------------------------------------------------------------------------- */
@@ -267,6 +325,8 @@ static int resolve_in_element(Resolver *r, const Path *p, int i, int element, Re
 int scope_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 {
 	memset(ref, 0, sizeof *ref);
+	if (!(p = scope_bind(r, s, p)))
+		return -1;
 	for (int i = 0; i < p->n; i++) {
 		Symbol *sym = scope_find_local(s, p->names[i]);
 		if (!sym && i) {
@@ -347,6 +407,8 @@ int scope_expect_consumed(Resolver *r, const Path *p, const Ref *ref)
 int scope_port(Resolver *r, Scope *s, const Path *p, PortRef *out)
 {
 	Ref ref;
+	if (!(p = scope_bind(r, s, p)))
+		return -1;
 	if (scope_path(r, s, p, &ref))
 		return -1;
 	if (ref.kind == REF_ELEMENT) {
@@ -371,6 +433,8 @@ int scope_port(Resolver *r, Scope *s, const Path *p, PortRef *out)
 int scope_element(Resolver *r, Scope *s, const Path *p, int *element)
 {
 	Ref ref;
+	if (!(p = scope_bind(r, s, p)))
+		return -1;
 	if (scope_path(r, s, p, &ref))
 		return -1;
 	if (ref.kind != REF_ELEMENT) {
@@ -404,6 +468,18 @@ static Value port_position_value(LookupCtx *c, PortRef ref)
 static int lookup_name(void *ctx, const Path *p, Value *out)
 {
 	LookupCtx *c = ctx;
+	const Path *written = p;
+	if (p->index && !(p = scope_bind(c->r, c->s, p)))
+		return -1;
+	if (p != written && !scope_find_local(c->s, p->names[0])) {
+		Symbol *plain = scope_find(c->s, written->names[0]);
+		if (plain && plain->kind == SYM_PARAM)
+			diag_error(c->r->diag, &written->loc, "'%s' is a param: an index names one of several parts "
+			           "declared as %s[i], a value is not indexed", written->names[0], written->names[0]);
+		else
+			scope_error_unknown(c->r, c->s, &written->locs[0], "name", p->names[0]);
+		return -1;
+	}
 	if (p->n == 1) {
 		for (int i = c->n_fields - 1; i >= 0; i--)
 			if (!strcmp(c->fields[i].name, p->names[0])) {
@@ -442,9 +518,11 @@ static int elements_of(LookupCtx *c, const Expr *arg, int *first, int *last)
 		return -1;
 	}
 	Scope *s = c->s;
-	const Path *p = arg->path;
-	for (int i = 0; i < p->n; i++) {
+	const Path *p = scope_bind(c->r, s, arg->path);
+	for (int i = 0; p && i < p->n; i++) {
 		Symbol *sym = scope_find_local(s, p->names[i]);
+		if (sym && sym->poisoned)
+			return -1;   /* reported where it was declared */
 		if (sym && sym->kind == SYM_INSTANCE && i + 1 < p->n) {
 			s = sym->instance;
 			continue;
@@ -460,7 +538,8 @@ static int elements_of(LookupCtx *c, const Expr *arg, int *first, int *last)
 		}
 		break;
 	}
-	diag_error(c->r->diag, &arg->loc, "total_inertia(): '%s' is not an instance or an element", p->names[p->n - 1]);
+	if (p)
+		diag_error(c->r->diag, &arg->loc, "total_inertia(): '%s' is not an instance or an element", p->names[p->n - 1]);
 	return -1;
 }
 
@@ -494,7 +573,7 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 		if (whole < 0)
 			return -1;
 		const char *prefix = whole ? arena_printf(c->r->arena, "%s%s.", c->s->prefix,
-		                                          path_text(c->r, e->a[k]->path, e->a[k]->path->n)) : "";
+		                                          path_text(c->r, scope_bind(c->r, c->s, e->a[k]->path), e->a[k]->path->n)) : "";
 		for (int i = 0; i < net->n_elements; i++) {
 			const Element *el = &net->elements[i];
 			if (!element_is_rigid(el) || (whole ? !covers(net, i, prefix) : (i < first || i >= last)))

@@ -16,6 +16,7 @@ typedef enum {
 } SymbolKind;
 
 typedef struct Scope Scope;
+typedef struct LoopRun LoopRun;
 
 typedef struct {
 	const char *name;
@@ -33,10 +34,15 @@ typedef struct {
 
 struct Scope {
 	Scope *lexical;       /* where names not found here are looked up (params, modules, frames) */
+	Scope *owner;         /* an iteration of a `for` loop: the scope the loop is written in, which
+	                       * holds every name the body declares except its params (and the loop
+	                       * variable); the iteration sees those names as its own */
 	const char *prefix;   /* "" at top level, "rw1." inside instance rw1 */
 	Transform frame;      /* the scope's coordinates -> global */
 	int n_symbols, cap;
 	Symbol *symbols;
+	LoopRun *loops;       /* the `for` loops of this scope, run for their declarations, kept
+	                       * for their wiring (resolve.c) */
 	int n_slots;          /* hash of the names: 0 (none yet) or a power of two */
 	int *slots;           /* symbol index + 1, 0 empty; open addressing, at most half full */
 };
@@ -62,12 +68,18 @@ typedef struct {
 	int n_analysis_blocks, cap_analysis_blocks;
 } Resolver;
 
-/* Finds name in s only (not its lexical parents). */
+/* Finds name in s only (not its lexical parents; an iteration scope's owner counts as s). */
 Symbol *scope_find_local(Scope *s, const char *name);
 /* Finds name in s, then up the lexical chain. */
 Symbol *scope_find(Scope *s, const char *name);
 /* Adds a symbol; reports a duplicate (with a note at the first) and returns NULL then. */
 Symbol *scope_add(Resolver *r, Scope *s, const char *name, SymbolKind kind, const Loc *loc);
+/* The name a statement declares in s: name itself, or with its index evaluated in s, "rw[2]".
+ * NULL after a diagnostic (the index is not a whole number). */
+const char *scope_declared_name(Resolver *r, Scope *s, const char *name, const Expr *index);
+/* The path with the index of each part evaluated in s and written into that part's name
+ * ("rw[2]", then "base"): p itself when it has none, NULL after a diagnostic. */
+const Path *scope_bind(Resolver *r, Scope *s, const Path *p);
 /* "unknown WHAT 'name'", with the nearest name of s and its lexical parents as a suggestion. */
 void scope_error_unknown(Resolver *r, Scope *s, const Loc *loc, const char *what, const char *name);
 

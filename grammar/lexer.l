@@ -153,7 +153,8 @@ static int token(ParseCtx *ctx, const Span *span, int kind)
 /* Sorted by name for bsearch. */
 static const struct Keyword { const char *name; int kind; } keywords[] = {
 	{ "analysis", TOK_ANALYSIS }, { "at", TOK_AT }, { "clamp", TOK_CLAMP },
-	{ "connect", TOK_CONNECT }, { "frame", TOK_FRAME }, { "free", TOK_FREE }, { "include", TOK_INCLUDE },
+	{ "connect", TOK_CONNECT }, { "for", TOK_FOR }, { "frame", TOK_FRAME }, { "free", TOK_FREE },
+	{ "include", TOK_INCLUDE },
 	{ "input", TOK_INPUT }, { "instance", TOK_INSTANCE }, { "mate", TOK_MATE },
 	{ "module", TOK_MODULE }, { "motor", TOK_MOTOR }, { "on", TOK_ON },
 	{ "output", TOK_OUTPUT }, { "param", TOK_PARAM }, { "port", TOK_PORT },

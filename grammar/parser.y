@@ -76,7 +76,7 @@ static int in_step(const ParseCtx *ctx)
 %token <str> PARAM "param" INCLUDE "include" MODULE "module" INSTANCE "instance"
 %token <str> CONNECT "connect" CLAMP "clamp" MOTOR "motor" PORT "port"
 %token <str> INPUT "input" OUTPUT "output" ANALYSIS "analysis" FRAME "frame"
-%token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on" WIRE "wire" FREE "free"
+%token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on" WIRE "wire" FREE "free" FOR "for"
 %token DASHDASH "--"
 %token ARROW "->"
 
@@ -89,6 +89,7 @@ static int in_step(const ParseCtx *ctx)
 %type <placement> placement
 %type <path> path
 %type <sel> selection
+%type <expr> index
 %type <expr> expr sum term unary power postfix primary list rows
 
 %%
@@ -116,18 +117,20 @@ stmt
 	  items '}'                                { $$ = ast_block_stmt(ctx, @$, ST_ANALYSIS); }
 	| "module" IDENT '(' formals ')' '{'       { ast_open_module(ctx, ast_join(@1, @6), $2, @2, $4); }
 	  stmts '}'                                { $$ = ast_module(ctx, @$, @9); }
-	| "instance" IDENT '=' IDENT '(' actuals ')' placements ';'
-	                                           { $$ = ast_instance(ctx, @$, $2, @2, $4, @4, $6, $8); }
+	| "for" IDENT IDENT expr '{'               { ast_open_for(ctx, ast_join(@1, @5), $2, @2, $3, @3, $4); }
+	  stmts '}'                                { $$ = ast_for(ctx, @$); }
+	| "instance" path '=' IDENT '(' actuals ')' placements ';'
+	                                           { $$ = ast_named(ctx, ast_instance(ctx, @$, NULL, @2, $4, @4, $6, $8), $2); }
 	| "connect" path "--" path ';'             { $$ = ast_link(ctx, @$, ST_CONNECT, NULL, @$, $2, $4); }
 	| "wire" selection "->" selection ';'      { $$ = ast_wire(ctx, @$, $2, $4); }
-	| "clamp" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_CLAMP, $2, @2, $4, NULL); }
+	| "clamp" path '=' path ';'                { $$ = ast_named(ctx, ast_link(ctx, @$, ST_CLAMP, NULL, @2, $4, NULL), $2); }
 	| "clamp" path ';'                         { $$ = ast_link(ctx, @$, ST_CLAMP, NULL, @$, $2, NULL); }
-	| "motor" IDENT ':' path "on" path ';'     { $$ = ast_link(ctx, @$, ST_MOTOR, $2, @2, $4, $6); }
+	| "motor" path ':' path "on" path ';'      { $$ = ast_named(ctx, ast_link(ctx, @$, ST_MOTOR, NULL, @2, $4, $6), $2); }
 	| "free" path ';'                          { $$ = ast_link(ctx, @$, ST_FREE, NULL, @$, $2, NULL); }
-	| "port" IDENT '=' path ';'                { $$ = ast_link(ctx, @$, ST_PORT, $2, @2, $4, NULL); }
-	| "input" IDENT ';'                        { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, NULL, NULL); }
-	| "input" IDENT '=' path ';'               { $$ = ast_link(ctx, @$, ST_INPUT, $2, @2, $4, NULL); }
-	| "output" IDENT '=' path ';'              { $$ = ast_link(ctx, @$, ST_OUTPUT, $2, @2, $4, NULL); }
+	| "port" path '=' path ';'                 { $$ = ast_named(ctx, ast_link(ctx, @$, ST_PORT, NULL, @2, $4, NULL), $2); }
+	| "input" path ';'                         { $$ = ast_named(ctx, ast_link(ctx, @$, ST_INPUT, NULL, @2, NULL, NULL), $2); }
+	| "input" path '=' path ';'                { $$ = ast_named(ctx, ast_link(ctx, @$, ST_INPUT, NULL, @2, $4, NULL), $2); }
+	| "output" path '=' path ';'               { $$ = ast_named(ctx, ast_link(ctx, @$, ST_OUTPUT, NULL, @2, $4, NULL), $2); }
 	| ';'                                      { $$ = NULL; if (in_step(ctx)) yyerrok; }
 	| error                                    { $$ = NULL; }
 	;
@@ -181,9 +184,7 @@ placement
 
 /* a signal, optionally a channel or a range of channels of it: d, acc[4], acc[4:6] */
 selection
-	: path                                     { $$ = ast_selection(ctx, @$, $1, NULL, NULL); }
-	| path '[' NUMBER ']'                      { $$ = ast_selection(ctx, @$, $1, &$3, NULL); }
-	| path '[' NUMBER ':' NUMBER ']'           { $$ = ast_selection(ctx, @$, $1, &$3, &$5); }
+	: path                                     { $$ = ast_selection(ctx, @$, $1); }
 	;
 
 /* ---- items inside { } --------------------------------------------------------------- */
@@ -196,6 +197,7 @@ item
 	: fieldname '=' expr ';'                   { $$ = ast_field(ctx, @$, $1, @1, $3); }
 	| IDENT IDENT '=' expr ';'                 { $$ = ast_qualified(ctx, @$, $1, @1, $2, @2, $4); }
 	| "port" IDENT '=' expr ';'                { $$ = ast_qualified(ctx, @$, $1, @1, $2, @2, $4); }
+	| "port" IDENT '[' NUMBER ']' '=' expr ';' { $$ = ast_qualified(ctx, @$, $1, @1, ast_indexed_name(ctx, $2, @4, &$4), ast_join(@2, @5), $7); }
 	| IDENT '{'                                { ast_open(ctx, ast_join(@1, @2), $1, @1, NULL, @1); }
 	  items '}'                                { $$ = ast_item_block(ctx, @$); }
 	| IDENT IDENT '{'                          { ast_open(ctx, ast_join(@1, @3), $1, @1, $2, @2); }
@@ -267,9 +269,17 @@ rows
 	| rows ';' list                            { $$ = ast_matrix_add(ctx, $1, @3, $3); }
 	;
 
+/* a[i]: an element of an array (instance rw[k]); in a wire, channels of a signal: acc[4:6] */
 path
 	: IDENT                                    { $$ = ast_path(ctx, @1, $1); }
+	| IDENT '[' index ']'                      { $$ = ast_path_index(ctx, ast_path(ctx, @1, $1), @$, $3); }
 	| path '.' IDENT                           { $$ = ast_path_add(ctx, $1, @$, @3, $3); }
+	| path '.' IDENT '[' index ']'             { $$ = ast_path_index(ctx, ast_path_add(ctx, $1, @$, @3, $3), @$, $5); }
+	;
+
+index
+	: sum
+	| sum ':' sum                              { $$ = ast_channels(ctx, @$, $1, $3); }
 	;
 
 %%
@@ -297,7 +307,7 @@ static int is_statement_start(yysymbol_kind_t k)
 	case YYSYMBOL_PARAM: case YYSYMBOL_INCLUDE: case YYSYMBOL_MODULE: case YYSYMBOL_INSTANCE:
 	case YYSYMBOL_CONNECT: case YYSYMBOL_CLAMP: case YYSYMBOL_MOTOR: case YYSYMBOL_PORT:
 	case YYSYMBOL_INPUT: case YYSYMBOL_OUTPUT: case YYSYMBOL_ANALYSIS: case YYSYMBOL_FRAME:
-	case YYSYMBOL_WIRE: case YYSYMBOL_FREE: case YYSYMBOL_IDENT:
+	case YYSYMBOL_WIRE: case YYSYMBOL_FREE: case YYSYMBOL_FOR: case YYSYMBOL_IDENT:
 		return 1;
 	default:
 		return 0;
@@ -313,7 +323,7 @@ static int is_field_keyword(yysymbol_kind_t k)
 static int is_continuation(yysymbol_kind_t k)
 {
 	return k == YYSYMBOL_UNIT || is(k, "'.'") || is(k, "'+'") || is(k, "'-'") || is(k, "'*'")
-	    || is(k, "'/'") || is(k, "'^'") || is(k, "':'") || is(k, "'('");
+	    || is(k, "'/'") || is(k, "'^'") || is(k, "':'") || is(k, "'('") || is(k, "'['");
 }
 
 /* Appends a quoted token name ("'param'", "';'") or a description of a token class. */
@@ -401,7 +411,7 @@ static void describe_expected(char *buf, size_t size, const yysymbol_kind_t *exp
 static void suggest_keyword(ParseCtx *ctx, const yysymbol_kind_t *exp, int n)
 {
 	static const char *const keywords[] = { "param", "include", "module", "instance", "connect", "wire",
-		"clamp", "motor", "port", "input", "output", "analysis", "frame", "free" };
+		"clamp", "motor", "port", "input", "output", "analysis", "frame", "free", "for" };
 	const LexToken *first = &ctx->tok[2], *second = &ctx->tok[1];
 	int in_block = ctx->n_open > 0 && ctx->open[ctx->n_open - 1].block;
 	if (n != 1 || !is(exp[0], "'{'") || in_block || first->kind != TOK_IDENT
