@@ -275,7 +275,7 @@ static int declare_flywheel(Resolver *r, const BlockValues *bv, Element *e, cons
 	memcpy(e->inertia, J, sizeof J);   /* already global: built from the global axis */
 	if (e->n_ports == 0) {   /* the wheel's own port at its centre */
 		e->n_ports = 1;
-		e->ports[0] = (Port){"P", {e->com[0], e->com[1], e->com[2]}, *loc};
+		e->ports[0] = (Port){"P", {e->com[0], e->com[1], e->com[2]}, *loc, 0};
 	}
 	if (check_moments(r, bv, e))
 		return -1;

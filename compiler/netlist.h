@@ -13,6 +13,8 @@ typedef struct {
 	const char *name;
 	double pos[3];        /* global position, m */
 	Loc loc;
+	int shares;           /* 0; or k + 1 when this port repeats port k of a rigid element, made
+	                       * for a further connection there (resolve_share.c): same point, name */
 } Port;
 
 typedef struct {
@@ -76,6 +78,7 @@ typedef struct {
 	PortRef at;
 	const char *path;
 	Loc loc;
+	int clamp;               /* CLAMP.wrench: the clamp's index + 1; else 0 */
 } Probe;
 
 /* ---- the signal side: control blocks and wires (issue 6) ---- */

@@ -14,6 +14,7 @@
 #include "declare.h"
 #include "declare_analysis.h"
 #include "declare_signals.h"
+#include "resolve_share.h"
 #include "scope.h"
 
 enum { RESOLVE_MAX_DEPTH = 32, RESOLVE_MAX_INCLUDES = 64 };
@@ -1016,6 +1017,8 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	top->prefix = "";
 	transform_identity(&top->frame);
 	int status = resolve_stmts(&r, top, unit.stmts, unit.n_stmts, 1);
+	if (!status && !diag->errors)
+		status = resolve_share_ports(&r);
 	if (!status && !diag->errors)
 		check_unused_modules(&r, top);
 	for (int i = 0; i < n_overrides; i++)

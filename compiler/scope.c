@@ -268,7 +268,7 @@ static int add_probe(Resolver *r, OutputQuantity q, PortRef at, const char *path
 {
 	Netlist *net = r->net;
 	Probe *p = scope_push(r, (void **)&net->probes, &net->n_probes, &r->cap_probes, sizeof *p);
-	*p = (Probe){q, at, path, *loc};
+	*p = (Probe){q, at, path, *loc, 0};
 	return net->n_probes - 1;
 }
 
@@ -376,6 +376,7 @@ int scope_path(Resolver *r, Scope *s, const Path *p, Ref *ref)
 			if (i + 1 < p->n && !strcmp(p->names[i + 1], "wrench")) {
 				ref->kind = REF_PROBE;
 				ref->index = add_probe(r, OUT_WRENCH, ref->port, path_text(r, p, i + 2), &p->loc);
+				r->net->probes[ref->index].clamp = sym->index + 1;   /* it follows the clamp */
 				ref->consumed = i + 2;
 			} else if (i + 1 < p->n) {
 				diag_error(r->diag, &p->locs[i + 1], "unknown signal '%s' of clamp '%s' (it has wrench)",

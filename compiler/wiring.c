@@ -40,8 +40,18 @@ static int covers(const FreePart *part, const Element *e, int index)
 	return !strncmp(e->path, part->prefix, strlen(part->prefix));
 }
 
+/* A port made for a further connection at a rigid element's port (Port.shares) is that port. */
+static PortRef own_port(const Netlist *net, PortRef p)
+{
+	int shares = net->elements[p.element].ports[p.port].shares;
+	if (shares)
+		p.port = shares - 1;
+	return p;
+}
+
 static void mark(Wiring *w, PortRef p)
 {
+	p = own_port(w->net, p);
 	w->used[w->port_offset[p.element] + p.port] = 1;
 }
 
@@ -183,7 +193,10 @@ static int main_component(Wiring *w)
 static int directly_connected(const Netlist *net, PortRef a, PortRef b)
 {
 	for (int i = 0; i < net->n_connections; i++) {
-		const Connection *c = &net->connections[i];
+		Connection own = net->connections[i];
+		const Connection *c = &own;
+		own.a = own_port(net, own.a);
+		own.b = own_port(net, own.b);
 		if ((c->a.element == a.element && c->a.port == a.port && c->b.element == b.element && c->b.port == b.port) ||
 		    (c->b.element == a.element && c->b.port == a.port && c->a.element == b.element && c->a.port == b.port))
 			return 1;
