@@ -30,7 +30,7 @@ static Element wheel(double speed)
 	e.com[2] = 0.0694;
 	e.inertia[0] = e.inertia[4] = e.Jr;
 	e.inertia[8] = e.Jz;
-	ports3[0] = (Port){"P", {0, 0, 0.0694}, {0}};
+	ports3[0] = (Port){"P", {0, 0, 0.0694}, {0}, 0};
 	e.ports = ports3;
 	e.n_ports = 1;
 	return e;
@@ -105,8 +105,8 @@ static Element plate_like_body(void)
 	memcpy(e.inertia, J, sizeof J);
 	double G[3] = {0.1, -0.2, 0.3};
 	memcpy(e.com, G, sizeof G);
-	ports3[0] = (Port){"P", {0, 0, 0}, {0}};
-	ports3[1] = (Port){"C", {0.5, 0.1, -0.4}, {0}};
+	ports3[0] = (Port){"P", {0, 0, 0}, {0}, 0};
+	ports3[1] = (Port){"C", {0.5, 0.1, -0.4}, {0}, 0};
 	e.ports = ports3;
 	e.n_ports = 2;
 	return e;
@@ -198,8 +198,8 @@ static void test_spring_is_eq10(void **s)
 	e.R[0] = e.R[4] = e.R[8] = 1;
 	double G[3] = {0, 0, 0.0094};
 	memcpy(e.at, G, sizeof G);
-	ports3[0] = (Port){"P", {0, 0, 0}, {0}};
-	ports3[1] = (Port){"C", {0, 0, 0.0694}, {0}};
+	ports3[0] = (Port){"P", {0, 0, 0}, {0}, 0};
+	ports3[1] = (Port){"C", {0, 0, 0.0694}, {0}, 0};
 	e.ports = ports3;
 	e.n_ports = 2;
 	unsigned char roles[2] = {ROLE_ACC, ROLE_ACC};
@@ -242,7 +242,7 @@ static void test_appendage_direct(void **s)
 	double J[9] = {484.5, 0, 0, 0, 13.5, 0, 0, 0, 498};
 	memcpy(e.inertia, J, sizeof J);
 	e.com[1] = 8.637569284773267;
-	ports3[0] = (Port){"root", {0, 1.7901539494665526, 0}, {0}};
+	ports3[0] = (Port){"root", {0, 1.7901539494665526, 0}, {0}, 0};
 	e.ports = ports3;
 	e.n_ports = 1;
 	Mode mode = {2 * 3.141592653589793 * 0.6, 0.001, {0, 0, 4.35951359385974, 43.3727298577002, 0, 0}, {0}};
