@@ -21,9 +21,12 @@ static void print_element(FILE *fp, const Element *e)
 		print_vec(fp, e->com);
 		fprintf(fp, " m\n");
 	}
-	if (e->kind == EL_FLYWHEEL)
+	if (e->kind == EL_FLYWHEEL) {
 		fprintf(fp, "            Jr %.6g kg*m^2, Jz %.6g kg*m^2, spin %.6g rad/s (%.6g Hz) about (%.6g, %.6g, %.6g)\n",
 		        e->Jr, e->Jz, e->speed, e->speed / (2 * PN_PI), e->axis[0], e->axis[1], e->axis[2]);
+		fprintf(fp, "            disturbance axes e1 (%.6g, %.6g, %.6g), e2 (%.6g, %.6g, %.6g)\n", e->e1[0], e->e1[1],
+		        e->e1[2], e->e2[0], e->e2[1], e->e2[2]);
+	}
 	if (e->kind == EL_SPRING) {
 		fprintf(fp, "            acting at ");
 		print_vec(fp, e->at);
@@ -207,12 +210,29 @@ static void print_info_json(FILE *fp, const Model *m)
 	fprintf(fp, "}\n");
 }
 
-static void print_info_text(FILE *fp, const Model *m, const char *file)
+/* The axes a wheel's disturbance channels act along (eq. 17), global: they turn with the
+ * instance (e1 = R x for a module's wheel about z), so a rotated module's inputs do too. */
+static void print_wheel_axes(FILE *fp, const Netlist *net)
+{
+	int any = 0;
+	for (int i = 0; i < net->n_elements; i++) {
+		const Element *e = &net->elements[i];
+		if (e->kind != EL_FLYWHEEL)
+			continue;
+		if (!any++)
+			fprintf(fp, "wheel axes (global; the disturbance [dFx dFy dFz dTx dTy] acts along e1, e2, spin):\n");
+		fprintf(fp, "  %s: e1 (%.6g, %.6g, %.6g), e2 (%.6g, %.6g, %.6g), spin (%.6g, %.6g, %.6g)\n", e->path, e->e1[0],
+		        e->e1[1], e->e1[2], e->e2[0], e->e2[1], e->e2[2], e->axis[0], e->axis[1], e->axis[2]);
+	}
+}
+
+static void print_info_text(FILE *fp, const Model *m, const Netlist *net, const char *file)
 {
 	fprintf(fp, "%s: %d states, %d inputs, %d outputs\n", file, m->sys.nx, m->sys.nu, m->sys.ny);
 	fprintf(fp, "element forms:\n");
 	for (int i = 0; i < m->n_forms; i++)
 		fprintf(fp, "  %s\n", m->forms[i]);
+	print_wheel_axes(fp, net);
 	fprintf(fp, "algebraic loops closed by channel inversion: smallest rcond %.2e\n", m->wellposed_rcond);
 	if (m->n_exported) {
 		fprintf(fp, "module instances, as super-elements (exported ports):\n");
@@ -241,8 +261,10 @@ static void print_info_text(FILE *fp, const Model *m, const char *file)
 
 int cli_info(const Options *opt, Arena *arena, Diag *diag)
 {
-	Model model;
-	if (compile_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &model))
+	Model model = {0};
+	Netlist net;
+	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ||
+	    compile_netlist(arena, diag, &net, &model))
 		return EXIT_MODEL;
 	OutFile out;
 	int status = outfile_open(&out, opt->output);
@@ -250,7 +272,7 @@ int cli_info(const Options *opt, Arena *arena, Diag *diag)
 		if (opt->json)
 			print_info_json(out.fp, &model);
 		else
-			print_info_text(out.fp, &model, opt->file);
+			print_info_text(out.fp, &model, &net, opt->file);
 		status = outfile_commit(&out);
 	}
 	model_free(&model);
