@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "budget.h"
 #include "declare.h"
@@ -195,10 +196,61 @@ static const char *dir_of(Resolver *r, const char *path)
 	return slash ? arena_strndup(r->arena, path, (size_t)(slash - path + 1)) : "";
 }
 
+/* The include search path (resolve.h): set once by the command line, like the environment. */
+static const char *const *search_dirs;
+static int n_search_dirs;
+
+void resolve_set_search_path(const char *const *dirs, int n)
+{
+	search_dirs = dirs;
+	n_search_dirs = n;
+}
+
+static const char *in_dir(Resolver *r, const char *dir, size_t len, const char *name)
+{
+	if (len == 0)
+		return NULL;
+	return arena_printf(r->arena, "%.*s%s%s", (int)len, dir, dir[len - 1] == '/' ? "" : "/", name);
+}
+
+/* The file an include names: the first of the search path (resolve.h) that exists, else NULL
+ * after an error naming every path tried. */
+static const char *find_include(Resolver *r, const Stmt *st)
+{
+	if (st->name[0] == '/')
+		return st->name;
+	const char *from = st->loc.file ? st->loc.file : "";
+	const char *env = getenv(RESOLVE_PATH_ENV);
+	const char *tried = "";
+	for (int i = -1; ; i++) {
+		const char *path;
+		if (i < 0)
+			path = arena_printf(r->arena, "%s%s", dir_of(r, from), st->name);
+		else if (i < n_search_dirs)
+			path = in_dir(r, search_dirs[i], strlen(search_dirs[i]), st->name);
+		else if (env && *env) {
+			const char *colon = strchr(env, ':');
+			size_t len = colon ? (size_t)(colon - env) : strlen(env);
+			path = in_dir(r, env, len, st->name);
+			env = colon ? colon + 1 : NULL;
+		} else
+			break;
+		if (!path)
+			continue;
+		if (access(path, F_OK) == 0)
+			return path;
+		tried = arena_printf(r->arena, "%s%s'%s'", tried, *tried ? ", " : "", path);
+	}
+	diag_error(r->diag, &st->loc, "cannot find '%s': tried %s (-I DIR and %s=DIR:DIR add places to look)",
+	           st->name, tried, RESOLVE_PATH_ENV);
+	return NULL;
+}
+
 static int resolve_include(Resolver *r, Scope *s, const Stmt *st, int top)
 {
-	const char *from = st->loc.file ? st->loc.file : "";
-	const char *path = st->name[0] == '/' ? st->name : arena_printf(r->arena, "%s%s", dir_of(r, from), st->name);
+	const char *path = find_include(r, st);
+	if (!path)
+		return -1;
 	char *real = realpath(path, NULL);
 	const char *key = real ? arena_strdup(r->arena, real) : path;
 	free(real);

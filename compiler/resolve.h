@@ -16,6 +16,14 @@ typedef struct {          /* --param NAME=VALUE, VALUE text as typed (may carry 
 	const char *value;
 } ParamOverride;
 
+/* Where `include "NAME"` looks for NAME (not absolute), in this order: next to the including
+ * file; in each of dirs[0..n), as given (portnet -I DIR); in each directory of the environment
+ * variable PORTNET_PATH (separated by ':'). The first that exists is read; when none does, the
+ * error names every path tried. dirs is kept by pointer: the caller keeps it alive for as long
+ * as netlists are resolved (the command line's strings, in portnet). */
+void resolve_set_search_path(const char *const *dirs, int n);
+#define RESOLVE_PATH_ENV "PORTNET_PATH"
+
 /* Returns 0 when the netlist resolved without error. */
 int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
                  int n_overrides, Netlist *net);

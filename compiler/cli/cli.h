@@ -9,6 +9,7 @@
 enum { EXIT_MODEL = 1, EXIT_USAGE = 2 };
 enum { CLI_MAX_OVERRIDES = 64, CLI_MAX_NAME = 128 };   /* --param options, bytes of a name + 1 */
 enum { CLI_MAX_NETLISTS = 256 };                       /* netlists of one `portnet test` */
+enum { CLI_MAX_INCLUDE_DIRS = 64 };                    /* -I options */
 
 typedef struct {
 	const char *command;
@@ -42,6 +43,8 @@ typedef struct {
 	int n_overrides;
 	ParamOverride overrides[CLI_MAX_OVERRIDES];
 	char override_names[CLI_MAX_OVERRIDES][CLI_MAX_NAME];
+	int n_include_dirs;          /* -I DIR (repeatable), in order */
+	const char *include_dirs[CLI_MAX_INCLUDE_DIRS];
 	int n_runtime_params;        /* emit-c --runtime-param NAME (repeatable) */
 	const char *runtime_params[16];
 } Options;

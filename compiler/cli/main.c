@@ -24,7 +24,7 @@ enum {
 	OPT_END, OPT_PARAM, OPT_OUTPUT, OPT_PLOT, OPT_VARY, OPT_FORCE, OPT_THREADS, OPT_FORMAT,
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
-	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, N_OPTIONS
+	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, N_OPTIONS
 };
 
 typedef struct {
@@ -39,9 +39,12 @@ static int set_param(Options *opt, const char *value);
 static int set_runtime_param(Options *opt, const char *value);
 static int set_threads(Options *opt, const char *value);
 static int set_vary(Options *opt, const char *value);
+static int set_include(Options *opt, const char *value);
 
 #define FIELD(f) offsetof(Options, f)
 static const OptionDef options[N_OPTIONS] = {
+	[OPT_INCLUDE] = {"-I", "DIR", "look for included files in DIR too, after the including file's "
+	                 "directory (repeatable, in order; then PORTNET_PATH)", set_include, 0},
 	[OPT_PARAM] = {"--param", "NAME=VALUE", "override a top-level param (repeatable; a bare number is in "
 	               "its declared unit)", set_param, 0},
 	[OPT_OUTPUT] = {"-o", "FILE", "write the result there, whole or not at all (- is stdout)", NULL, FIELD(output)},
@@ -103,45 +106,45 @@ typedef struct {
 static const Command commands[] = {
 	{"check", cli_check, 1, "FILE", "parse and resolve: element inventory, rigid totals, analysis blocks read",
 	 {{OPT_DUMP, 0, "resolved", "print the resolved netlist instead of the inventory"},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
 	{"info", cli_info, 1, "FILE", "states, inputs, outputs, each element's form and inversions",
-	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
+	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
 	{"modes", cli_modes, 1, "FILE", "frequencies, damping and dominant states of the model",
 	 {{OPT_VARY, 0, NULL, "the modes for each value of the top-level param P"},
 	  {OPT_FORMAT, 0, "table|csv", "a table (the default) or CSV"}, {OPT_FORCE, 0, NULL, "more than 1000 --vary values"},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"sweep", cli_sweep, 1, "FILE", "frequency response (Hz): singular values, one channel, or the peak gain",
 	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_SIGMA, 0, NULL, NULL},
 	  {OPT_SIGMA_MAX, 0, NULL, NULL}, {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_WORST, 0, NULL, NULL},
 	  {OPT_VARY, 0, NULL, "one curve per value of the top-level param P"},
-	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
+	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
 	{"campbell", cli_campbell, 1, "FILE", "modes against a parameter, tracked from value to value; whirl sense",
 	 {{OPT_VARY, 1, NULL, "the top-level param P and its values"}, {OPT_BAND, 0, NULL, NULL},
-	  {OPT_FORCE, 0, NULL, "more than 1000 --vary values"}, {OPT_PARAM, 0, NULL, NULL},
+	  {OPT_FORCE, 0, NULL, "more than 1000 --vary values"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
 	{"export", cli_export, 1, "FILE", "the model as an Octave/MATLAB script or JSON",
 	 {{OPT_FORMAT, 1, "m|json", "an Octave/MATLAB script or JSON"},
 	  {OPT_FROM, 0, NULL, "keep only the input group IN"}, {OPT_TO, 0, NULL, "keep only the output group OUT"},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"compare", cli_compare, 2, "A.csv B.csv", "numeric comparison of two CSV files (a golden test)",
 	 {{OPT_RTOL, 0, NULL, NULL}, {OPT_ATOL, 0, NULL, NULL}, {OPT_KEY, 0, NULL, NULL}, {OPT_COLUMNS, 0, NULL, NULL}}},
 	{"test", cli_test, -1, "NETLIST...", "every analysis block (and the modes) against its golden: PASS/FAIL",
 	 {{OPT_GOLDEN, 0, NULL, NULL}, {OPT_UPDATE, 0, NULL, NULL}, {OPT_JUNIT, 0, "FILE.xml", NULL}, {OPT_ONLY, 0, NULL, NULL},
 	  {OPT_RTOL, 0, NULL, "relative tolerance where a block declares none, and of the modes (default 1e-9)"},
 	  {OPT_ATOL, 0, NULL, "absolute tolerance where a block declares none, and of the modes (default 0)"},
-	  {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}}},
+	  {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
 	{"run", cli_run, 1, "FILE", "the netlist's analysis blocks, each writing the files it names",
-	 {{OPT_ANALYSIS, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL},
+	 {{OPT_ANALYSIS, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, NULL, "with --analysis: write its CSV file to FILE instead"},
 	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
 	{"pointing", cli_pointing, 1, "FILE", "RPE budget per axis (margin, PASS/FAIL) and harmonic response",
-	 {{OPT_ANALYSIS, 0, NULL, "only the pointing or harmonic block NAME"}, {OPT_PARAM, 0, NULL, NULL},
+	 {{OPT_ANALYSIS, 0, NULL, "only the pointing or harmonic block NAME"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", "with --analysis: write its CSV file to FILE.csv instead"},
 	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
 	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",
 	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
-	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}}},
+	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
 };
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
 
@@ -303,6 +306,20 @@ static int set_runtime_param(Options *opt, const char *value)
 	if (ranged && non_finite_part(value, text, sizeof text))
 		return usage_error("--runtime-param %s: '%s' is not a finite number", value, text);
 	opt->runtime_params[opt->n_runtime_params++] = value;
+	return 0;
+}
+
+static int set_include(Options *opt, const char *v)
+{
+	if (opt->n_include_dirs == CLI_MAX_INCLUDE_DIRS) {
+		usage_error("more than %d -I directories", CLI_MAX_INCLUDE_DIRS);
+		return -1;
+	}
+	if (!*v) {
+		usage_error("-I needs a directory, got ''");
+		return -1;
+	}
+	opt->include_dirs[opt->n_include_dirs++] = v;
 	return 0;
 }
 
@@ -470,6 +487,7 @@ static int run(int argc, char **argv)
 	int status = parse_options(argc, argv, cmd, &opt);
 	if (status)
 		return status;
+	resolve_set_search_path(opt.include_dirs, opt.n_include_dirs);
 	if (!opt.file || (cmd->n_files == 2 && !opt.file2)) {
 		if (cmd->n_files == 2)
 			return usage_error("'%s' needs two CSV files", cmd->name);

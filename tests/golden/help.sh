@@ -19,7 +19,7 @@ for c in $commands; do
 	awk -v tag="\\\\fB$c\\\\fR" '/^\.(TP|SH)/ {on = 0; tp = /^\.TP/; next}
 		tp {on = index($0, tag) == 1; tp = 0} on' docs/portnet.1 > "$dir/$c.man"
 	[ -s "$dir/$c.man" ] || fail "docs/portnet.1 has no entry for '$c'"
-	head -1 "$dir/$c.man" | grep -o '\\-\\-[a-z-]*\|\\-o' | tr -d '\\' | sort -u > "$dir/$c.manopts"
+	head -1 "$dir/$c.man" | grep -o '\\-\\-[a-z-]*\|\\-o\|\\-I' | tr -d '\\' | sort -u > "$dir/$c.manopts"
 	diff "$dir/$c.opts" "$dir/$c.manopts" > "$dir/diff" ||
 		fail "docs/portnet.1's synopsis of '$c' and 'portnet $c --help' differ (< help, > man): $(cat "$dir/diff")"
 	line=$(awk '/^## / {on = /^## Commands/} on && /^portnet /' README.md | grep "^portnet  *$c ")
