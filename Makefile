@@ -6,7 +6,7 @@ BUILD   ?= build
 CFLAGS  ?= -O2 -g
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 CPPFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L
-LDLIBS  := -lslicot -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig -llapacke -llapack -lblas -lm -pthread
+LDLIBS  := -lslicot -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack -llapacke -llapack -lblas -lm -pthread
 
 # Each layer compiles with only the include paths it may use, so an include against the
 # pipeline (the runtime reaching into the compiler, a pass into the tool) is a build error.

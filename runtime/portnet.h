@@ -149,6 +149,21 @@ int pn_modes_vectors(const pn_ss *sys, pn_mode *modes, double *right, double *le
 int pn_modes_structural(const pn_ss *sys, int n_zero, pn_mode *modes, double *right,
                         double *left, double *participation, int *count);
 
+/* The modes whose frequency |lambda| / 2 pi lies in [f_lo, f_hi] Hz (0 <= f_lo < f_hi), as
+ * pn_modes_structural reports them (n_zero likewise; the same fields, decisions and order)
+ * into modes (nx entries); *count receives how many. method PN_MODES_DENSE: dgeevx on the
+ * whole A, the modes outside the band dropped; PN_MODES_ARNOLDI: shift-invert Arnoldi
+ * (ARPACK, with KLU's factors of A - sigma I) on the sparse A, shifts spread over the band
+ * until certified disks cover it (modes_band.c says how every mode of the band is found),
+ * O(nnz) memory and about O(nnz (modes in the band)) time; PN_MODES_AUTO: Arnoldi from
+ * PN_MODES_ARNOLDI_MIN states, dgeevx below (and so the same numbers as pn_modes there).
+ * PN_ELAPACK when dgeevx or ARPACK fails, or the band cannot be covered. Uses LAPACK and
+ * ARPACK (Fortran with saved state): one call at a time in a process. */
+enum { PN_MODES_AUTO = 0, PN_MODES_DENSE = 1, PN_MODES_ARNOLDI = 2 };
+#define PN_MODES_ARNOLDI_MIN 800
+int pn_modes_band(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int method,
+                  pn_mode *modes, int *count);
+
 /* ---- Campbell diagrams (campbell.c) -----------------------------------------------------
  * Modes at successive parameter values, each on a track (a line of the diagram) followed by
  * eigenvector correlation, and labelled forward or backward whirl where that can be told. */

@@ -1,5 +1,7 @@
 /* cli_modes.c — `portnet modes`: eigenvalues of the assembled model as modes (frequency,
- * damping, dominant states), optionally for each value of a --vary sweep. */
+ * damping, dominant states), optionally for each value of a --vary sweep, optionally only
+ * those in a --band (pn_modes_band: dgeevx below PN_MODES_ARNOLDI_MIN states, the same rows
+ * as without --band minus those outside it; shift-invert Arnoldi on the sparse A above). */
 #include <math.h>
 #include <string.h>
 
@@ -82,8 +84,10 @@ static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *va
 	if (analysis_compile_step(arena, diag, opt->file, opt, vary, k, &net, model))
 		return EXIT_MODEL;
 	*modes = arena_alloc(arena, sizeof **modes * (size_t)(model->sys.nx + 1));
-	int status = pn_modes_structural(&model->sys, model->n_structural_zeros, *modes, NULL, NULL,
-	                                 NULL, count);
+	double lo, hi;
+	int status = opt->band && !analysis_parse_band(opt->band, &lo, &hi)
+	                 ? pn_modes_band(&model->sys, model->n_structural_zeros, lo, hi, PN_MODES_AUTO, *modes, count)
+	                 : pn_modes_structural(&model->sys, model->n_structural_zeros, *modes, NULL, NULL, NULL, count);
 	if (status) {
 		diag_error(diag, NULL, "eigenvalues of the model: %s", pn_strerror(status));
 		model_free(model);
@@ -132,6 +136,9 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 		fprintf(stderr, "portnet: --format must be table or csv, got '%s'\n", opt->format);
 		return EXIT_USAGE;
 	}
+	double lo, hi;
+	if (opt->band && analysis_parse_band(opt->band, &lo, &hi))
+		return EXIT_USAGE;
 	Vary vary, *vp = NULL;
 	if (opt->vary) {
 		int status = vary_from_options(arena, diag, opt, &vary);

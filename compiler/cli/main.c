@@ -111,6 +111,8 @@ static const Command commands[] = {
 	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
 	{"modes", cli_modes, 1, "FILE", "frequencies, damping and dominant states of the model",
 	 {{OPT_VARY, 0, NULL, "the modes for each value of the top-level param P"},
+	  {OPT_BAND, 0, NULL, "only the modes in this band (Hz unless a unit is given); a big model's by "
+	   "shift-invert Arnoldi"},
 	  {OPT_FORMAT, 0, "table|csv", "a table (the default) or CSV"}, {OPT_FORCE, 0, NULL, "more than 1000 --vary values"},
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"sweep", cli_sweep, 1, "FILE", "frequency response (Hz): singular values, one channel, or the peak gain",

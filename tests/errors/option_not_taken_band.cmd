@@ -1,1 +1,1 @@
-modes --band 50:300
+info --band 50:300
