@@ -2,7 +2,8 @@
  * then pn_modes_band by shift-invert Arnoldi (ARPACK + KLU) and, when the model has at most
  * DENSE_MAX states, by dgeevx (PN_MODES_DENSE) for the time and the comparison: the same
  * count, and the largest relative difference of the frequencies and absolute difference of
- * the dampings, mode by mode in the same order. One row:
+ * the dampings, mode by mode in the same order. Times are CPU seconds of this process
+ * (single-threaded work on a shared machine). One row:
  *   states N band LO:HI modes M compile_s C arnoldi_s A [dgeev_s D max_freq_rel F max_damp G]
  * Usage: band_modes NETLIST LO HI DENSE_MAX */
 #include <math.h>
@@ -15,7 +16,7 @@
 static double now(void)
 {
 	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);   /* CPU time: the machine is shared */
 	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 

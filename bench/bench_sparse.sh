@@ -9,7 +9,8 @@
 # frequencies 1 Hz .. 1 kHz; the dense LU on a tenth of them) and the largest relative
 # difference of an entry from the dense direct path's; then the whole process of
 # `portnet sweep --channel 1,1` (200 frequencies, 1 thread) and, when octave-cli with the
-# control package is installed, Octave's freqresp() on the same exported channel; last, the
+# control package is installed, Octave's freqresp() on the same exported channel (CPU seconds,
+# as fr_paths times; Octave's exit noise goes to octave.err); last, the
 # exponent p of cost per point ~ nnz(A)^p fitted per family and path (least squares on logs).
 # Runs alone: sh bench/bench_sparse.sh [BUILD]. Not for loops: minutes on a quiet machine.
 BUILD=${1:-build}
@@ -33,14 +34,15 @@ run() {   # FAMILY FILE IN OUT
 	/usr/bin/time -f '%e %U %M' -o "$dir/time" "$BUILD/portnet" sweep "$2" --from "$3" --to "$4" \
 		--freq 1:1000:200 --channel 1,1 --threads 1 -o "$dir/out.csv"
 	read -r wall user rss < "$dir/time"
-	printf '%s whole process: portnet sweep --channel 1,1, 200 freq, 1 thread: %s s wall, %s s user, %s MB\n' \
+	printf '%s whole process: portnet sweep --channel 1,1, 200 freq, 1 thread: %s s wall, %s s CPU (user), %s MB\n' \
 		"$1 $(basename "$2" .pn)" "$wall" "$user" "$((rss / 1024))"
 	if [ -n "$octave" ]; then
 		"$BUILD/portnet" export "$2" --format m --from "$3" --to "$4" -o "$dir/model.m"
 		octave-cli --no-gui --eval "
 		  pkg load control; run('$dir/model.m'); sys = ss(A, B(:, 1), C(1, :), D(1, 1));
-		  w = 2 * pi * logspace(0, 3, 200); tic; H = freqresp(sys, w); t = toc;
-		  printf('%s octave freqresp(), one channel, 200 freq: %.2f s (%.0f us/point)\n', '$1 $(basename "$2" .pn)', t, 1e6 * t / 200);"
+		  w = 2 * pi * logspace(0, 3, 200); t0 = cputime; H = freqresp(sys, w); t = cputime - t0;
+		  printf('%s octave freqresp(), one channel, 200 freq: %.2f s CPU (%.0f us/point)\n', '$1 $(basename "$2" .pn)', t, 1e6 * t / 200);" \
+			2> "$dir/octave.err"
 	fi
 }
 for s in 204 516 1008; do run chain "$dir/chainr_$s.pn" f tip; done

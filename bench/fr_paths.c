@@ -4,6 +4,7 @@
  * fast paths) and its cost per point over NF log-spaced frequencies from 1 Hz to 1 kHz (the
  * dense direct LU over NF_DENSE of them: it is O(n³) a point), with the largest relative
  * difference of every entry above 1e-6 of the largest from the dense direct path's.
+ * Times are CPU seconds of this process (single-threaded work on a shared machine).
  * One row per path:
  *   states N nnz(A) Z path P setup_s S us_per_point U max_rel_diff E [refactored R fresh F]
  * Usage: fr_paths NETLIST IN OUT NF NF_DENSE */
@@ -19,7 +20,7 @@
 static double now(void)
 {
 	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);   /* CPU time: the machine is shared */
 	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 

@@ -296,8 +296,8 @@ int pn_fr_set_path(pn_fr *fr, int path);
 int pn_fr_get_path(const pn_fr *fr);
 /* pn_fr_create, then pn_fr_set_path(path). For PN_FR_PATH_DIRECT, _SPARSE or _DENSE_LU the
  * workspace is made for the direct path alone: no Hessenberg reduction and no
- * eigen-decomposition, the O(nx^3) setup a per-entry sweep does not use (1.9 s of setup at
- * 1012 states). */
+ * eigen-decomposition, the O(nx^3) setup a per-entry sweep does not use (1.3 s of CPU at
+ * 1012 states, 0.1 s left). */
 int pn_fr_create_path(pn_fr **fr, const pn_ss *sys, int path);
 
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
