@@ -63,8 +63,12 @@ int main(void)
 	double *D = calloc(2 * (size_t)Naug * Naug, sizeof *D), *G = calloc(2 * (size_t)Naug * Naug, sizeof *G);
 	double complex *M = malloc(sizeof *M * ROWS * COLS);
 	pn_mu_cert cert = {0, D, G};
-	pn_mu_opts cold = {0}, warm = {0};
+	double *D2 = calloc(2 * (size_t)Naug * Naug, sizeof *D2), *G2 = calloc(2 * (size_t)Naug * Naug, sizeof *G2);
+	pn_mu_cert dcert = {0, D2, G2};
+	pn_mu_opts cold = {0}, warm = {0}, dcold = {0}, dwarm = {0};
 	warm.warm = 1;
+	dcold.diagonal = dwarm.diagonal = dwarm.warm = 1;
+	double t_dcold = 0, t_dwarm = 0, worst_dgap = 0;
 	double t_lower = 0, t_cold = 0, t_warm = 0, t_cert = 0, worst_gap = 0;
 	int finite = 0, ok = 1;
 	for (int p = 0; p < POINTS; p++) {
@@ -79,7 +83,17 @@ int main(void)
 		double t3 = now();
 		if (isfinite(upw))
 			ok &= pn_worst_gain_certify(NP, blocks, NOUT, NIN, (double *)M, upw, &cert, &again, work) == PN_OK;
-		double t4 = now();
+		double t4 = now(), upd;
+		double *Dd = D + 0;                 /* the diagonal search: its own certificate */
+		(void)Dd;
+		double t5 = now();
+		ok &= pn_worst_gain_upper(NP, blocks, NOUT, NIN, (double *)M, p ? &dwarm : &dcold, &upd, &dcert, work) == PN_OK;
+		double t6 = now();
+		if (p)
+			t_dwarm += t6 - t5;
+		else
+			t_dcold += t6 - t5;
+		worst_dgap = fmax(worst_dgap, upd / lo - 1);
 		t_lower += t1 - t0;
 		t_cold += t2 - t1;
 		t_warm += t3 - t2;
@@ -143,6 +157,8 @@ int main(void)
 	printf("structure: %d real parameters, n = %d, channel %d x %d, %d points\n", NP, N, NOUT, NIN, POINTS);
 	printf("per point: lower %.2f ms, upper cold %.2f ms, upper warm %.2f ms, certify %.2f ms\n",
 	       1e3 * t_lower / POINTS, 1e3 * t_cold / POINTS, 1e3 * t_warm / POINTS, 1e3 * t_cert / POINTS);
+	printf("diagonal scalings only (opts.diagonal): upper cold %.2f ms (first point), warm %.2f ms a point (from the previous point), largest upper/lower - 1 = %.3g\n",
+	       1e3 * t_dcold, 1e3 * t_dwarm / (POINTS - 1), worst_dgap);
 	printf("one Fu evaluation %.1f us: lower = %.0f evaluations, upper warm = %.0f\n",
 	       1e6 * t_eval, t_lower / POINTS / t_eval, t_warm / POINTS / t_eval);
 	printf("%d points: lower + upper (warm) %.2f s; upper finite at %d, largest upper/lower - 1 = %.3g\n",
@@ -150,6 +166,6 @@ int main(void)
 	printf("mu upper, %d unrepeated real + one %dx%d full: own %.1f ms (%.6f), AB13MD %.1f ms (%.6f), ratio %.2f\n",
 	       N - NIN, NIN, NIN, 1e3 * (t6 - t5), b_own, 1e3 * (t7 - t6), b_slicot, (t7 - t6) / (t6 - t5));
 	printf("%s\n", ok ? "checks: ok (statuses, lower <= upper)" : "checks: FAILED");
-	free(work); free(D); free(G); free(M); free(Ms); free(mwork); free(Dm); free(Gm);
+	free(work); free(D); free(G); free(D2); free(G2); free(M); free(Ms); free(mwork); free(Dm); free(Gm);
 	return ok ? 0 : 1;
 }

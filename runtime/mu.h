@@ -88,15 +88,21 @@ typedef struct {
 	int max_iter;              /* 0: 300 */
 	double stop_below;         /* > 0: stop as soon as the value is below it */
 	int warm;                  /* 1: d, h are a previous optimum (skip the coarse stages) */
+	const double complex *D0, *G0; /* warm: the previous scalings themselves (n x n, leading
+	                              dimension ld0), read instead of d, h; or NULL */
+	int ld0;
+	int diagonal;              /* 1: diagonal D and G only (no pairs) */
 } pni_mu_problem;
 
 size_t pni_mu_descent_need(const pni_mu_problem *P);
 /* An Osborne-balanced start d (n entries). */
 void pni_mu_descent_start(const pni_mu_problem *P, double *d);
-/* From d (> 0) and h (G = diag(d h); h read on real indices), the best scalings found, in
- * place, and their value (INFINITY when no point evaluated was feasible). */
+/* From d (> 0) and h (G = diag(d h); h read on real indices), the best scalings found:
+ * D and G (n x n each, leading dimension n, block diagonal, exactly Hermitian; both may be
+ * NULL), their diagonals' d and h in place, and their value (INFINITY when no point
+ * evaluated was feasible). */
 int pni_mu_descent(pni_mu_pool *pool, const pni_mu_problem *P, double *d, double *h,
-                   double *value);
+                   double complex *D, double complex *G, double *value);
 
 /* Work that the optimiser of mu_upper.c, the power iteration of mu_lower.c and the AB13MD
  * call of mu_slicot.c carve for a layout (counting-mode measures). */

@@ -12,7 +12,7 @@
 
 static pni_mu_problem problem_of(const pni_mu_layout *L, const double complex *M, int iters)
 {
-	pni_mu_problem P = {L->n, L->n, L->n, 0, M, L, iters, 0.0, 0};
+	pni_mu_problem P = {L->n, L->n, L->n, 0, M, L, iters, 0.0, 0, NULL, NULL, 0, 0};
 	return P;
 }
 
@@ -23,18 +23,6 @@ size_t pni_mu_upper_need(const pni_mu_layout *L)
 	pni_mu_check_carve(&check, L->n);
 	size_t search = pni_mu_descent_need(&P);
 	return 2 * (size_t)L->n + (search > check.used ? search : check.used);
-}
-
-/* D = diag(d), G = diag(d h) (n x n). */
-static void diagonal_certificate(int n, const double *d, const double *h, double complex *D,
-                                 double complex *G)
-{
-	memset(D, 0, sizeof *D * count(n, n));
-	memset(G, 0, sizeof *G * count(n, n));
-	for (int i = 0; i < n; i++) {
-		D[i * ((size_t)n + 1)] = d[i];
-		G[i * ((size_t)n + 1)] = d[i] * h[i];
-	}
 }
 
 /* The start: the caller's certificate's diagonal (warm), or Osborne balancing; 1 when
@@ -76,13 +64,18 @@ static int own_search(pni_mu_pool *pool, const pni_mu_layout *L, upper_call *c, 
 	double complex *D = (double complex *)c->cert->D, *G = (double complex *)c->cert->G;
 	double *d = pool_take(pool, (size_t)n), *h = pool_take(pool, (size_t)n), value;
 	pni_mu_problem P = problem_of(L, c->M, c->opts.max_iter);
+	P.diagonal = c->opts.diagonal;
 	P.warm = start_point(&P, c->opts.warm, D, G, d, h);
-	int status = pni_mu_descent(pool, &P, d, h, &value);
+	if (P.warm) {                         /* the caller's D, G are read before written */
+		P.D0 = D;
+		P.G0 = G;
+		P.ld0 = n;
+	}
+	int status = pni_mu_descent(pool, &P, d, h, D, G, &value);
 	if (status)
 		return status;
 	if (!isfinite(value))
 		return PN_ECERT;
-	diagonal_certificate(n, d, h, D, G);
 	*beta = sqrt(value > 0 ? value : 0.0) * (1.0 + 4 * DBL_EPSILON);
 	return PN_OK;
 }

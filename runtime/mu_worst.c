@@ -82,7 +82,7 @@ static void carve_check(pni_mu_pool *pool, int N)
 static pni_mu_problem gain_problem(const pni_mu_layout *L, int n_out, int n_in,
                                    const double complex *M, int iters)
 {
-	pni_mu_problem P = {L->n + n_out, L->n + n_in, L->n, 1, M, L, iters, 0.0, 0};
+	pni_mu_problem P = {L->n + n_out, L->n + n_in, L->n, 1, M, L, iters, 0.0, 0, NULL, NULL, 0, 0};
 	return P;
 }
 static pni_mu_problem stability_problem(const pni_mu_layout *L, const double complex *M11,
@@ -90,7 +90,7 @@ static pni_mu_problem stability_problem(const pni_mu_layout *L, const double com
 {
 	/* Far enough inside for the gain search to start from, not an optimum: driven further,
 	 * a real block whose diagonal is not real takes G without bound (its real mu is 0). */
-	pni_mu_problem P = {L->n, L->n, L->n, 0, M11, L, iters, 0.25, 0};
+	pni_mu_problem P = {L->n, L->n, L->n, 0, M11, L, iters, 0.25, 0, NULL, NULL, 0, 1};
 	return P;
 }
 
@@ -100,7 +100,7 @@ static size_t upper_need(const pni_mu_layout *L, int n_out, int n_in)
 	pni_mu_problem Pg = gain_problem(L, n_out, n_in, NULL, 0);
 	pni_mu_problem Ps = stability_problem(L, NULL, 0);
 	size_t a = pni_mu_descent_need(&Pg), b = pni_mu_descent_need(&Ps) + 2 * count(n, n);
-	return 2 * (size_t)n + (a > b ? a : b);
+	return 2 * (size_t)n + 4 * count(n, n) + (a > b ? a : b);
 }
 
 size_t pni_mu_worst_need(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in)
@@ -186,7 +186,7 @@ static int stability_start(pni_mu_pool *pool, const pni_mu_layout *L, int n_out,
 	pni_mu_descent_start(&P, d);
 	for (int i = 0; i < n; i++)
 		h[i] = 0.0;
-	pni_mu_descent(pool, &P, d, h, &value);
+	pni_mu_descent(pool, &P, d, h, NULL, NULL, &value);
 	pool->used = mark;
 	if (!(value < 1.0))
 		return 0;
@@ -223,16 +223,21 @@ static int warm_or_cold(const pni_mu_problem *P, const worst_call *c, int N, dou
 	return usable;
 }
 
-static void gain_certificate(int n, int N, const double *d, const double *h, double gamma,
-                             pn_mu_cert *cert)
+/* The certificate of gamma: the search's n x n D1, G1 and gamma^2 I, 0 on the
+ * performance block (N x N). */
+static void gain_certificate(int n, int N, const double complex *D1, const double complex *G1,
+                             double gamma, pn_mu_cert *cert)
 {
 	double complex *D = (double complex *)cert->D, *G = (double complex *)cert->G;
 	memset(D, 0, sizeof *D * count(N, N));
 	memset(G, 0, sizeof *G * count(N, N));
-	for (int i = 0; i < N; i++) {
-		D[i * ((size_t)N + 1)] = i < n ? d[i] : gamma * gamma;
-		G[i * ((size_t)N + 1)] = i < n ? d[i] * h[i] : 0.0;
-	}
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++) {
+			D[i + (size_t)N * j] = D1[i + (size_t)n * j];
+			G[i + (size_t)N * j] = G1[i + (size_t)n * j];
+		}
+	for (int i = n; i < N; i++)
+		D[i * ((size_t)N + 1)] = gamma * gamma;
 	cert->beta = 1.0;
 }
 
@@ -245,26 +250,34 @@ static int upper_run(void *ctx, double *work)
 	pni_mu_layout_make(&pool, c->n_blocks, c->blocks, perf_size(c->n_out, c->n_in), &La);
 	int n = L.n, N = La.n;
 	double *d = pool_take(&pool, (size_t)n), *h = pool_take(&pool, (size_t)n), value;
+	double complex *D1 = pool_ctake(&pool, count(n, n)), *G1 = pool_ctake(&pool, count(n, n));
 	pni_mu_problem P = gain_problem(&L, c->n_out, c->n_in, c->M, c->opts.max_iter);
+	P.diagonal = c->opts.diagonal;
 	P.warm = warm_or_cold(&P, c, N, d, h);
-	pni_mu_descent(&pool, &P, d, h, &value);
+	if (P.warm) {                         /* the previous certificate's blocks */
+		P.D0 = (const double complex *)c->cert->D;
+		P.G0 = (const double complex *)c->cert->G;
+		P.ld0 = N;
+	}
+	pni_mu_descent(&pool, &P, d, h, D1, G1, &value);
 	if (!isfinite(value)) {
 		if (!stability_start(&pool, &L, c->n_out, c->M, c->opts.max_iter, d, h))
 			return PN_OK;               /* not robustly stable by this test: gamma = inf */
 		P.warm = 0;
-		pni_mu_descent(&pool, &P, d, h, &value);
+		P.D0 = P.G0 = NULL;
+		pni_mu_descent(&pool, &P, d, h, D1, G1, &value);
 		if (!isfinite(value))
 			return PN_OK;
 	}
 	double gamma = sqrt(value > 0 ? value : 0.0) * (1.0 + 1e-9);
 	if (!(gamma > 0))
 		gamma = 1e-300;
-	gain_certificate(n, N, d, h, gamma, c->cert);
+	gain_certificate(n, N, D1, G1, gamma, c->cert);
 	int status = certify_gain(&pool, &La, n, c->n_out, c->n_in, c->M, gamma,
 	                          (const double complex *)c->cert->D,
 	                          (const double complex *)c->cert->G, c->gamma_out);
 	if (status == PN_OK)
-		gain_certificate(n, N, d, h, *c->gamma_out, c->cert);
+		gain_certificate(n, N, D1, G1, *c->gamma_out, c->cert);
 	else
 		c->cert->beta = INFINITY;
 	return status;

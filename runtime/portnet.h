@@ -465,11 +465,14 @@ typedef struct {
 	int method;       /* PN_MU_METHOD_*: the upper-bound optimiser */
 	int warm;         /* 1: cert->D and cert->G on entry hold a start (a certificate of a
 	                     nearby matrix: the previous frequency); 0: start from scratch */
-	int max_iter;     /* optimiser iterations at most; 0: 300 */
+	int max_iter;     /* optimiser iterations at most; 0: 300 (40 from a warm start) */
 	unsigned seed;    /* the random starts and samples of the lower bounds (reproducible) */
 	int samples;      /* pn_worst_gain_lower: random points in the box; 0: 64 */
 	int vertices_log2;/* pn_worst_gain_lower: all 2^k vertices when k <= this (at most 16);
 	                     0: 10. Beyond, 2^this vertices at random */
+	int diagonal;     /* upper bounds: 1 searches diagonal D and G only (faster, and a
+	                     repeated scalar is then bounded as independent ones); 0: full
+	                     Hermitian D_k, G_k on scalar blocks up to 8 x 8 */
 } pn_mu_opts;
 
 enum {
@@ -508,9 +511,10 @@ int pn_mu_certify(int n_blocks, const pn_mu_block *blocks, const double *M,
 
 /* An upper bound of mu(M) with its certificate: cert->beta, cert->D, cert->G are written,
  * and cert->beta is the bound pn_mu_certify returned for them (certified). The scalings are
- * searched over D diagonal (d_i per index on scalar blocks, d_k I on full blocks) and G
- * diagonal real: a subset of the admissible ones, so the bound is valid, possibly not the
- * least one the full D-G set gives (see docs/ROBUST.md). When the search's certificate fails
+ * searched over full Hermitian D_k, G_k on scalar blocks up to 8 x 8 (diagonal ones beyond,
+ * and everywhere with opts->diagonal: a repeated scalar delta I_r is then bounded as r
+ * independent ones, which diagonal scalings cannot tell apart), d_k I on full blocks: valid
+ * always, the least bound of that set as far as the search gets (docs/ROBUST.md). When the search's certificate fails
  * the check at beta (1 + r) for every r of 0, 1e-9, 1e-8, .., 1e-3 (a certificate at the
  * edge of the scalings' range is tight only to what forming the LMI rounds), the unscaled
  * one (D = I, G = 0, beta = sigma_max(M)) is certified instead. Statuses as
@@ -567,8 +571,9 @@ int pn_worst_gain_certify(int n_blocks, const pn_mu_block *blocks, int n_out, in
 
 /* The least gamma the search finds with its certificate: *gamma is what
  * pn_worst_gain_certify returned for (gamma, cert), so certified; cert->D and cert->G
- * (N x N, N = n + max(n_out, n_in)) are written and cert->beta = 1. The scalings: D diagonal
- * as for pn_mu_upper on the parameter blocks, G diagonal real; gamma is minimised directly
+ * (N x N, N = n + max(n_out, n_in)) are written and cert->beta = 1. The scalings: as for
+ * pn_mu_upper on the parameter blocks (full D_k, G_k, or diagonal with opts->diagonal:
+ * cheaper, looser on repeated parameters; docs/ROBUST.md has both measured); gamma is minimised directly
  * (the LMI is linear in D, G and gamma^2: one Schur complement per step, no bisection).
  * When robust stability itself cannot be certified (mu of M11 not below 1 by the same
  * scalings: the box may contain a singular point), *gamma = INFINITY, cert->beta = INFINITY,
@@ -586,9 +591,9 @@ int pn_worst_gain_upper(int n_blocks, const pn_mu_block *blocks, int n_out, int 
 
 /* An attained gain: *gain = sigma_max(Fu(M, Delta)) at the deltas written to deltas
  * (n_blocks values in [-1, 1]), which are the best of: every vertex of the box (2^m of them
- * for m <= opts->vertices_log2, else that many at random), the centre, opts->samples uniform
- * random points (seeded: reproducible), then a local search (coordinate steps, halved when
- * nothing improves) from the best of those. Every block must be PN_MU_REAL (PN_EARG
+ * for m <= opts->vertices_log2, else 2^vertices_log2 at random), the centre, opts->samples
+ * uniform random points (seeded: reproducible), then a local search from the best of those
+ * (coordinate steps of 0.25 halved to 1e-2, with a parabola step where neither side gains). Every block must be PN_MU_REAL (PN_EARG
  * otherwise). *gain <= the certified upper bound always (a test). PN_EILLPOSED when a
  * visited point makes I - M11 Delta singular (rcond below PN_RCOND_TOL): deltas then holds
  * that point and *gain = INFINITY (the box is not robustly stable). */

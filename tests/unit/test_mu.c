@@ -8,6 +8,8 @@
  *    is exact there; 1e-5, lower 1e-6); real scalars mu = min over t of sum |Re z_i + t Im z_i|,
  *    z_i = conj(b_i) a_i (the LP dual of min ||delta||_inf subject to sum delta_i z_i = 1),
  *    evaluated at its breakpoints (upper 3e-6, lower 1e-9);
+ *  - a repeated real scalar against two independent ones on M = [0 2; -2 0]: mu 0 against
+ *    2 (the full G block of the repeated one brings the bound below 1e-3);
  *  - a certificate with beta lowered by 10 %, or with G on a complex block, is rejected;
  *  - the own D-G search against SLICOT's AB13MD on structures AB13MD takes (1e-3), and
  *    AB13MD's 0 for one real 1 x 1 block caught by the check;
@@ -190,6 +192,24 @@ static void rank_one_real(void **state)
 	}
 }
 
+/* M = [0 2; -2 0]: det(I - delta M) = 1 + 4 delta^2 never vanishes for one real delta
+ * repeated (mu = 0), while two independent ones reach det = 1 + 4 delta_1 delta_2 = 0 at
+ * delta_1 = -delta_2 = 1/2 (mu = 2). Diagonal scalings cannot tell the two apart; the full
+ * 2 x 2 G of the repeated block can (its bound falls as G grows: 0 here, measured). */
+static void repeated_real(void **state)
+{
+	(void)state;
+	double complex M[4] = {0, -2, 2, 0};
+	pn_mu_block rep[] = {{PN_MU_REAL, 2}};
+	pn_mu_block two[] = {{PN_MU_REAL, 1}, {PN_MU_REAL, 1}};
+	double up = upper(1, rep, M, 0);
+	print_message("repeated: upper %.3g\n", up);
+	assert_true(up < 1e-3);
+	assert_true(lower(1, rep, M) == 0.0);
+	assert_close(upper(2, two, M, 0), 2.0, 1e-6, 0);
+	assert_close(lower(2, two, M), 2.0, 1e-9, 0);
+}
+
 static void tampered(void **state)
 {
 	(void)state;
@@ -284,6 +304,7 @@ int main(void)
 		cmocka_unit_test(diagonal_real),
 		cmocka_unit_test(rank_one_complex),
 		cmocka_unit_test(rank_one_real),
+		cmocka_unit_test(repeated_real),
 		cmocka_unit_test(tampered),
 		cmocka_unit_test(against_slicot),
 		cmocka_unit_test(lower_below_upper),
