@@ -5,11 +5,14 @@
  * The plant and the control blocks are stacked and closed by one linear-fractional
  * interconnection (docs/MODEL.md §5, pn_ss_interconnect): wires give M, top-level inputs N, top-level
  * outputs P. Its well-posedness check covers algebraic loops through feed-through blocks
- * (a PD on accelerations, say) together with the plant's own feed-through. */
+ * (a PD on accelerations, say) together with the plant's own feed-through; it is made on the
+ * loop gain balanced over the loop's signals (assemble_loop.c), so that the units of a signal
+ * do not decide it, and a refusal names a wire of the loop that fails. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "assemble.h"
+#include "assemble_loop.h"
 #include "assemble_signals.h"
 #include "budget.h"
 
@@ -24,6 +27,7 @@ typedef struct {
 	pn_ss stacked;
 	int nw, nz;
 	double *M, *N, *P, *Q;
+	double *DM;                      /* the loop gain D M, balanced (assemble_loop.h) */
 } Loop;
 
 static void use_endpoint(Loop *l, const Endpoint *e, InputDecl *ins, int *n_in, OutputDecl *outs, int *n_out)
@@ -247,25 +251,74 @@ static void name_model(Loop *l, Model *m)
 	m->exported = l->plant.exported;
 }
 
-/* An algebraic loop has no unique solution: name the blocks with feed-through that wires run
- * both into and out of, the only ones that can close such a loop with the mechanism. */
+/* The outputs of the stacked system balanced over the loop (assemble_loop.h); l->DM keeps the
+ * balanced loop gain for report_ill_posed. */
+static int balance_loop(Loop *l)
+{
+	int ny = l->stacked.ny;
+	double *d = malloc(sizeof *d * (size_t)(ny + 1));
+	l->DM = assemble_loop_gain(&l->stacked, l->M);
+	if (!d || !l->DM) {
+		free(d);
+		return -1;
+	}
+	assemble_loop_balance(ny, l->DM, d);
+	assemble_loop_scale(&l->stacked, l->M, l->P, l->nz, d);
+	free(d);
+	return 0;
+}
+
+/* The first wire of the loop: one whose source signal is in it and whose target feeds (through
+ * D) a signal in it. */
+static const Wire *loop_wire(const Loop *l, const char *in_loop)
+{
+	const Netlist *net = l->net;
+	const pn_ss *s = &l->stacked;
+	for (int w = 0; w < net->n_wires; w++) {
+		int from = stacked_index(l, &net->wires[w].from), to = stacked_index(l, &net->wires[w].to);
+		for (int c = 0; c < net->wires[w].from.count; c++) {
+			if (!in_loop[from + c])
+				continue;
+			for (int i = 0; i < s->ny; i++)
+				if (in_loop[i] && s->D[(size_t)(to + c) * (size_t)s->ny + (size_t)i] != 0)
+					return &net->wires[w];
+		}
+	}
+	return NULL;
+}
+
+/* An algebraic loop has no unique solution: say where (a wire of the loop) and name the
+ * blocks and mechanism signals on it, which pass their inputs straight to their outputs. */
 static void report_ill_posed(Loop *l, double rcond)
 {
 	const Netlist *net = l->net;
-	diag_error(l->diag, NULL, "the loop of wires and blocks is ill-posed (I - D M has rcond %.2e): an algebraic loop through feed-through blocks and the mechanism has no unique solution",
-	           rcond);
+	int ny = l->stacked.ny, n = 0, failing = 0;
+	char *in_loop = calloc((size_t)ny + 1, 1);
+	double worst = rcond;
+	const Wire *w = NULL;
+	if (in_loop && l->DM && !assemble_loop_worst(ny, l->DM, in_loop, &worst, &failing))
+		w = loop_wire(l, in_loop);
+	for (int i = 0; in_loop && i < ny; i++)
+		n += in_loop[i];
+	const char *more = failing > 1 ? arena_printf(l->arena, " (and %d more loop%s like it)", failing - 1,
+	                                              failing > 2 ? "s" : "") : "";
+	diag_error(l->diag, w ? &w->loc : NULL, "the loop of wires and blocks %sis ill-posed%s: over its %d signals "
+	           "(in balanced units) I - D M has rcond %.2e, below %.0e: an algebraic loop through feed-through "
+	           "blocks and the mechanism with no unique solution, or one that rounding alone decides",
+	           w ? "through this wire " : "", more, n ? n : ny, worst, PN_RCOND_TOL);
 	for (int b = 0; b < net->n_blocks; b++) {
 		const SignalBlock *k = &net->blocks[b];
-		int feeds = 0, fed = 0, through = 0;
-		for (int i = 0; i < k->nu * k->ny; i++)
-			through |= k->D[i] != 0;
-		for (int w = 0; w < net->n_wires; w++) {
-			fed |= net->wires[w].to.kind == END_BLOCK_IN && net->wires[w].to.index == b;
-			feeds |= net->wires[w].from.kind == END_BLOCK_OUT && net->wires[w].from.index == b;
-		}
-		if (through && fed && feeds)
+		int inside = 0;
+		for (int c = 0; c < k->ny && in_loop; c++)
+			inside |= in_loop[l->block_y[b] + c];
+		if (inside)
 			diag_note(l->diag, &k->loc, "%s '%s' passes its input straight to its output, inside the loop", k->kind_name, k->path);
 	}
+	for (int i = 0; i < l->ny_plant && in_loop; i++)
+		if (in_loop[i])
+			diag_note(l->diag, NULL, "the mechanism's output '%s' responds at once to its inputs, inside the loop",
+			           l->plant.output_names[i]);
+	free(in_loop);
 }
 
 int assemble_signals_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, Model *model)
@@ -278,7 +331,7 @@ int assemble_signals_close(Arena *arena, Diag *diag, const Netlist *net, const C
 	int status = assemble_plant(&l, c);
 	if (!status && over_budget(&l))
 		status = -1;
-	else if (!status && (stack(&l) || wire_up(&l))) {
+	else if (!status && (stack(&l) || wire_up(&l) || balance_loop(&l))) {
 		diag_error(diag, NULL, "out of memory closing the signal loop");
 		status = -1;
 	}
@@ -298,6 +351,7 @@ int assemble_signals_close(Arena *arena, Diag *diag, const Netlist *net, const C
 	free(l.N);
 	free(l.P);
 	free(l.Q);
+	free(l.DM);
 	pn_ss_destroy(&l.stacked);
 	model_free(&l.plant);
 	if (status)
