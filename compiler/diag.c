@@ -6,7 +6,13 @@
  *
  * Columns count bytes (a tab is one column; the caret line copies tabs so it lines up).
  * When quoting, a valid UTF-8 sequence is shown as is and takes one column of the caret
- * line; control characters and bytes that are not valid UTF-8 are shown as '?'.
+ * line; control characters, bytes that are not valid UTF-8, and the characters a terminal
+ * or an editor acts on rather than shows (C1 controls U+0080-U+009F, among them CSI, and the
+ * bidirectional overrides and isolates U+202A-U+202E, U+2066-U+2069) are shown as '?'.
+ * The file name and the message go through the same test and show such a character as an
+ * escape, \x1b or \u202e (tabs too, \t): a file named with an escape sequence cannot drive
+ * the terminal, a newline in it cannot forge a line of output (issue 17). A backslash is
+ * left as it is (messages quote the netlist's own escapes).
  * A line longer than QUOTE_WIDTH bytes is quoted as a QUOTE_WIDTH-byte window that starts
  * QUOTE_LEAD bytes before the column (shifted left near the end of the line), with "..."
  * where the line was cut. */
@@ -118,8 +124,23 @@ const char *diag_source_file(const Diag *diag, int i)
 	return s ? s->file : NULL;
 }
 
+/* The code point of the valid UTF-8 sequence of k bytes at s. */
+static unsigned long code_point(const unsigned char *s, size_t k)
+{
+	unsigned long cp = s[0] & (k == 2 ? 0x1f : k == 3 ? 0x0f : 0x07);
+	for (size_t j = 1; j < k; j++)
+		cp = cp << 6 | (s[j] & 0x3f);
+	return cp;
+}
+
+/* What a terminal or an editor acts on instead of showing: C1 controls, bidi controls. */
+static int is_control_point(unsigned long cp)
+{
+	return (cp >= 0x80 && cp <= 0x9f) || (cp >= 0x202a && cp <= 0x202e) || (cp >= 0x2066 && cp <= 0x2069);
+}
+
 /* Length of the character at s[i] (i < n): a whole valid UTF-8 sequence, else one byte.
- * *shown says whether it can be printed as is. */
+ * *shown says whether it can be printed as is (a tab can). */
 static size_t char_at(const unsigned char *s, size_t i, size_t n, int *shown)
 {
 	unsigned char c = s[i];
@@ -132,8 +153,43 @@ static size_t char_at(const unsigned char *s, size_t i, size_t n, int *shown)
 	for (size_t j = 1; j < k; j++)
 		if ((s[i + j] & 0xc0) != 0x80)
 			return 1;
-	*shown = 1;
+	*shown = !is_control_point(code_point(s + i, k));
 	return k;
+}
+
+/* s as the terminal may show it: what char_at would not show (and a tab) as an escape. */
+static void put_visible(FILE *out, const char *text)
+{
+	const unsigned char *s = (const unsigned char *)text;
+	size_t n = strlen(text);
+	for (size_t i = 0; i < n;) {
+		int shown;
+		size_t k = char_at(s, i, n, &shown);
+		if (shown && s[i] != '\t')
+			fwrite(s + i, 1, k, out);
+		else if (s[i] == '\t')
+			fputs("\\t", out);
+		else if (k > 1)
+			fprintf(out, "\\u%04lx", code_point(s + i, k));
+		else
+			fprintf(out, "\\x%02x", s[i]);
+		i += k;
+	}
+}
+
+const char *diag_visible(char *buf, size_t size, const char *text)
+{
+	FILE *fp = fmemopen(buf, size, "w");
+	if (!fp) {
+		snprintf(buf, size, "?");
+		return buf;
+	}
+	setvbuf(fp, NULL, _IONBF, 0);
+	put_visible(fp, text);
+	fputc('\0', fp);
+	fclose(fp);
+	buf[size - 1] = '\0';
+	return buf;
 }
 
 static void put_line(FILE *out, const unsigned char *line, size_t from, size_t to)
@@ -204,22 +260,34 @@ static void quote(const Diag *diag, const Loc *loc)
 
 static void report(Diag *diag, const char *kind, const Loc *loc, const char *fmt, va_list ap)
 {
-	if (loc && loc->file && loc->line > 0)
-		fprintf(diag->out, "%s:%d:%d: %s: ", loc->file, loc->line, loc->col, kind);
-	else if (loc && loc->file)
-		fprintf(diag->out, "%s: %s: ", loc->file, kind);
-	else
+	if (loc && loc->file) {
+		put_visible(diag->out, loc->file);
+		if (loc->line > 0)
+			fprintf(diag->out, ":%d:%d", loc->line, loc->col);
+		fprintf(diag->out, ": %s: ", kind);
+	} else
 		fprintf(diag->out, "portnet: %s: ", kind);
 	/* A message quotes names and values the user wrote; a 5 MB name must not make a 5 MB
 	 * message. The source line itself is quoted as a window (quote). */
 	char msg[1024];
 	int n = vsnprintf(msg, sizeof msg, fmt, ap);
-	fputs(msg, diag->out);
+	put_visible(diag->out, msg);
 	if (n >= (int)sizeof msg)
 		fputs("...", diag->out);
 	fputc('\n', diag->out);
 	if (loc && loc->file)
 		quote(diag, loc);
+}
+
+void diag_line(FILE *out, const char *fmt, ...)
+{
+	char msg[1024];
+	va_list ap;
+	va_start(ap, fmt);
+	int n = vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	put_visible(out, msg);
+	fputs(n >= (int)sizeof msg ? "...\n" : "\n", out);
 }
 
 static int over_limit(const Diag *diag)

@@ -48,5 +48,12 @@ void diag_note(Diag *diag, const Loc *loc, const char *fmt, ...) __attribute__((
 /* Levenshtein-nearest of candidates[0..n-1] to name, or NULL if none is close enough
  * (distance <= max(1, len/3)). For "did you mean 'X'?" suggestions. */
 const char *diag_nearest(const char *name, const char *const *candidates, int n);
+/* text as diagnostics show it, into buf (size bytes, cut to fit): control bytes, bytes that
+ * are not UTF-8, C1 and bidi controls as escapes (\x1b, \u202e), a tab as \t. For a file
+ * name or an option text that the command line prints outside a diagnostic. Returns buf. */
+const char *diag_visible(char *buf, size_t size, const char *text);
+/* One line outside a diagnostic (the command line's own messages): fmt formatted, shown as
+ * diag_visible shows text (cut at 1 KB), then a newline; fmt itself has no newline. */
+void diag_line(FILE *out, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 #endif

@@ -60,7 +60,7 @@ static int parse_frequency(const char *text, double *hz)
 
 static int grid_usage(const char *text, const char *why)
 {
-	fprintf(stderr, "portnet: error: --freq %s: %s (expected START:STOP:N[:log|:lin], in Hz)\n", text, why);
+	diag_line(stderr, "portnet: error: --freq %s: %s (expected START:STOP:N[:log|:lin], in Hz)", text, why);
 	return -1;
 }
 
@@ -112,7 +112,7 @@ int analysis_parse_band(const char *text, double *lo, double *hi)
 	if (colon)
 		*colon = '\0';
 	if (!colon || parse_frequency(buf, lo) || parse_frequency(colon + 1, hi) || !(*hi > *lo) || *lo < 0.0) {
-		fprintf(stderr, "portnet: error: --band needs FMIN:FMAX with 0 <= FMIN < FMAX (Hz), got '%s'\n", text);
+		diag_line(stderr, "portnet: error: --band needs FMIN:FMAX with 0 <= FMIN < FMAX (Hz), got '%s'", text);
 		return -1;
 	}
 	return 0;
@@ -231,12 +231,12 @@ int analysis_check_size(const Options *opt, const Vary *vary, int n_freq)
 	if (opt->force)
 		return 0;
 	if (vary && vary->n > SOFT_VARY_VALUES) {
-		fprintf(stderr, "portnet: error: --vary %s: %d values is more than %d; add --force to run it anyway\n",
+		diag_line(stderr, "portnet: error: --vary %s: %d values is more than %d; add --force to run it anyway",
 		        vary->name, vary->n, SOFT_VARY_VALUES);
 		return EXIT_USAGE;
 	}
 	if (n_freq > SOFT_FREQ_POINTS) {
-		fprintf(stderr, "portnet: error: --freq: %d points is more than %d; add --force to run it anyway\n",
+		diag_line(stderr, "portnet: error: --freq: %d points is more than %d; add --force to run it anyway",
 		        n_freq, SOFT_FREQ_POINTS);
 		return EXIT_USAGE;
 	}

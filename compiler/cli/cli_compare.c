@@ -20,21 +20,34 @@ static const char *how_text(const CsvDiff *d)
 	return d->how == CSVDIFF_MODES ? "; compared as modes" : d->how == CSVDIFF_KEYED ? "; rows paired by key" : "";
 }
 
+/* Text of several lines (csvdiff joins its messages with line ends), each shown as
+ * diag_line shows it. */
+static void put_lines(FILE *fp, const char *text)
+{
+	for (const char *line = text;; line++) {
+		size_t len = strcspn(line, "\n");
+		diag_line(fp, "%.*s", (int)len, line);
+		line += len;
+		if (!*line)
+			break;
+	}
+}
+
 static void report(FILE *fp, Arena *arena, const char *pa, const char *pb, const CsvDiffSpec *spec, const CsvDiff *d)
 {
 	if (d->text_a)
-		fprintf(fp, "%s:%d: error: column %d: '%s' here, '%s' in '%s'\n", pa, d->text_line, d->text_col, d->text_a,
+		diag_line(fp, "%s:%d: error: column %d: '%s' here, '%s' in '%s'", pa, d->text_line, d->text_col, d->text_a,
 		        d->text_b, pb);
 	if (d->unpaired_text)
-		fprintf(fp, "%s\n", d->unpaired_text);
+		put_lines(fp, d->unpaired_text);
 	if (d->unpaired > 3)
-		fprintf(fp, "portnet: compare: %ld more without a partner\n", d->unpaired - 3);
+		diag_line(fp, "portnet: compare: %ld more without a partner", d->unpaired - 3);
 	if (d->line)
-		fprintf(fp, "%s:%d: %s: worst cell, column %d (%s)%s%s: %.12e here, %.12e in '%s' (line %d): "
-		        "|diff| %.3g, %.3g of the tolerance\n", pa, d->line, d->bad ? "error" : "note", d->col, d->name,
+		diag_line(fp, "%s:%d: %s: worst cell, column %d (%s)%s%s: %.12e here, %.12e in '%s' (line %d): "
+		        "|diff| %.3g, %.3g of the tolerance", pa, d->line, d->bad ? "error" : "note", d->col, d->name,
 		        d->row ? ", " : "", d->row ? d->row : "", d->a, d->b, pb, d->line_b, fabs(d->a - d->b), d->worst);
 	if (d->how == CSVDIFF_MODES && (d->zeros_a || d->zeros_b))
-		fprintf(fp, "portnet: compare: rigid-body lines (frequency within atol of 0) left out: %d here, %d in '%s'\n",
+		diag_line(fp, "portnet: compare: rigid-body lines (frequency within atol of 0) left out: %d here, %d in '%s'",
 		        d->zeros_a, d->zeros_b, pb);
 	fprintf(fp, "portnet: compare: %ld cell%s of %ld numbers differ%s (rtol %g, atol %g)", d->bad,
 	        d->bad == 1 ? "" : "s", d->numbers, d->bad ? "" : ": none", spec->rtol, spec->atol);
@@ -44,7 +57,7 @@ static void report(FILE *fp, Arena *arena, const char *pa, const char *pb, const
 		fprintf(fp, "; %ld without a partner", d->unpaired);
 	if (d->nans)
 		fprintf(fp, "; %ld NaN in both files at the same place, counted equal", d->nans);
-	fprintf(fp, "%s\n", how_text(d));
+	diag_line(fp, "%s", how_text(d));
 }
 
 int cli_tolerance(const char *text, const char *what, double fallback, double *out)
@@ -56,7 +69,7 @@ int cli_tolerance(const char *text, const char *what, double fallback, double *o
 	char *end;
 	*out = strtod(text, &end);
 	if (end == text || *end || !(*out >= 0.0) || isinf(*out)) {
-		fprintf(stderr, "portnet: error: %s needs a number >= 0, got '%s'\n", what, text);
+		diag_line(stderr, "portnet: error: %s needs a number >= 0, got '%s'", what, text);
 		return -1;
 	}
 	return 0;
@@ -75,7 +88,7 @@ int cli_compare(const Options *opt, Arena *arena, Diag *diag)
 	if (csvdiff_compare(arena, &a, &b, &spec, &d))
 		return EXIT_USAGE;
 	if (d.structure) {
-		fprintf(stderr, "%s\n", d.structure);
+		put_lines(stderr, d.structure);
 		return EXIT_MODEL;
 	}
 	int failed = csvdiff_failed(&d);

@@ -329,7 +329,7 @@ static int check_cross_terms(Arena *arena, Diag *diag, const Options *opt, const
 static void restore(const char *path, const char *backup, int had_backup)
 {
 	if (had_backup ? rename(backup, path) : unlink(path))
-		fprintf(stderr, "portnet: error: could not restore '%s': %s\n", path, strerror(errno));
+		diag_line(stderr, "portnet: error: could not restore '%s': %s", path, strerror(errno));
 }
 
 /* Both files, or neither: each goes to a temporary first, nothing is renamed until both are
@@ -350,7 +350,7 @@ static int write_pair(Arena *arena, const char *stem, const EmitC *e)
 	emit_c_header(h.fp, e);
 	emit_c_source(c.fp, e);
 	if (fflush(h.fp) || ferror(h.fp) || fflush(c.fp) || ferror(c.fp)) {
-		fprintf(stderr, "portnet: error: writing '%s' and '%s' failed: %s\n", path_h, path_c, strerror(errno));
+		diag_line(stderr, "portnet: error: writing '%s' and '%s' failed: %s", path_h, path_c, strerror(errno));
 		outfile_abort(&h);
 		outfile_abort(&c);
 		return -1;
@@ -384,14 +384,14 @@ static const char *command_text(Arena *arena, const Options *opt, const char *na
 static const char *output_name(const Options *opt)
 {
 	if (!opt->output || !strcmp(opt->output, "-")) {
-		fprintf(stderr, "portnet: error: emit-c needs -o DIR/NAME (it writes DIR/NAME.h and DIR/NAME.c)\n");
+		diag_line(stderr, "portnet: error: emit-c needs -o DIR/NAME (it writes DIR/NAME.h and DIR/NAME.c)");
 		return NULL;
 	}
 	const char *slash = strrchr(opt->output, '/');
 	const char *name = slash ? slash + 1 : opt->output;
 	if (emit_c_valid_identifier(name) || strlen(name) > 100) {
-		fprintf(stderr, "portnet: error: emit-c -o %s: NAME must be a C identifier of letters, digits and '_' "
-		        "that starts with a letter and is not a keyword: it prefixes every generated symbol\n", opt->output);
+		diag_line(stderr, "portnet: error: emit-c -o %s: NAME must be a C identifier of letters, digits and '_' "
+		        "that starts with a letter and is not a keyword: it prefixes every generated symbol", opt->output);
 		return NULL;
 	}
 	return name;

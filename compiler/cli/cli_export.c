@@ -159,9 +159,9 @@ static void write_json(FILE *fp, Arena *arena, const char *file, const Netlist *
 int cli_export(const Options *opt, Arena *arena, Diag *diag)
 {
 	if (!opt->format || (strcmp(opt->format, "m") && strcmp(opt->format, "json"))) {
-		fprintf(stderr, "portnet: error: export needs --format m or --format json%s%s%s\n"
-		                "(portnet --help lists the commands and options)\n",
-		        opt->format ? " (got '" : "", opt->format ? opt->format : "", opt->format ? "')" : "");
+		diag_line(stderr, "portnet: error: export needs --format m or --format json%s%s%s",
+		          opt->format ? " (got '" : "", opt->format ? opt->format : "", opt->format ? "')" : "");
+		fprintf(stderr, "(portnet --help lists the commands and options)\n");
 		return EXIT_USAGE;
 	}
 	Netlist net;

@@ -133,7 +133,7 @@ static int modes_step(const Options *opt, Arena *arena, Arena *scratch, Diag *di
 int cli_modes(const Options *opt, Arena *arena, Diag *diag)
 {
 	if (opt->format && strcmp(opt->format, "csv") && strcmp(opt->format, "table")) {
-		fprintf(stderr, "portnet: --format must be table or csv, got '%s'\n", opt->format);
+		diag_line(stderr, "portnet: --format must be table or csv, got '%s'", opt->format);
 		return EXIT_USAGE;
 	}
 	double lo, hi;

@@ -717,7 +717,7 @@ int cli_pointing(const Options *opt, Arena *arena, Diag *diag)
 				continue;
 			}
 			if (found > 1 && (opt->output || opt->plot)) {
-				fprintf(stderr, "portnet: error: -o and --plot name one file, and %s has %d analyses: use --analysis NAME\n",
+				diag_line(stderr, "portnet: error: -o and --plot name one file, and %s has %d analyses: use --analysis NAME",
 				        opt->file, found);
 				return EXIT_USAGE;
 			}
@@ -727,9 +727,9 @@ int cli_pointing(const Options *opt, Arena *arena, Diag *diag)
 		}
 	if (!found) {
 		if (opt->analysis)
-			fprintf(stderr, "portnet: error: %s has no pointing or harmonic analysis '%s'\n", opt->file, opt->analysis);
+			diag_line(stderr, "portnet: error: %s has no pointing or harmonic analysis '%s'", opt->file, opt->analysis);
 		else
-			fprintf(stderr, "portnet: error: %s has no pointing or harmonic analysis block\n", opt->file);
+			diag_line(stderr, "portnet: error: %s has no pointing or harmonic analysis block", opt->file);
 		return EXIT_MODEL;
 	}
 	return 0;

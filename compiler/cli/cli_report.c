@@ -96,7 +96,8 @@ static void print_signals(FILE *fp, Arena *arena, const Netlist *net)
 
 static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const char *file)
 {
-	fprintf(fp, "%s: %d element%s, %d connection%s, %d clamp%s\n", file, net->n_elements,
+	char shown[1024];
+	fprintf(fp, "%s: %d element%s, %d connection%s, %d clamp%s\n", diag_visible(shown, sizeof shown, file), net->n_elements,
 	        net->n_elements == 1 ? "" : "s", net->n_connections, net->n_connections == 1 ? "" : "s",
 	        net->n_clamps, net->n_clamps == 1 ? "" : "s");
 	for (int i = 0; i < net->n_params; i++) {
@@ -166,7 +167,7 @@ static void print_resolved(FILE *fp, Arena *arena, const Netlist *net)
 int cli_check(const Options *opt, Arena *arena, Diag *diag)
 {
 	if (opt->dump && strcmp(opt->dump, "resolved")) {
-		fprintf(stderr, "portnet: unknown --dump stage '%s' (known: resolved)\n", opt->dump);
+		diag_line(stderr, "portnet: unknown --dump stage '%s' (known: resolved)", opt->dump);
 		return EXIT_USAGE;
 	}
 	Netlist net;
@@ -228,7 +229,9 @@ static void print_wheel_axes(FILE *fp, const Netlist *net)
 
 static void print_info_text(FILE *fp, const Model *m, const Netlist *net, const char *file)
 {
-	fprintf(fp, "%s: %d states, %d inputs, %d outputs\n", file, m->sys.nx, m->sys.nu, m->sys.ny);
+	char shown[1024];
+	fprintf(fp, "%s: %d states, %d inputs, %d outputs\n", diag_visible(shown, sizeof shown, file), m->sys.nx,
+	        m->sys.nu, m->sys.ny);
 	fprintf(fp, "element forms:\n");
 	for (int i = 0; i < m->n_forms; i++)
 		fprintf(fp, "  %s\n", m->forms[i]);

@@ -118,7 +118,7 @@ static int job_done(Run *run, const Analysis *a, NamedFigure *named, const char 
 	if (status && named)
 		named->failed = 1;
 	if (!status && !run->opt->quiet)
-		printf("%s: wrote %s%s%s\n", a->name, csv, svg ? " (plot " : "", svg ? arena_printf(run->arena, "%s)", svg) : "");
+		diag_line(stdout, "%s: wrote %s%s%s", a->name, csv, svg ? " (plot " : "", svg ? arena_printf(run->arena, "%s)", svg) : "");
 	return status;
 }
 
@@ -203,13 +203,13 @@ int cli_run(const Options *opt, Arena *arena, Diag *diag)
 		n_selected += analysis_selected(opt, &net.analyses[i]);
 	if (!n_selected) {
 		if (opt->analysis)
-			fprintf(stderr, "portnet: error: %s has no analysis '%s'\n", opt->file, opt->analysis);
+			diag_line(stderr, "portnet: error: %s has no analysis '%s'", opt->file, opt->analysis);
 		else
-			fprintf(stderr, "portnet: error: %s has no analysis block\n", opt->file);
+			diag_line(stderr, "portnet: error: %s has no analysis block", opt->file);
 		return EXIT_MODEL;
 	}
 	if (n_selected > 1 && (opt->output || opt->plot)) {
-		fprintf(stderr, "portnet: error: -o and --plot name one file, and %s has %d analyses: use --analysis NAME\n",
+		diag_line(stderr, "portnet: error: -o and --plot name one file, and %s has %d analyses: use --analysis NAME",
 		        opt->file, n_selected);
 		return EXIT_USAGE;
 	}

@@ -593,9 +593,10 @@ static int usage(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	fprintf(stderr, "portnet: error: ");
-	vfprintf(stderr, fmt, ap);
-	fprintf(stderr, "\n(portnet --help lists the commands and options)\n");
+	char msg[1024];
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	diag_line(stderr, "portnet: error: %s", msg);
+	fprintf(stderr, "(portnet --help lists the commands and options)\n");
 	va_end(ap);
 	return EXIT_USAGE;
 }

@@ -129,7 +129,7 @@ static int golden_clash(const Test *t, const Result *r)
 {
 	for (const Result *o = t->results; o < r; o++)
 		if (o->golden && !strcmp(o->golden, r->golden)) {
-			fprintf(stderr, "portnet: error: %s %s and %s %s have the same golden '%s': give one `golden = \"...\";`\n",
+			diag_line(stderr, "portnet: error: %s %s and %s %s have the same golden '%s': give one `golden = \"...\";`",
 			        o->netlist, o->name, r->netlist, r->name, r->golden);
 			return 1;
 		}
@@ -193,7 +193,7 @@ static int make_parents(Arena *arena, const char *path)
 	for (char *p = dir + 1; (p = strchr(p, '/')); p++) {
 		*p = '\0';
 		if (mkdir(dir, 0777) && errno != EEXIST) {
-			fprintf(stderr, "portnet: error: cannot make the folder '%s': %s\n", dir, strerror(errno));
+			diag_line(stderr, "portnet: error: cannot make the folder '%s': %s", dir, strerror(errno));
 			return -1;
 		}
 		*p = '/';
@@ -404,7 +404,7 @@ static int make_scratch(Test *t)
 	const char *tmp = getenv("TMPDIR");
 	snprintf(t->scratch, sizeof t->scratch, "%s/portnet-test.XXXXXX", tmp && *tmp ? tmp : "/tmp");
 	if (!mkdtemp(t->scratch)) {
-		fprintf(stderr, "portnet: error: cannot make a scratch folder '%s': %s\n", t->scratch, strerror(errno));
+		diag_line(stderr, "portnet: error: cannot make a scratch folder '%s': %s", t->scratch, strerror(errno));
 		return -1;
 	}
 	return 0;
@@ -424,7 +424,7 @@ int cli_test(const Options *opt, Arena *arena, Diag *diag)
 	int n, failures, errors;
 	count(&t, NULL, &n, &failures, &errors);
 	if (opt->only && !n) {
-		fprintf(stderr, "portnet: error: --only %s: no such result in the netlists (a block's name, or modes)\n", opt->only);
+		diag_line(stderr, "portnet: error: --only %s: no such result in the netlists (a block's name, or modes)", opt->only);
 		return EXIT_MODEL;
 	}
 	/* a result whose golden --update wrote counts as written, not as passed */

@@ -12,6 +12,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "diag.h"
+
 /* ---- reading ------------------------------------------------------------------------------- */
 
 /* path opened for reading if it is a regular file: O_NONBLOCK first, so that a FIFO nobody
@@ -21,7 +23,7 @@ static FILE *open_regular(const char *path)
 	int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
 	struct stat st;
 	if (fd >= 0 && fstat(fd, &st) == 0 && !S_ISREG(st.st_mode)) {
-		fprintf(stderr, "portnet: error: cannot read '%s': it is %s, not a regular file\n", path,
+		diag_line(stderr, "portnet: error: cannot read '%s': it is %s, not a regular file", path,
 		        S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device"
 		        : S_ISDIR(st.st_mode) ? "a directory" : "not a file to read");
 		close(fd);
@@ -30,7 +32,7 @@ static FILE *open_regular(const char *path)
 	int flags = fd >= 0 ? fcntl(fd, F_GETFL) : -1;
 	FILE *fp = flags >= 0 && fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == 0 ? fdopen(fd, "rb") : NULL;
 	if (!fp) {
-		fprintf(stderr, "portnet: error: cannot read '%s': %s\n", path, strerror(errno));
+		diag_line(stderr, "portnet: error: cannot read '%s': %s", path, strerror(errno));
 		if (fd >= 0)
 			close(fd);
 	}
@@ -58,7 +60,7 @@ static char *slurp(Arena *arena, const char *path, size_t *len)
 	char *text = failed ? NULL : arena_strndup(arena, buf, *len);
 	free(buf);
 	if (failed)
-		fprintf(stderr, "portnet: error: cannot read '%s'\n", path);
+		diag_line(stderr, "portnet: error: cannot read '%s'", path);
 	return text;
 }
 
@@ -250,7 +252,7 @@ static int named_columns(Arena *arena, const CsvTable *a, const CsvTable *b, con
 		int ia = column_index(a, names[i]), ib = column_index(b, names[i]);
 		if (ia < 0 || ib < 0) {
 			const CsvTable *t = ia < 0 ? a : b;
-			fprintf(stderr, "portnet: error: %s %s: '%s' has no column '%s' (its header: %s)\n", what, list, t->path,
+			diag_line(stderr, "portnet: error: %s %s: '%s' has no column '%s' (its header: %s)", what, list, t->path,
 			        names[i], t->n_lines ? t->line[0] : "(empty file)");
 			return -1;
 		}
@@ -679,7 +681,7 @@ static int mode_columns(Arena *arena, const CsvTable *a, const CsvTable *b, cons
 		return -1;
 	for (int k = 0; k < cols->n; k++)
 		if (strcmp(cols->name[k], "freq_hz") && strcmp(cols->name[k], "damping")) {
-			fprintf(stderr, "portnet: error: --columns %s: mode tables are compared on freq_hz and damping, not '%s'\n",
+			diag_line(stderr, "portnet: error: --columns %s: mode tables are compared on freq_hz and damping, not '%s'",
 			        list, cols->name[k]);
 			return -1;
 		}

@@ -210,9 +210,10 @@ static int usage_error(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	fprintf(stderr, "portnet: ");
-	vfprintf(stderr, fmt, ap);
-	fprintf(stderr, "\n(portnet --help lists the commands and options)\n");
+	char msg[1024];
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	diag_line(stderr, "portnet: %s", msg);
+	fprintf(stderr, "(portnet --help lists the commands and options)\n");
 	va_end(ap);
 	return EXIT_USAGE;
 }

@@ -67,7 +67,7 @@ static void refuse(Named *where, const char *path, const char *why)
 	if (where && where->loc.file)
 		diag_error(run_diag, &where->loc, "%s '%s' %s", where->option, path, why);
 	else
-		fprintf(stderr, "portnet: error: %s%s'%s' %s\n", where ? where->option : "", where ? " " : "", path, why);
+		diag_line(stderr, "portnet: error: %s%s'%s' %s", where ? where->option : "", where ? " " : "", path, why);
 }
 
 /* 0 when path may be written; -1 after a message at the place that named it. */
@@ -170,7 +170,7 @@ static void temp_remove(OutFile *out)
 
 static int cannot(const char *path, const char *why)
 {
-	fprintf(stderr, "portnet: error: cannot write '%s': %s\n", path, why);
+	diag_line(stderr, "portnet: error: cannot write '%s': %s", path, why);
 	return -1;
 }
 
@@ -378,7 +378,7 @@ int outfile_commit(OutFile *out)
 {
 	if (!out->path) {
 		if ((out->held && release_held(out)) || fflush(stdout) || ferror(stdout)) {
-			fprintf(stderr, "portnet: error: writing standard output failed: %s\n", strerror(errno));
+			diag_line(stderr, "portnet: error: writing standard output failed: %s", strerror(errno));
 			return -1;
 		}
 		return 0;
@@ -393,11 +393,11 @@ int outfile_commit(OutFile *out)
 	out->fp = NULL;
 	if (out->direct) {
 		if (failed)
-			fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(saved));
+			diag_line(stderr, "portnet: error: writing '%s' failed: %s", out->path, strerror(saved));
 		return failed ? -1 : 0;
 	}
 	if (failed || rename(out->tmp, out->target)) {
-		fprintf(stderr, "portnet: error: writing '%s' failed: %s\n", out->path, strerror(failed ? saved : errno));
+		diag_line(stderr, "portnet: error: writing '%s' failed: %s", out->path, strerror(failed ? saved : errno));
 		if (out->tmp[0])
 			unlink(out->tmp);
 		temp_remove(out);

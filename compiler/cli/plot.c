@@ -165,7 +165,7 @@ static void show_messages(FILE *fp)
 
 static int fail(const char *msg, const char *path)
 {
-	fprintf(stderr, "portnet: error: plot '%s': %s\n", path, msg);
+	diag_line(stderr, "portnet: error: plot '%s': %s", path, msg);
 	return -1;
 }
 

@@ -117,6 +117,26 @@ static void test_without_location(void **state)
 		"other.pn:3:4: note: the file was not read\n");
 }
 
+/* A file name, a message and a source line that carry what a terminal acts on: ESC (a colour,
+ * a window title), BEL, a newline (a forged line), CSI as a C1 control in UTF-8 (U+009B), the
+ * right-to-left override U+202E, a byte that is not UTF-8. Each is shown as an escape in the
+ * name and the message and as '?' in the quoted line; plain UTF-8 (e acute) stays (issue 17). */
+static void test_terminal_controls_made_visible(void **state)
+{
+	Fixture *fx = *state;
+	const char *file = "a\033[31m\n\302\233\342\200\256\377\303\251.pn";
+	add_source(fx, file, "x \033]0;t\007 \302\233 \342\200\256 y;\n");
+	Loc loc = { file, 1, 1, 1 };
+	diag_error(&fx->diag, &loc, "unknown name '%s'", "b\033[2J\tc");
+	assert_string_equal(output(fx),
+		"a\\x1b[31m\\x0a\\u009b\\u202e\\xff\303\251.pn:1:1: error: unknown name 'b\\x1b[2J\\tc'\n"
+		"    1 | x ?]0;t? ? ? y;\n"
+		"      | ^\n");
+	char buf[16];
+	assert_string_equal(diag_visible(buf, sizeof buf, "\033\033\033\033\033"), "\\x1b\\x1b\\x1b\\x1");   /* cut to 15 bytes */
+	assert_string_equal(diag_visible(buf, sizeof buf, "plain \\x1b"), "plain \\x1b");
+}
+
 static void test_caret_past_end_and_utf8(void **state)
 {
 	Fixture *fx = *state;
@@ -462,6 +482,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_error_format, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_warning_note_and_tabs, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_without_location, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_terminal_controls_made_visible, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_caret_past_end_and_utf8, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_long_line_window, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_error_limit, setup, teardown),
