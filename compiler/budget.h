@@ -20,7 +20,12 @@ enum {
 	/* states of the assembled model, and its inputs and outputs: A is dense, 800 MB at the
 	 * limit, and every analysis is cubic in the states */
 	BUDGET_MAX_STATES = 10000,
-	BUDGET_MAX_CHANNELS = 10000
+	BUDGET_MAX_CHANNELS = 10000,
+	/* frequency points of one analysis summed over its curves (vary values times grid
+	 * points): a point of the 36-state pointing model takes about 10 us and 40 bytes of
+	 * results (10^7 points of one curve: 100 s, 0.4 GB, 0.76 GB of CSV), so a vary of 10^4
+	 * values over a grid of 10^7 points, each legal alone, would ask for 10^11 */
+	BUDGET_MAX_EVALUATIONS = 10000000
 };
 
 #endif

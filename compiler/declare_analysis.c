@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "budget.h"
 #include "fields.h"
 
 /* The most values a vary may take: the tool's --vary limit, said here with a location. */
@@ -409,6 +410,20 @@ const char *const *declare_analysis_kind_names(int *n)
 	return names;
 }
 
+/* The frequency points of the block's curves together, against the budget (budget.h). */
+static int over_budget(Resolver *r, const Analysis *a)
+{
+	if (!a->has_vary || a->freq.n <= 0)
+		return 0;
+	const AnalysisVary *v = &a->vary;
+	double values = floor((v->si[2] - v->si[0]) / v->si[1] + 1e-9) + 1, points = values * a->freq.n;
+	if (points <= BUDGET_MAX_EVALUATIONS)
+		return 0;
+	diag_error(r->diag, &a->loc, "analysis '%s': %.0f values of %s times %d frequencies is %.3g points, more than "
+	           "the limit of %d", a->name, values, v->param->name, a->freq.n, points, BUDGET_MAX_EVALUATIONS);
+	return 1;
+}
+
 int declare_analysis_block(Resolver *r, Scope *s, const Block *b)
 {
 	int kind = declare_analysis_kind(b->keyword);
@@ -466,6 +481,8 @@ int declare_analysis_block(Resolver *r, Scope *s, const Block *b)
 		a.alpha_z = scalar(bv, "alpha_z", 0.2);   /* MODEL §7 */
 	}
 	if (a.from && (check_group(r, 1, a.from, &a.from_loc) || check_group(r, 0, a.to, &a.to_loc)))
+		return -1;
+	if (over_budget(r, &a))
 		return -1;
 	Netlist *net = r->net;
 	Analysis *slot = scope_push(r, (void **)&net->analyses, &net->n_analyses, &r->cap_analyses, sizeof *slot);

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "budget.h"
 #include "resolve.h"
 #include "units.h"
 
@@ -228,8 +229,20 @@ int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Opti
 
 int analysis_check_size(const Options *opt, const Vary *vary, int n_freq)
 {
+	/* the curves together: a hard limit (budget.h), then a soft one that --force lifts */
+	double points = (double)(vary ? vary->n : 1) * n_freq;
+	if (vary && points > BUDGET_MAX_EVALUATIONS) {
+		diag_line(stderr, "portnet: error: --vary %s: %d values times %d frequencies is %.3g points, more than "
+		          "the limit of %d", vary->name, vary->n, n_freq, points, BUDGET_MAX_EVALUATIONS);
+		return EXIT_USAGE;
+	}
 	if (opt->force)
 		return 0;
+	if (vary && points > SOFT_CURVE_POINTS) {
+		diag_line(stderr, "portnet: error: --vary %s: %d values times %d frequencies is %.3g points, more than "
+		          "%d; add --force to run it anyway", vary->name, vary->n, n_freq, points, SOFT_CURVE_POINTS);
+		return EXIT_USAGE;
+	}
 	if (vary && vary->n > SOFT_VARY_VALUES) {
 		diag_line(stderr, "portnet: error: --vary %s: %d values is more than %d; add --force to run it anyway",
 		        vary->name, vary->n, SOFT_VARY_VALUES);

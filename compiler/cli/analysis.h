@@ -109,10 +109,12 @@ int analysis_compile(Arena *arena, Diag *diag, const char *file, const ParamOver
 int analysis_compile_step(Arena *arena, Diag *diag, const char *file, const Options *opt,
                           const Vary *vary, int k, Netlist *net, Model *model);
 
-/* Soft limits on the size of a command-line analysis, past which --force is needed (the hard
- * limits stay: VARY_MAX_VALUES --vary values, 10^7 frequencies). Returns 0, or EXIT_USAGE
- * after a message. n_freq 0: no frequency grid. */
-enum { SOFT_VARY_VALUES = 1000, SOFT_FREQ_POINTS = 100000 };
+/* Soft limits on the size of a command-line analysis, past which --force is needed: --vary
+ * values, --freq points, and the points of all the curves of a --vary together. The hard
+ * limits stay: VARY_MAX_VALUES --vary values, 10^7 frequencies, and BUDGET_MAX_EVALUATIONS
+ * points of all the curves (budget.h). Returns 0, or EXIT_USAGE after a message. n_freq 0:
+ * no frequency grid. */
+enum { SOFT_VARY_VALUES = 1000, SOFT_FREQ_POINTS = 100000, SOFT_CURVE_POINTS = 1000000 };
 int analysis_check_size(const Options *opt, const Vary *vary, int n_freq);
 /* The Vary of an analysis block's `vary` item (-1 after a message). */
 int analysis_vary_of(Arena *arena, Diag *diag, const Netlist *net, const AnalysisVary *block, Vary *vary);
