@@ -50,10 +50,25 @@ static const Param *find_runtime_param(Arena *arena, Diag *diag, const Netlist *
 	return NULL;
 }
 
-/* A value of p for messages: "0.0005 rad/s". */
+/* A value of p for messages: "0.0005 rad/s" (digits: 6, or 17 when 6 would not tell it from
+ * other, the other end of its range). */
+static const char *declared_digits(Arena *arena, const Param *p, double si, int digits)
+{
+	return arena_printf(arena, "%.*g%s%s", digits, si / p->unit_scale, p->unit ? " " : "", p->unit ? p->unit : "");
+}
+
 static const char *declared(Arena *arena, const Param *p, double si)
 {
-	return arena_printf(arena, "%.6g%s%s", si / p->unit_scale, p->unit ? " " : "", p->unit ? p->unit : "");
+	return declared_digits(arena, p, si, 6);
+}
+
+/* "MIN to MAX" in p's declared unit, with the digits that tell them apart. */
+static const char *range_text(Arena *arena, const EmitParam *ep)
+{
+	const Param *p = ep->param;
+	int digits = strcmp(declared(arena, p, ep->range[0]), declared(arena, p, ep->range[1])) ? 6 : 17;
+	return arena_printf(arena, "%s to %s", declared_digits(arena, p, ep->range[0], digits),
+	                    declared_digits(arena, p, ep->range[1], digits));
 }
 
 /* The default range, p0 -/+ 50 % (it keeps p0's sign, so a mass or an inertia still
@@ -79,8 +94,9 @@ static int given_range(Arena *arena, Diag *diag, const char *spec, EmitParam *ep
 	if (resolve_option_text(arena, diag, "--runtime-param", p, lo, &ep->range[0]) ||
 	    resolve_option_text(arena, diag, "--runtime-param", p, hi, &ep->range[1]))
 		return EXIT_MODEL;
-	if (!(ep->range[0] < ep->range[1])) {
-		diag_error(diag, NULL, "--runtime-param %s: MIN must be below MAX, got '%s'", p->name, spec);
+	if (!(ep->range[0] < ep->range[1]) || !isfinite(ep->range[1] - ep->range[0])) {
+		diag_error(diag, NULL, "--runtime-param %s: MIN must be below MAX, and MAX - MIN a finite number, got '%s'",
+		           p->name, spec);
 		return EXIT_USAGE;
 	}
 	if (!(ep->range[0] <= ep->nominal && ep->nominal <= ep->range[1])) {
@@ -288,8 +304,8 @@ static int check_affine(Arena *arena, Diag *diag, const Options *opt, const Mode
 		return refuse(diag, ep, "the number of states, inputs or outputs changes with it");
 	ep->residual = a.ratio;
 	if (a.n_bad)
-		return refuse(diag, ep, arena_printf(arena, "over %s to %s, %s", declared(arena, ep->param, ep->range[0]),
-		              declared(arena, ep->param, ep->range[1]), finding(arena, nominal, &a, pts, ps, 1)));
+		return refuse(diag, ep, arena_printf(arena, "over %s, %s", range_text(arena, ep),
+		              finding(arena, nominal, &a, pts, ps, 1)));
 	return 0;
 }
 
@@ -410,8 +426,7 @@ static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, 
 		return EXIT_MODEL;
 	for (int j = 0; j < k; j++) {
 		const Param *p = eps[j].param;
-		printf("%s: affine over %s to %s%s\n", p->name, declared(arena, p, eps[j].range[0]),
-		       declared(arena, p, eps[j].range[1]), eps[j].range_given ? ""
+		printf("%s: affine over %s%s\n", p->name, range_text(arena, &eps[j]), eps[j].range_given ? ""
 		       : " (the default range, the netlist value -/+ 50 %; state another with --runtime-param P=MIN:MAX)");
 	}
 	return 0;

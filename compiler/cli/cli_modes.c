@@ -54,8 +54,9 @@ static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model 
 		} else {
 			if (vary)
 				fprintf(fp, "%12.6g  ", vary->declared[k]);
-			fprintf(fp, "%5d  %14.6f  %12.6e  %s%s\n", i + 1, modes[i].freq_hz, modes[i].damping, dom,
-			        condition_note(arena, &modes[i]));
+			/* %f of a frequency of 1e299 Hz (a damping of 1e300) is 300 digits wide */
+			fprintf(fp, modes[i].freq_hz < 1e7 ? "%5d  %14.6f  %12.6e  %s%s\n" : "%5d  %14.6e  %12.6e  %s%s\n",
+			        i + 1, modes[i].freq_hz, modes[i].damping, dom, condition_note(arena, &modes[i]));
 		}
 	}
 }
