@@ -278,6 +278,20 @@ static int refuse(Diag *diag, const EmitParam *ep, const char *why)
 	return -1;
 }
 
+/* Every number of the generated code leaves the compiler finite: the slope too (a rounding
+ * difference over a range of 1e-300 can overflow). */
+static int slope_finite(const pn_ss *s)
+{
+	const double *m[4] = {s->A, s->B, s->C, s->D};
+	size_t n[4] = {(size_t)s->nx * (size_t)s->nx, (size_t)s->nx * (size_t)s->nu, (size_t)s->ny * (size_t)s->nx,
+	               (size_t)s->ny * (size_t)s->nu};
+	for (int k = 0; k < 4; k++)
+		for (size_t i = 0; i < n[k]; i++)
+			if (!isfinite(m[k][i]))
+				return 0;
+	return 1;
+}
+
 /* Slope and affinity of one runtime param over its range, the others at their nominal values. */
 static int check_affine(Arena *arena, Diag *diag, const Options *opt, const Model *nominal, EmitParam *ep)
 {
@@ -306,6 +320,9 @@ static int check_affine(Arena *arena, Diag *diag, const Options *opt, const Mode
 	if (a.n_bad)
 		return refuse(diag, ep, arena_printf(arena, "over %s, %s", range_text(arena, ep),
 		              finding(arena, nominal, &a, pts, ps, 1)));
+	if (!slope_finite(&ep->slope))
+		return refuse(diag, ep, arena_printf(arena, "over %s its slope is not finite: the range is too narrow "
+		              "for the model's rounding", range_text(arena, ep)));
 	return 0;
 }
 
