@@ -58,7 +58,7 @@ $(BUILD)/gen/template_%.h: compiler/templates/%.c scripts/embed.sh
 	@mkdir -p $(BUILD)/gen
 	$(CC) -std=c99 $(WARN) -fsyntax-only $<
 	sh scripts/embed.sh $< template_$* > $@.tmp && mv $@.tmp $@
-$(BUILD)/obj/compiler/emit_c.o: $(BUILD)/gen/template_evaluation.h
+$(BUILD)/obj/compiler/emit_c.o: $(BUILD)/gen/template_evaluation.h $(BUILD)/gen/template_step.h
 
 # Generated code is not held to -Wshadow and friends, only to correctness.
 $(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c | $(GEN_HDR)

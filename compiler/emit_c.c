@@ -192,7 +192,7 @@ static const char *upper(char *buf, size_t size, const char *name)
 typedef struct {
 	const char *prefix;        /* $p: the symbol prefix, NAME */
 	const char *upper;         /* $P: NAME in upper case */
-	long stack;                /* $S: bytes of stack taken by NAME_discretize */
+	long stack;                /* $S: bytes of NAME_discretize's workspace */
 } Words;
 
 static void put_template(FILE *fp, const char *text, const Words *w)
@@ -363,7 +363,7 @@ static void header_signals(FILE *fp, const char *what, const SignalGroup *g, int
 }
 
 static const char header_discretize_doc[] =
-	" * $p_discretize(p, dt, Ad, Bd): the exact zero-order hold x[k+1] = Ad x[k] + Bd u[k],\n"
+	" * $p_discretize(p, dt, Ad, Bd, work): the exact zero-order hold x[k+1] = Ad x[k] + Bd u[k],\n"
 	" * Ad = e^(A dt), Bd = (integral over [0, dt] of e^(A s) ds) B, read off the exponential\n"
 	" * of the augmented matrix M = [A B; 0 0] dt (Van Loan 1978). The exponential: an exact\n"
 	" * power-of-two diagonal balancing (Parlett-Reinsch, as LAPACK dgebal without\n"
@@ -378,18 +378,305 @@ static const char header_discretize_doc[] =
 	" * within 1e-14 and Bd within 5e-14 for dt up to 0.01 s; for dt of 1 s to 10 s, Ad within\n"
 	" * 2e-11 and Bd, by then the small static deflection left once the bearing modes have\n"
 	" * decayed (a difference of much larger terms), within 1e-8. Returns 0; -1 when dt is not\n"
-	" * finite or a pointer is NULL; 1 when the result would not be finite (Ad, Bd untouched).\n"
-	" * Stack: about 7 NX (NX + NU) doubles of work arrays ($S bytes here); no heap.\n";
+	" * greater than 0 and finite (0, negative, NaN, infinite) or a pointer is NULL; 1 when the\n"
+	" * result would not be finite (Ad, Bd untouched). Its work arrays are the caller's:\n"
+	" * work holds $P_DISCRETIZE_WORK doubles ($S bytes here), so its own stack is a few\n"
+	" * scalars; no heap.\n";
+
+/* ---- the header: provenance, channels, states, contracts ------------------------------- */
+
+static void header_provenance(FILE *fp, const EmitC *e)
+{
+	fprintf(fp, " * Provenance, so that a copy kept elsewhere can be traced to its source: portnet %s;\n", e->version);
+	for (int i = 0; i < e->n_files; i++) {
+		fprintf(fp, " *   %s ", i ? "included" : "netlist ");
+		escape_c_comment(fp, e->files[i]);
+		fprintf(fp, "\n *     SHA-256 %s\n", e->digests[i]);
+	}
+	fprintf(fp, " * and the value of every parameter, below (the runtime ones, then those fixed here).\n");
+}
+
+/* The unit of a state, read off its name as the elements name their states (elements.c). */
+static const char *state_unit(const char *name)
+{
+	static const struct {
+		const char *suffix, *unit;
+	} units[] = {
+		{".dq.x", "m"}, {".dq.y", "m"}, {".dq.z", "m"}, {".dq.rx", "rad"}, {".dq.ry", "rad"}, {".dq.rz", "rad"},
+		{".dqdot.x", "m/s"}, {".dqdot.y", "m/s"}, {".dqdot.z", "m/s"}, {".dqdot.rx", "rad/s"},
+		{".dqdot.ry", "rad/s"}, {".dqdot.rz", "rad/s"}, {".eta", "kg^(1/2)*m"}, {".etadot", "kg^(1/2)*m/s"},
+	};
+	size_t len = strlen(name);
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+		size_t n = strlen(units[i].suffix);
+		if (len > n && !strcmp(name + len - n, units[i].suffix))
+			return units[i].unit;
+	}
+	return "";
+}
+
+/* Is state i a flywheel's x1 or x2 (gyroscopic torques, N*m, docs/MODEL.md §4)? */
+static int is_wheel_state(const EmitC *e, int i)
+{
+	const char *name = e->model->state_names[i];
+	size_t len = strlen(name);
+	if (len < 3 || (strcmp(name + len - 3, ".x1") && strcmp(name + len - 3, ".x2")))
+		return 0;
+	for (int k = 0; k < e->net->n_elements; k++) {
+		const Element *el = &e->net->elements[k];
+		if (el->kind == EL_FLYWHEEL && strlen(el->path) == len - 3 && !strncmp(name, el->path, len - 3))
+			return 1;
+	}
+	return 0;
+}
+
+/* A channel's name as an identifier part: "acc.rx" -> "acc_rx". */
+static void channel_identifier(const char *name, char *out, size_t size)
+{
+	size_t i = 0;
+	for (; name[i] && i + 1 < size; i++)
+		out[i] = isalnum((unsigned char)name[i]) ? name[i] : '_';
+	out[i] = '\0';
+}
+
+/* Channel k of kind's n names gets its own macro unless that would repeat a group's macro
+ * or another channel's (a one-channel group named like its channel, names that differ
+ * only in punctuation). */
+static int channel_macro(const EmitC *e, int input, int k, char *out, size_t size)
+{
+	const char *const *names = input ? e->model->input_names : e->model->output_names;
+	int n = input ? e->model->sys.nu : e->model->sys.ny;
+	const SignalGroup *groups = input ? e->model->inputs : e->model->outputs;
+	int n_groups = input ? e->model->n_inputs : e->model->n_outputs;
+	char other[256];
+	channel_identifier(names[k], out, size);
+	for (int g = 0; g < n_groups; g++) {
+		snprintf(other, sizeof other, "%s_SIZE", groups[g].name);
+		if (!strcmp(out, groups[g].name) || !strcmp(out, other))
+			return 0;
+	}
+	for (int j = 0; j < n; j++) {
+		channel_identifier(names[j], other, sizeof other);
+		if (j != k && !strcmp(out, other))
+			return 0;
+	}
+	return 1;
+}
+
+static void header_channel_macros(FILE *fp, const EmitC *e, const char *up)
+{
+	const pn_ss *s = &e->model->sys;
+	if (!s->nu && !s->ny)
+		return;
+	fprintf(fp, "/* The index of each channel in u and y (units and meaning: the comment at the top). */\n");
+	for (int input = 1; input >= 0; input--)
+		for (int k = 0; k < (input ? s->nu : s->ny); k++) {
+			char id[256];
+			if (channel_macro(e, input, k, id, sizeof id))
+				fprintf(fp, "#define %s_%s_%s %d\n", up, input ? "INPUT" : "OUTPUT", id, k);
+		}
+	fprintf(fp, "\n");
+}
+
+/* " *   NAME: text", the text wrapped at word boundaries into lines of at most 92 columns,
+ * continuation lines indented under it. */
+static void put_wrapped(FILE *fp, const char *name, const char *text)
+{
+	int column = fprintf(fp, " *   %s:", name);
+	for (const char *c = text; *c;) {
+		c += strspn(c, " ");
+		size_t word = strcspn(c, " ");
+		if (!word)
+			break;
+		if (column + 1 + (int)word > 92 && column > 12) {
+			fprintf(fp, "\n *      ");
+			column = 8;
+		}
+		char buf[512];
+		snprintf(buf, sizeof buf, " %.*s", (int)(word < sizeof buf - 2 ? word : sizeof buf - 2), c);
+		escape_c_comment(fp, buf);
+		column += 1 + (int)word;
+		c += word;
+	}
+	fprintf(fp, "\n");
+}
+
+static void header_channel_list(FILE *fp, const EmitC *e, const char *up, int input)
+{
+	const Model *m = e->model;
+	int n_groups = input ? m->n_inputs : m->n_outputs;
+	const SignalGroup *groups = input ? m->inputs : m->outputs;
+	const char *const *names = input ? m->input_names : m->output_names;
+	const char *const *units = input ? e->input_units : e->output_units;
+	const char *const *what = input ? e->input_what : e->output_what;
+	fprintf(fp, " * %s, by index (macro, unit, name):\n", input ? "Inputs u" : "Outputs y");
+	for (int g = 0; g < n_groups; g++) {
+		put_wrapped(fp, groups[g].name, what[g]);
+		for (int k = groups[g].offset; k < groups[g].offset + groups[g].count; k++) {
+			char id[256], macro[512];
+			if (channel_macro(e, input, k, id, sizeof id))
+				snprintf(macro, sizeof macro, "%s_%s_%s", up, input ? "INPUT" : "OUTPUT", id);
+			else
+				snprintf(macro, sizeof macro, "%s_%s_%s", up, input ? "INPUT" : "OUTPUT", groups[g].name);
+			fprintf(fp, " *     %s[%d]  %-28s %-8s ", input ? "u" : "y", k, macro, units[k][0] ? units[k] : "(SI)");
+			escape_c_comment(fp, names[k]);
+			fprintf(fp, "\n");
+		}
+	}
+}
+
+static void header_channels(FILE *fp, const EmitC *e, const char *up)
+{
+	fprintf(fp, " * Conventions (docs/MODEL.md §0): SI units; a 6-DOF quantity lists its translations,\n"
+	            " * then its rotations, in the netlist's global axes (small displacements: every body's\n"
+	            " * axes coincide with them to first order); accelerations are inertial; a wrench is a\n"
+	            " * force and a moment about the named point, its sign (who applies it to whom) given\n"
+	            " * with each group below.\n");
+	header_channel_list(fp, e, up, 1);
+	header_channel_list(fp, e, up, 0);
+	fprintf(fp, " * States x, by index (unit, name):\n");
+	for (int i = 0; i < e->model->sys.nx; i++) {
+		const char *unit = is_wheel_state(e, i) ? "N*m" : state_unit(e->model->state_names[i]);
+		fprintf(fp, " *     x[%d]  %-14s ", i, unit[0] ? unit : "(SI)");
+		escape_c_comment(fp, e->model->state_names[i]);
+		fprintf(fp, "\n");
+	}
+	if (e->model->sys.nx)
+		fprintf(fp, " *   (a flywheel's x1, x2 are its gyroscopic torques Jz Omega theta_y', -Jz Omega theta_x',\n"
+		            " *   docs/MODEL.md §4; eta are modal coordinates, §8; a block's states are its own.)\n");
+}
+
+/* Bytes of the arrays each function keeps on its stack (the header states them with a
+ * margin for the frame; tests/codegen measures them with gcc -fstack-usage). */
+typedef struct {
+	long derivatives, rk4, discretize, step;
+} StackUse;
+
+static StackUse stack_use(const EmitC *e)
+{
+	const pn_ss *s = &e->model->sys;
+	long d = (long)sizeof(double);
+	StackUse u;
+	u.derivatives = d * (e->n_params + 1 + s->nx + 1 + s->ny + 1);
+	u.rk4 = d * 5 * (s->nx + 1) + u.derivatives;
+	u.discretize = 0;
+	u.step = e->discrete ? d * (2 * s->nx + s->nu + s->ny + 2) : 0;
+	return u;
+}
+
+/* The frames, saved registers and scalars beyond the arrays, the calls included: measured up
+ * to 170 bytes with gcc 12 and clang 14 at -O0 and -O2 on x86-64 (tests/codegen checks the
+ * statement); discretize, without arrays, 4 times that: at -O0 each of its helpers keeps
+ * a frame (808 bytes in all, measured). */
+enum { STACK_MARGIN = 256 };
+
+static void header_contracts(FILE *fp, const EmitC *e, const Words *w)
+{
+	StackUse u = stack_use(e);
+	fprintf(fp, " * Contracts:\n"
+	            " * - No heap, no writable globals (only const tables), nothing but C99 and these two\n"
+	            " *   files: no library, not even libm.\n"
+	            " * - Reentrant and thread-safe: functions write only through their output pointers (and\n"
+	            " *   %s_step its state), so threads may share the tables but not an output or a state.\n"
+	            " * - Aliasing: %s_derivatives builds its results locally, so x, u, dx, y may overlap\n"
+	            " *   (dx = x is safe); %s_discretize's Ad, Bd and work must not overlap%s\n",
+	        e->name, e->name, e->name, e->discrete ? ";" : ".");
+	if (e->discrete)
+		fprintf(fp, " *   %s_step copies x and u before writing, so y may overlap u.\n", e->name);
+	fprintf(fp, " * - Stack, in bytes, at most, the calls each makes included (measured with gcc and clang\n"
+	            " *   -fstack-usage at -O0 and -O2 in tests/codegen): derivatives %ld, step_rk4 %ld,\n"
+	            " *   discretize %d (its work arrays are the caller's: %s_DISCRETIZE_WORK doubles)",
+	        u.derivatives + STACK_MARGIN, u.rk4 + 2 * STACK_MARGIN, 4 * STACK_MARGIN, w->upper);
+	if (e->discrete)
+		fprintf(fp, ", step %ld", u.step + STACK_MARGIN);
+	fprintf(fp, ";\n *   others %d (matrices, default_params%s).\n"
+	            " * - A NULL params pointer means the netlist's values.\n",
+	        STACK_MARGIN, e->discrete ? ", init, discrete_matrices" : "");
+}
+
+/* ---- the header: the discrete model --------------------------------------------------------- */
+
+static void header_discrete(FILE *fp, const EmitC *e, const Words *w)
+{
+	const EmitDiscrete *d = e->discrete;
+	const pn_ss *s = &e->model->sys;
+	fprintf(fp, " * The discrete model (emit-c --dt): at the fixed step %s_DT = %.17g s,\n", w->upper, d->dt);
+	fprintf(fp, " *     x[k+1] = Ad x[k] + Bd u[k],    y[k] = Cd x[k] + Dd u[k],\n");
+	if (d->method == DISCRETE_ZOH)
+		fprintf(fp, " * the exact zero-order hold (u held over each step; Cd = C, Dd = D), computed by portnet\n"
+		            " * as %s_discretize computes it (balancing, scaling and squaring, [13/13] Pade) and\n"
+		            " * checked against a long-double Taylor reference: at the netlist's values Ad within\n"
+		            " * %.1e and Bd within %.1e of each one's largest entry (%.2f u ||M|| balanced).\n",
+		        e->name, d->check_ad, d->check_bd, d->check_balanced);
+	else
+		fprintf(fp, " * Tustin's bilinear map s = (2/dt)(z - 1)/(z + 1): E = (I - A dt/2)^-1, Ad = E (I + A dt/2),\n"
+		            " * Bd = E B dt, Cd = C E, Dd = D + C E B dt/2, so that its transfer function is the\n"
+		            " * continuous one at s = (2/dt)(z - 1)/(z + 1) (frequencies warped: tan(w dt/2) 2/dt).\n");
+	fprintf(fp, " * %s_step(p, s, u, y) writes y[k] (if y is not NULL) and advances s->x by one step;\n"
+	            " * it costs (NX + NY) (NX + NU) = %d multiply-adds",
+	        e->name, (s->nx + s->ny) * (s->nx + s->nu));
+	if (d->param < 0) {
+		fprintf(fp, ". The matrices are tables at the netlist's values.\n");
+		return;
+	}
+	const EmitParam *ep = &e->params[d->param];
+	const Param *p = ep->param;
+	fprintf(fp, ", and when p->%s differs from the\n"
+	            " * value it last stepped at, %d Chebyshev evaluations of degree %d (%d multiply-adds)\n"
+	            " * to interpolate [Ad Bd; Cd Dd] at the new value. The interpolation: %d piece%s over\n"
+	            " * the declared range %s = ",
+	        p->name, d->n_entries, d->fit.degree, d->n_entries * 2 * d->fit.degree, d->fit.pieces,
+	        d->fit.pieces == 1 ? "" : "s", p->name);
+	put_declared(fp, p, d->fit.lo);
+	fprintf(fp, " to ");
+	put_declared(fp, p, d->fit.hi);
+	fprintf(fp, ", degree %d at the Chebyshev points of\n"
+	            " * each, measured against fresh discretisations at %d points: every entry within\n"
+	            " * %.1e of the largest entry of its block (Ad, Bd, Cd or Dd), the worst at %s = ",
+	        d->fit.degree, d->fit_points, d->fit_error, p->name);
+	put_declared(fp, p, d->fit_at);
+	fprintf(fp, ".\n * Outside the range (or NaN) %s_step and %s_discrete_matrices return -1 and change\n"
+	            " * nothing.\n", e->name, e->name);
+}
+
+static void header_discrete_api(FILE *fp, const EmitC *e, const char *up)
+{
+	const EmitDiscrete *d = e->discrete;
+	fprintf(fp, "/* The discrete model's step, s (SI). */\n#define %s_DT %.17g\n\n", up, d->dt);
+	fprintf(fp, "/* The state of the discrete model: x, and with a runtime parameter live the matrices at\n"
+	            " * the value it last stepped at. One per simulated model (and per thread); set it with\n"
+	            " * %s_init before the first step. */\ntypedef struct {\n"
+	            "\tdouble x[%s_NX + 1];    /* x[0 .. NX - 1], the states named above; one spare */\n",
+	        e->name, up);
+	if (d->param >= 0)
+		fprintf(fp, "\tdouble S[(%s_NX + %s_NY) * (%s_NX + %s_NU)];   /* [Ad Bd; Cd Dd], row-major */\n"
+		            "\tdouble at;               /* the value of %s S is for */\n"
+		            "\tint valid;\n",
+		        up, up, up, up, e->params[d->param].param->name);
+	fprintf(fp, "} %s_state;\n\n", e->name);
+	fprintf(fp, "/* s->x = x0 (NULL: zeros); S is evaluated at the first step. */\n"
+	            "void %s_init(%s_state *s, const double *x0);\n\n"
+	            "/* y = Cd x + Dd u (if y is not NULL), then x = Ad x + Bd u, u NU inputs held over the\n"
+	            " * step (the model above). Returns 0, or -1 (nothing changed) when a runtime parameter\n"
+	            " * is outside its declared range or NaN. */\n"
+	            "int %s_step(const %s_params *p, %s_state *s, const double *u, double *y);\n\n"
+	            "/* Ad (NX x NX), Bd (NX x NU), Cd (NY x NX), Dd (NY x NU), column-major: the matrices\n"
+	            " * %s_step uses at p. Returns 0, or -1 as %s_step or for a NULL pointer. */\n"
+	            "int %s_discrete_matrices(const %s_params *p, double *Ad, double *Bd, double *Cd, double *Dd);\n\n",
+	        e->name, e->name, e->name, e->name, e->name, e->name, e->name, e->name, e->name);
+}
 
 static void header_comment(FILE *fp, const EmitC *e, const Words *w)
 {
 	const char *up = w->upper;
 	const pn_ss *s = &e->model->sys;
-	fprintf(fp, "/* %s.h — generated by portnet from ", e->name);
+	fprintf(fp, "/* %s.h — generated by portnet %s from ", e->name, e->version);
 	escape_c_comment(fp, e->source);
 	fprintf(fp, "; do not edit. Regenerate with\n *     ");
 	escape_c_comment(fp, e->command);
-	fprintf(fp, "\n *\n"
+	fprintf(fp, "\n *\n");
+	header_provenance(fp, e);
+	fprintf(fp, " *\n"
 	            " * The netlist's linear model in SI units (angles in rad, frequencies in rad/s):\n"
 	            " *     x' = A x + B u,    y = C x + D u,\n"
 	            " * with %d states, %d inputs and %d outputs, named in %s_state_names etc.\n"
@@ -397,6 +684,8 @@ static void header_comment(FILE *fp, const EmitC *e, const Words *w)
 	        s->nx, s->nu, s->ny, e->name, up);
 	header_signals(fp, "Inputs", e->model->inputs, e->model->n_inputs);
 	header_signals(fp, "Outputs", e->model->outputs, e->model->n_outputs);
+	fprintf(fp, " *\n");
+	header_channels(fp, e, up);
 	fprintf(fp, " *\n");
 	header_counts(fp, e);
 	fprintf(fp, " *\n");
@@ -417,28 +706,37 @@ static void header_comment(FILE *fp, const EmitC *e, const Words *w)
 	header_fixed_params(fp, e);
 	fprintf(fp, " *\n");
 	put_template(fp, header_discretize_doc, w);
-	fprintf(fp, " *\n"
-	            " * Every function is reentrant: no heap, no writable globals, nothing but C99 and\n"
-	            " * its own tables (not even libm). A NULL params pointer means the netlist's values. */\n");
+	if (e->discrete) {
+		fprintf(fp, " *\n");
+		header_discrete(fp, e, w);
+	}
+	fprintf(fp, " *\n");
+	header_contracts(fp, e, w);
+	fprintf(fp, " */\n");
 }
 
 static void header_enums(FILE *fp, const EmitC *e, const char *up)
 {
 	const pn_ss *s = &e->model->sys;
-	fprintf(fp, "enum { %s_NX = %d, %s_NU = %d, %s_NY = %d, %s_NP = %d };\n\n", up, s->nx, up, s->nu,
-	        up, s->ny, up, e->n_params);
+	fprintf(fp, "/* Sizes: states, inputs, outputs, runtime parameters. */\n"
+	            "#define %s_NX %d\n#define %s_NU %d\n#define %s_NY %d\n#define %s_NP %d\n\n",
+	        up, s->nx, up, s->nu, up, s->ny, up, e->n_params);
+	fprintf(fp, "/* Doubles of work NAME_discretize needs (its argument work). */\n"
+	            "#define %s_DISCRETIZE_WORK (7 * (%s_NX * (%s_NX + %s_NU) + 1) + %s_NX + 1)\n\n",
+	        up, up, up, up, up);
 	const Model *m = e->model;
-	if (!m->n_inputs && !m->n_outputs)
-		return;
-	fprintf(fp, "/* Where each input and output group starts in u and y, and its size. */\nenum {");
-	for (int i = 0; i < m->n_inputs + m->n_outputs; i++) {
-		int input = i < m->n_inputs;
-		const SignalGroup *g = input ? &m->inputs[i] : &m->outputs[i - m->n_inputs];
-		const char *kind = input ? "INPUT" : "OUTPUT";
-		fprintf(fp, "%s\n\t%s_%s_%s = %d, %s_%s_%s_SIZE = %d", i ? "," : "", up, kind, g->name, g->offset, up,
-		        kind, g->name, g->count);
+	if (m->n_inputs || m->n_outputs) {
+		fprintf(fp, "/* Where each input and output group starts in u and y, and its size. */\n");
+		for (int i = 0; i < m->n_inputs + m->n_outputs; i++) {
+			int input = i < m->n_inputs;
+			const SignalGroup *g = input ? &m->inputs[i] : &m->outputs[i - m->n_inputs];
+			const char *kind = input ? "INPUT" : "OUTPUT";
+			fprintf(fp, "#define %s_%s_%s %d\n#define %s_%s_%s_SIZE %d\n", up, kind, g->name, g->offset, up, kind,
+			        g->name, g->count);
+		}
+		fprintf(fp, "\n");
 	}
-	fprintf(fp, "\n};\n\n");
+	header_channel_macros(fp, e, up);
 }
 
 static void header_params_struct(FILE *fp, const EmitC *e, const char *up)
@@ -471,7 +769,8 @@ static const char header_api[] =
 	" * Any of the four pointers may be NULL (that matrix is skipped). */\n"
 	"void $p_matrices(const $p_params *p, double *A, double *B, double *C, double *D);\n"
 	"\n"
-	"/* dx = A x + B u and y = C x + D u, multiplying nonzeros only. dx or y may be NULL. */\n"
+	"/* dx = A x + B u and y = C x + D u, the nonzeros summed row by row. dx or y may be\n"
+	" * NULL; x, u, dx and y may overlap (dx = x is safe: the result is copied out last). */\n"
 	"void $p_derivatives(const $p_params *p, const double *x, const double *u,\n"
 	"\tdouble *dx, double *y);\n"
 	"\n"
@@ -481,8 +780,9 @@ static const char header_api[] =
 	"void $p_step_rk4(const $p_params *p, double *x, const double *u, double dt);\n"
 	"\n"
 	"/* Ad (NX x NX) and Bd (NX x NU), column-major: the exact zero-order hold of step dt\n"
-	" * (method, accuracy and return values above). */\n"
-	"int $p_discretize(const $p_params *p, double dt, double *Ad, double *Bd);\n"
+	" * (method, accuracy and return values above). work: $P_DISCRETIZE_WORK doubles, the\n"
+	" * caller's; Ad, Bd and work must not overlap. */\n"
+	"int $p_discretize(const $p_params *p, double dt, double *Ad, double *Bd, double *work);\n"
 	"\n"
 	"/* Signal names, in vector order; a NULL entry ends each table. */\n"
 	"extern const char *const $p_state_names[$P_NX + 1];\n"
@@ -498,6 +798,10 @@ void emit_c_header(FILE *fp, const EmitC *e)
 	header_enums(fp, e, up);
 	header_params_struct(fp, e, up);
 	put_template(fp, header_api, &w);
+	if (e->discrete) {
+		fprintf(fp, "\n");
+		header_discrete_api(fp, e, up);
+	}
 	fprintf(fp, "\n#ifdef __cplusplus\n}\n#endif\n#endif\n");
 }
 
@@ -539,6 +843,13 @@ static void put_entries(FILE *fp, const char *table, const char *what, const Den
 			fprintf(fp, " */\n");
 		}
 	fprintf(fp, "};\n");
+	fprintf(fp, "static const int %s_start[%d] = {", table, d->rows + 1);
+	for (int i = 0, at = 0; i <= d->rows; i++) {
+		fprintf(fp, "%s%d", i ? ", " : "", at);
+		for (int j = 0; j < d->cols && i < d->rows; j++)
+			at += d->v[i + d->rows * j] != 0;
+	}
+	fprintf(fp, "};   /* where each row starts */\n");
 }
 
 /* The tables of one term: the model (suffix "0", param NULL) or the slope of a runtime
@@ -569,6 +880,12 @@ static void put_term(FILE *fp, const pn_ss *s, const char *suffix, int last)
 		n[k] = count_nonzeros(sp[k].v, sp[k].n);
 		if (n[k])
 			fprintf(fp, "%s%s, ", matrix_names[k], suffix);
+		else
+			fprintf(fp, "0, ");
+	}
+	for (int k = 0; k < 4; k++) {
+		if (n[k])
+			fprintf(fp, "%s%s_start, ", matrix_names[k], suffix);
 		else
 			fprintf(fp, "0, ");
 	}
@@ -632,6 +949,66 @@ static void put_defaults_and_weights(FILE *fp, const EmitC *e)
 /* The evaluation code, the same for every model: compiler/templates/evaluation.c, one string
  * per line with its $p and $P words (as in put_template), embedded by scripts/embed.sh. */
 #include "template_evaluation.h"
+#include "template_step.h"
+
+/* Above this share of nonzeros the fixed S of the discrete model is stored dense (the
+ * products vectorise, no index is loaded); below it by rows (docs/CODEGEN.md, "Speed"). */
+#define DENSE_SHARE 0.5
+
+/* The discrete model's tables (compiler/templates/step.c's opening comment says what they
+ * are): S at the netlist's values, dense or by rows, or its interpolation. */
+static void put_discrete_tables(FILE *fp, const EmitC *e)
+{
+	const EmitDiscrete *d = e->discrete;
+	int n = d->rows * d->cols, nonzeros = count_nonzeros(d->S, n);
+	int fit = d->param >= 0, sparse = !fit && nonzeros < DENSE_SHARE * n;
+	fprintf(fp, "/* The discrete model S = [Ad Bd; Cd Dd] at step %.17g s, row-major: %d of %d entries\n"
+	            " * nonzero at the netlist's values. */\n#define STEP_FIT %d\n#define STEP_SPARSE %d\n",
+	        d->dt, nonzeros, n, fit, sparse);
+	if (fit) {
+		const EmitParam *ep = &e->params[d->param];
+		fprintf(fp, "#define FIT_PIECES %d\n#define FIT_DEGREE %d\n#define FIT_ENTRIES %d\n",
+		        d->fit.pieces, d->fit.degree, d->n_entries);
+		fprintf(fp, "static const double fit_lo = %.17g, fit_hi = %.17g;\n", d->fit.lo, d->fit.hi);
+		fprintf(fp, "static const int fit_entry[FIT_ENTRIES] = {");
+		for (int k = 0; k < d->n_entries; k++)
+			fprintf(fp, "%s%s%d", k ? "," : "", k % 16 ? " " : "\n\t", d->entries[k]);
+		fprintf(fp, "\n};\n/* fit_coef[(piece * FIT_ENTRIES + entry) * (FIT_DEGREE + 1) + k]: the coefficient of T_k. */\n");
+		fprintf(fp, "static const double fit_coef[FIT_PIECES * FIT_ENTRIES * (FIT_DEGREE + 1)] = {\n");
+		int m = d->fit.degree + 1;
+		for (long k = 0; k < (long)d->fit.pieces * d->n_entries; k++) {
+			fprintf(fp, "\t");
+			for (int j = 0; j < m; j++)
+				fprintf(fp, "%.17g,%s", d->fit.coef[k * m + j], j + 1 < m ? " " : "\n");
+		}
+		fprintf(fp, "};\n\nstatic double fit_value(const %s_params *p)\n{\n\treturn p ? p->%s : defaults.%s;\n}\n\n",
+		        e->name, ep->param->name, ep->param->name);
+		return;
+	}
+	if (sparse) {
+		fprintf(fp, "static const struct {\n\tint col;\n\tdouble value;\n} S_cells[%d] = {\n", nonzeros ? nonzeros : 1);
+		for (int i = 0; i < n; i++)
+			if (d->S[i] != 0)
+				fprintf(fp, "\t{%d, %.17g},\n", i % d->cols, d->S[i]);
+		if (!nonzeros)
+			fprintf(fp, "\t{0, 0}\n");
+		fprintf(fp, "};\nstatic const int S_start[%d] = {", d->rows + 1);
+		for (int i = 0, at = 0; i <= d->rows; i++) {
+			fprintf(fp, "%s%d", i ? ", " : "", at);
+			for (int j = 0; j < d->cols && i < d->rows; j++)
+				at += d->S[i * d->cols + j] != 0;
+		}
+		fprintf(fp, "};\n\n");
+		return;
+	}
+	fprintf(fp, "static const double S_dense[%d] = {\n", n ? n : 1);
+	for (int i = 0; i < d->rows; i++) {
+		fprintf(fp, "\t");
+		for (int j = 0; j < d->cols; j++)
+			fprintf(fp, "%.17g,%s", d->S[i * d->cols + j], j + 1 < d->cols ? " " : "\n");
+	}
+	fprintf(fp, "%s};\n\n", n ? "" : "\t0\n");
+}
 
 static const char source_preamble[] =
 	"#include \"$p.h\"\n"
@@ -644,9 +1021,11 @@ static const char source_preamble[] =
 	"\n"
 	"/* One term of M(p) = M0 + sum over k of (p_k - p0_k) M_k, for M = A, B, C, D: term 0 is\n"
 	" * the model at the netlist's values (weight 1), term k the slope of runtime parameter k\n"
-	" * (weight p_k - p0_k). Each table lists a matrix's nonzeros by rows. */\n"
+	" * (weight p_k - p0_k). Each table lists a matrix's nonzeros by rows; its _start array\n"
+	" * says where each row starts (compressed sparse rows). */\n"
 	"typedef struct {\n"
 	"\tconst entry *A, *B, *C, *D;\n"
+	"\tconst int *sA, *sB, *sC, *sD;\n"
 	"\tint nA, nB, nC, nD;\n"
 	"} term;\n"
 	"\n";
@@ -666,6 +1045,11 @@ void emit_c_source(FILE *fp, const EmitC *e)
 	put_names(fp, &w, "output", "NY", m->output_names, m->sys.ny);
 	fprintf(fp, "\n");
 	put_defaults_and_weights(fp, e);
+	if (e->discrete)
+		put_discrete_tables(fp, e);
 	for (size_t i = 0; i < sizeof template_evaluation / sizeof template_evaluation[0]; i++)
 		put_template(fp, template_evaluation[i], &w);
+	if (e->discrete)
+		for (size_t i = 0; i < sizeof template_step / sizeof template_step[0]; i++)
+			put_template(fp, template_step[i], &w);
 }

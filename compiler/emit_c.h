@@ -13,6 +13,8 @@
 
 #include <stdio.h>
 
+#include "chebyshev.h"
+#include "discrete.h"
 #include "model.h"
 #include "netlist.h"
 
@@ -57,6 +59,31 @@ typedef struct {
 	pn_ss slope;              /* dA/dp, dB/dp, dC/dp, dD/dp; owned by the caller */
 } EmitParam;
 
+/* The discrete model of emit-c --dt (emit_c_discrete.c): S = [Ad Bd; Cd Dd], a (NX + NY) x
+ * (NX + NU) matrix stored row-major, at the netlist's values; with a runtime parameter
+ * (at most one) also its piecewise Chebyshev interpolation over the declared range, of the
+ * entries that are nonzero somewhere in it. */
+typedef struct {
+	double dt;                /* s, > 0 and finite */
+	DiscreteMethod method;
+	int rows, cols;           /* NX + NY, NX + NU */
+	double *S;                /* at the netlist's values, row-major */
+	double check_balanced;    /* ZOH at the netlist's values against the long-double */
+	double check_ad, check_bd;/* reference (discrete_zoh_check); 0 for Tustin */
+	int param;                /* index into EmitC.params of the interpolated one, or -1 */
+	int n_entries;            /* interpolated entries of S, their row-major positions: */
+	int *entries;
+	ChebyshevFit fit;         /* over [lo, hi] of the param, SI; m = n_entries */
+	double fit_error;         /* largest error of the fit against fresh discretisations,
+	                             relative to the largest entry of its block of S (Ad, Bd,
+	                             Cd, Dd), over fit_points points */
+	int fit_points;
+	double fit_at;            /* where it was largest, SI */
+} EmitDiscrete;
+
+/* The fit's target: every checked entry within this fraction of its block's largest entry. */
+#define EMIT_C_FIT_TOL 1e-12
+
 typedef struct {
 	const char *name;         /* C identifier: the prefix of every symbol, NAME.h / NAME.c */
 	const char *source;       /* the netlist's path as given, for comments */
@@ -65,6 +92,14 @@ typedef struct {
 	const Model *model;       /* compiled at the nominal values */
 	int n_params;
 	const EmitParam *params;  /* the runtime parameters, in struct order */
+	const EmitDiscrete *discrete; /* emit-c --dt, or NULL */
+	const char *version;      /* portnet's, PN_VERSION */
+	int n_files;              /* the netlist files read (the top one first) and the */
+	const char *const *files; /* SHA-256 of each, 64 hex digits */
+	const char *const *digests;
+	const char *const *input_units, *const *output_units;   /* per channel, SI ("" unknown) */
+	const char *const *input_what, *const *output_what;     /* per group: what it is, its
+	                                                           point and frame */
 } EmitC;
 
 /* 0 when name is usable as a C symbol prefix or struct field: [A-Za-z][A-Za-z0-9_]*, not a
@@ -102,6 +137,14 @@ typedef struct {
  * than EMIT_C_MAX_POINTS points, 0 otherwise. */
 int emit_c_affinity(const pn_ss *nominal, const EmitParam *params, int n_params,
                     const EmitPoint *points, int n_points, EmitAffinity *out);
+
+/* The discrete model of *m (its runtime params eps[0..k-1], at most one of them with a range
+ * [lo, hi] interpolated: param = its index, or -1) at step dt into *d (malloc'd arrays,
+ * emit_c_discrete_free). Returns 0; -1 with *why set (static text) when the discretisation
+ * fails or the fit cannot meet EMIT_C_FIT_TOL. */
+int emit_c_discrete_build(const Model *m, const EmitParam *eps, int k, int param, double lo, double hi,
+                          double dt, DiscreteMethod method, EmitDiscrete *d, const char **why);
+void emit_c_discrete_free(EmitDiscrete *d);
 
 /* Write the two files; errors on the stream are found by the caller (outfile_commit). */
 void emit_c_header(FILE *fp, const EmitC *e);

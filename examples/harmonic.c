@@ -54,8 +54,8 @@ int main(int argc, char **argv)
 	rwa_sc_params p;
 	rwa_sc_default_params(&p);
 	p.Omega = 2 * pi * speed_hz;                   /* rad/s: every parameter is in SI */
-	static double Ad[RWA_SC_NX * RWA_SC_NX], Bd[RWA_SC_NX * RWA_SC_NU];
-	if (rwa_sc_discretize(&p, dt, Ad, Bd)) {
+	static double Ad[RWA_SC_NX * RWA_SC_NX], Bd[RWA_SC_NX * RWA_SC_NU], work[RWA_SC_DISCRETIZE_WORK];
+	if (rwa_sc_discretize(&p, dt, Ad, Bd, work)) {
 		fprintf(stderr, "harmonic: the discretisation failed\n");
 		return 1;
 	}
@@ -67,7 +67,7 @@ int main(int argc, char **argv)
 		disturbance(p.Omega, (k + 1) * dt, &u[RWA_SC_INPUT_d]);
 		rwa_sc_derivatives(&p, x, u, NULL, y);     /* outputs at the end of the step */
 		for (int axis = 0; axis < 3; axis++) {
-			double alpha = y[RWA_SC_OUTPUT_acc + 3 + axis];
+			double alpha = y[RWA_SC_OUTPUT_acc_rx + axis];
 			sum2[axis] += alpha * alpha;
 		}
 	}
@@ -76,7 +76,7 @@ int main(int argc, char **argv)
 	printf("%g s from rest, exact zero-order hold at dt = %g s:\n", seconds, dt);
 	printf("RMS angular acceleration of the spacecraft at O_SC:\n");
 	for (int axis = 0; axis < 3; axis++)
-		printf("  %-7s %.9e rad/s^2\n", rwa_sc_output_names[RWA_SC_OUTPUT_acc + 3 + axis],
+		printf("  %-7s %.9e rad/s^2\n", rwa_sc_output_names[RWA_SC_OUTPUT_acc_rx + axis],
 		       sqrt(sum2[axis] / (double)steps));
 	return 0;
 }

@@ -47,6 +47,8 @@ typedef struct {
 	const char *include_dirs[CLI_MAX_INCLUDE_DIRS];
 	int n_runtime_params;        /* emit-c --runtime-param NAME (repeatable) */
 	const char *runtime_params[16];
+	const char *dt;              /* emit-c --dt T: a time, with its unit */
+	const char *discrete;        /* emit-c --discrete zoh|tustin */
 } Options;
 
 int cli_check(const Options *opt, Arena *arena, Diag *diag);

@@ -8,12 +8,17 @@
  * Then writes DIR/NAME.h and DIR/NAME.c, both or neither, and prints each range on stdout. */
 #include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "analysis.h"
 #include "cli.h"
 #include "emit_c.h"
 #include "resolve.h"
+#include "portnet.h"
+#include "sha256.h"
+#include "units.h"
 
 enum { MAX_RUNTIME = 16 };
 
@@ -410,6 +415,10 @@ static const char *command_text(Arena *arena, const Options *opt, const char *na
 		text = arena_printf(arena, "%s --param %s=%s", text, opt->overrides[i].name, opt->overrides[i].value);
 	for (int i = 0; i < opt->n_runtime_params; i++)
 		text = arena_printf(arena, "%s --runtime-param %s", text, opt->runtime_params[i]);
+	if (opt->dt)
+		text = arena_printf(arena, "%s --dt %s", text, opt->dt);
+	if (opt->discrete)
+		text = arena_printf(arena, "%s --discrete %s", text, opt->discrete);
 	return text;
 }
 
@@ -430,17 +439,211 @@ static const char *output_name(const Options *opt)
 	return name;
 }
 
+/* ---- --dt, --discrete, --type ------------------------------------------------------------- */
+
+typedef struct {
+	double dt;                /* s; 0 without --dt */
+	DiscreteMethod method;
+} Generation;
+
+/* A time as typed: a number and a time unit ("1ms", "1e-3 s"), > 0 and finite. */
+static int parse_time(const char *text, double *seconds)
+{
+	char *end, bad[32];
+	double v = strtod(text, &end), scale, s_scale;
+	Dim dim, s_dim;
+	if (end == text)
+		return -1;
+	while (*end == ' ')
+		end++;
+	if (!*end || units_parse(end, &scale, &dim, bad, sizeof bad) || units_parse("s", &s_scale, &s_dim, bad, sizeof bad) ||
+	    !dim_equal(dim, s_dim))
+		return -1;
+	*seconds = v * scale;
+	return *seconds > 0 && isfinite(*seconds) ? 0 : -1;
+}
+
+static int generation_options(const Options *opt, Generation *g)
+{
+	memset(g, 0, sizeof *g);
+	if (opt->dt && parse_time(opt->dt, &g->dt)) {
+		fprintf(stderr, "portnet: error: --dt %s: a step needs a time with its unit (1ms, 1e-3 s), "
+		        "greater than 0 and finite\n", opt->dt);
+		return -1;
+	}
+	if (opt->discrete && strcmp(opt->discrete, "zoh") && strcmp(opt->discrete, "tustin")) {
+		fprintf(stderr, "portnet: error: --discrete %s: zoh or tustin\n", opt->discrete);
+		return -1;
+	}
+	if (opt->discrete && !opt->dt) {
+		fprintf(stderr, "portnet: error: --discrete %s needs --dt T\n", opt->discrete);
+		return -1;
+	}
+	g->method = opt->discrete && !strcmp(opt->discrete, "tustin") ? DISCRETE_TUSTIN : DISCRETE_ZOH;
+	return 0;
+}
+
+/* The range the discrete model is interpolated over: where the model was checked affine. */
+static int runtime_range(Diag *diag, const EmitParam *ep, double *lo, double *hi)
+{
+	(void)diag;
+	*lo = ep->range[0];
+	*hi = ep->range[1];
+	return 0;
+}
+
+/* The discrete model, its one runtime param (if any) interpolated over its declared range. */
+static int build_discrete(Diag *diag, const Generation *g, const Model *model, const EmitParam *eps, int k,
+                          EmitDiscrete *d)
+{
+	if (k > 1) {
+		diag_error(diag, NULL, "--dt with %d runtime params: the discrete model can follow one (a wheel speed); "
+		           "fix the others with --param", k);
+		return -1;
+	}
+	double lo = 0, hi = 0;
+	if (k == 1 && runtime_range(diag, &eps[0], &lo, &hi))
+		return -1;
+	const char *why;
+	if (emit_c_discrete_build(model, eps, k, k ? 0 : -1, lo, hi, g->dt, g->method, d, &why) == 0)
+		return 0;
+	diag_error(diag, k ? &eps[0].param->loc : NULL, "--dt %.17g s: no discrete model: %s", g->dt, why);
+	return -1;
+}
+
+/* ---- provenance and channel documentation ------------------------------------------------- */
+
+typedef struct {
+	int n;
+	const char *files[32], *digests[32];
+} Sources;
+
+/* path and, recursively, the files it includes ("include \"x.pn\";" lines, relative to the
+ * including file), each once, with their SHA-256. The netlist was read already, so a file
+ * that cannot be read now is reported, not ignored. */
+static int add_source(Arena *arena, Sources *src, const char *path, int depth)
+{
+	for (int i = 0; i < src->n; i++)
+		if (!strcmp(src->files[i], path))
+			return 0;
+	char hex[65];
+	if (src->n == 32 || depth > 16 || sha256_file(path, hex)) {
+		fprintf(stderr, "portnet: error: cannot read '%s' again to record its SHA-256\n", path);
+		return -1;
+	}
+	src->files[src->n] = path;
+	src->digests[src->n++] = arena_strdup(arena, hex);
+	FILE *fp = fopen(path, "r");
+	char line[1024];
+	const char *slash = strrchr(path, '/');
+	int status = 0;
+	while (fp && !status && fgets(line, sizeof line, fp)) {
+		const char *c = line + strspn(line, " \t");
+		if (strncmp(c, "include", 7) || !strchr(" \t\"", c[7]))
+			continue;
+		c += 7 + strspn(c + 7, " \t");
+		const char *end = *c == '"' ? strchr(c + 1, '"') : NULL;
+		if (!end)
+			continue;
+		const char *inc = arena_strndup(arena, c + 1, (size_t)(end - c - 1));
+		if (inc[0] != '/' && slash)
+			inc = arena_printf(arena, "%.*s%s", (int)(slash - path + 1), path, inc);
+		status = add_source(arena, src, inc, depth + 1);
+	}
+	if (fp)
+		fclose(fp);
+	return status;
+}
+
+static const char *const force_torque[6] = {"N", "N", "N", "N*m", "N*m", "N*m"};
+static const char *const acc_units[6] = {"m/s^2", "m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2"};
+
+static const char *end_unit(const Netlist *net, const Endpoint *at, int c)
+{
+	int ch = at->first + c;
+	if (at->kind == END_SOURCE)
+		return net->sources[at->index].kind == SRC_MOTOR ? "N*m" : ch < 6 ? force_torque[ch] : "";
+	if (at->kind == END_PROBE)
+		return ch >= 6 ? "" : net->probes[at->index].quantity == OUT_ACC ? acc_units[ch] : force_torque[ch];
+	return "";
+}
+
+static const char *end_what(Arena *arena, const Netlist *net, const Endpoint *at)
+{
+	if (at->kind == END_SOURCE) {
+		const Source *src = &net->sources[at->index];
+		if (src->kind == SRC_DISTURBANCE)
+			return arena_printf(arena, "%s: the disturbance of the flywheel at its centre, forces and torques "
+			                    "in the wheel axes (e1, e2, spin axis; docs/LANGUAGE.md, flywheel)", src->path);
+		if (src->kind == SRC_MOTOR)
+			return arena_printf(arena, "%s: motor torque about the spin axis, +Tm on the wheel, -Tm on the "
+			                    "body it is mounted on", src->path);
+		return arena_printf(arena, "%s: an external wrench on the body at that point (force, and moment about "
+		                    "the point; global axes)", src->path);
+	}
+	if (at->kind == END_PROBE) {
+		const Probe *pr = &net->probes[at->index];
+		if (pr->quantity == OUT_ACC)
+			return arena_printf(arena, "%s: inertial acceleration of that point (linear, then angular; global "
+			                    "axes)", pr->path);
+		return arena_printf(arena, "%s: the wrench the element applies through that port to what it is "
+		                    "connected to (a clamp's: what the structure applies to the clamp), moment about "
+		                    "the point, global axes", pr->path);
+	}
+	return "a signal block's channels, in the block's own units";
+}
+
+/* Per channel units and per group descriptions of the model's inputs and outputs. */
+static void channel_docs(Arena *arena, const Netlist *net, const Model *m, EmitC *e)
+{
+	const char **iu = arena_alloc(arena, sizeof *iu * (size_t)(m->sys.nu + 1));
+	const char **ou = arena_alloc(arena, sizeof *ou * (size_t)(m->sys.ny + 1));
+	const char **iw = arena_alloc(arena, sizeof *iw * (size_t)(m->n_inputs + 1));
+	const char **ow = arena_alloc(arena, sizeof *ow * (size_t)(m->n_outputs + 1));
+	for (int g = 0; g < m->n_inputs && g < net->n_inputs; g++) {
+		iw[g] = end_what(arena, net, &net->inputs[g].at);
+		for (int c = 0; c < m->inputs[g].count; c++)
+			iu[m->inputs[g].offset + c] = end_unit(net, &net->inputs[g].at, c);
+	}
+	for (int g = 0; g < m->n_outputs && g < net->n_outputs; g++) {
+		ow[g] = end_what(arena, net, &net->outputs[g].at);
+		for (int c = 0; c < m->outputs[g].count; c++)
+			ou[m->outputs[g].offset + c] = end_unit(net, &net->outputs[g].at, c);
+	}
+	e->input_units = iu;
+	e->output_units = ou;
+	e->input_what = iw;
+	e->output_what = ow;
+}
+
 static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, const Netlist *net,
                 Model *model, EmitParam *eps, int k)
 {
+	Generation g;
+	if (generation_options(opt, &g))
+		return EXIT_USAGE;
 	for (int j = 0; j < k; j++)
 		if (check_affine(arena, diag, opt, model, &eps[j]))
 			return EXIT_MODEL;
 	if (k > 1 && check_cross_terms(arena, diag, opt, model, eps, k))
 		return EXIT_MODEL;
-	EmitC e = {name, opt->file, command_text(arena, opt, name), net, model, k, eps};
-	if (write_pair(arena, opt->output, &e))
+	EmitDiscrete discrete;
+	if (g.dt > 0 && build_discrete(diag, &g, model, eps, k, &discrete))
 		return EXIT_MODEL;
+	Sources src = {0};
+	if (add_source(arena, &src, opt->file, 0)) {
+		if (g.dt > 0)
+			emit_c_discrete_free(&discrete);
+		return EXIT_MODEL;
+	}
+	EmitC e = {name, opt->file, command_text(arena, opt, name), net, model, k, eps, g.dt > 0 ? &discrete : NULL,
+	           PN_VERSION, src.n, src.files, src.digests, NULL, NULL, NULL, NULL};
+	channel_docs(arena, net, model, &e);
+	int status = write_pair(arena, opt->output, &e) ? EXIT_MODEL : 0;
+	if (g.dt > 0)
+		emit_c_discrete_free(&discrete);
+	if (status)
+		return status;
 	for (int j = 0; j < k; j++) {
 		const Param *p = eps[j].param;
 		printf("%s: affine over %s%s\n", p->name, range_text(arena, &eps[j]), eps[j].range_given ? ""

@@ -24,7 +24,8 @@ enum {
 	OPT_END, OPT_PARAM, OPT_OUTPUT, OPT_PLOT, OPT_VARY, OPT_FORCE, OPT_THREADS, OPT_FORMAT,
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
-	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, N_OPTIONS
+	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, OPT_DT, OPT_DISCRETE,
+	N_OPTIONS
 };
 
 typedef struct {
@@ -81,6 +82,9 @@ static const OptionDef options[N_OPTIONS] = {
 	              FIELD(only)},
 	[OPT_RUNTIME_PARAM] = {"--runtime-param", "P[=MIN:MAX]", "keep param P (affine, like Omega) a run-time "
 	                       "parameter over MIN to MAX (default its value -/+ 50 %; repeatable)", set_runtime_param, 0},
+	[OPT_DT] = {"--dt", "T", "also a discrete model at step T (a time: 1ms, 1e-3 s), NAME_step", NULL, FIELD(dt)},
+	[OPT_DISCRETE] = {"--discrete", "zoh|tustin", "with --dt: the exact zero-order hold (the default) or Tustin",
+	                  NULL, FIELD(discrete)},
 };
 #undef FIELD
 
@@ -146,7 +150,8 @@ static const Command commands[] = {
 	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
 	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",
 	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
-	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
+	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_DT, 0, NULL, NULL}, {OPT_DISCRETE, 0, NULL, NULL},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
 };
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
 

@@ -20,7 +20,10 @@
  * misread, or leave the emitted file's character set). */
 
 /* ---- stand-in: NAME.h ----------------------------------------------------------------------- */
-enum { PNMODEL_NX = 2, PNMODEL_NU = 1, PNMODEL_NY = 1, PNMODEL_NP = 1 };
+#define PNMODEL_NX 2
+#define PNMODEL_NU 1
+#define PNMODEL_NY 1
+#define PNMODEL_NP 1
 
 typedef struct {
 	double Omega;
@@ -31,7 +34,7 @@ void pnmodel_matrices(const pnmodel_params *p, double *A, double *B, double *C, 
 void pnmodel_derivatives(const pnmodel_params *p, const double *x, const double *u,
 	double *dx, double *y);
 void pnmodel_step_rk4(const pnmodel_params *p, double *x, const double *u, double dt);
-int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd);
+int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd, double *work);
 
 /* ---- stand-in: the types and tables of NAME.c ----------------------------------------------- */
 typedef struct {
@@ -41,17 +44,22 @@ typedef struct {
 
 typedef struct {
 	const entry *A, *B, *C, *D;
+	const int *sA, *sB, *sC, *sD;
 	int nA, nB, nC, nD;
 } term;
 
 /* An oscillator x1'' = -x1 - 0.1 x1' + u whose damping moves with Omega; y = x1. */
 static const entry A0[3] = {{0, 1, 1}, {1, 0, -1}, {1, 1, -0.1}};
+static const int A0_start[3] = {0, 1, 3};
 static const entry B0[1] = {{1, 0, 1}};
+static const int B0_start[3] = {0, 0, 1};
 static const entry C0[1] = {{0, 0, 1}};
+static const int C0_start[2] = {0, 1};
 static const entry A_Omega[1] = {{1, 1, -0.01}};
+static const int A_Omega_start[3] = {0, 0, 1};
 static const term terms[PNMODEL_NP + 1] = {
-	{A0, B0, C0, 0, 3, 1, 1, 0},
-	{A_Omega, 0, 0, 0, 1, 0, 0, 0}
+	{A0, B0, C0, 0, A0_start, B0_start, C0_start, 0, 3, 1, 1, 0},
+	{A_Omega, 0, 0, 0, A_Omega_start, 0, 0, 0, 1, 0, 0, 0}
 };
 
 static const pnmodel_params defaults = {0};
@@ -80,11 +88,15 @@ static void scatter(const entry *e, int n, double w, double *M, int ld)
 		M[e[k].row + ld * e[k].col] += w * e[k].value;
 }
 
-/* out[row] += w * (value * v[col]) for each entry. */
-static void multiply_add(const entry *e, int n, double w, const double *v, double *out)
+/* Row i of a table (its entries start[i] .. start[i + 1] - 1, by rows) times v: the
+ * nonzeros summed row by row in one accumulator (docs/CODEGEN.md, "Speed"). */
+static double row_times(const entry *e, const int *start, int i, const double *v)
 {
-	for (int k = 0; k < n; k++)
-		out[e[k].row] += w * (e[k].value * v[e[k].col]);
+	double sum = 0;
+	if (e)
+		for (int k = start[i]; k < start[i + 1]; k++)
+			sum += e[k].value * v[e[k].col];
+	return sum;
 }
 
 void pnmodel_default_params(pnmodel_params *p)
@@ -118,31 +130,35 @@ void pnmodel_matrices(const pnmodel_params *p, double *A, double *B, double *C, 
 	}
 }
 
-void pnmodel_derivatives(const pnmodel_params *p, const double *x, const double *u, double *dx, double *y)
-{
-	double w[PNMODEL_NP + 1];
-	weights(p, w);
-	if (dx)
-		zero(dx, PNMODEL_NX);
-	if (y)
-		zero(y, PNMODEL_NY);
-	for (int t = 0; t <= PNMODEL_NP; t++) {
-		if (w[t] == 0)
-			continue;
-		if (dx) {
-			multiply_add(terms[t].A, terms[t].nA, w[t], x, dx);
-			multiply_add(terms[t].B, terms[t].nB, w[t], u, dx);
-		}
-		if (y) {
-			multiply_add(terms[t].C, terms[t].nC, w[t], x, y);
-			multiply_add(terms[t].D, terms[t].nD, w[t], u, y);
-		}
-	}
-}
-
 /* C has no zero-length arrays: state-sized work arrays get a spare element, so that a model
  * without states compiles too. */
-enum { STATES = PNMODEL_NX + 1 };
+enum { STATES = PNMODEL_NX + 1, OUTPUTS = PNMODEL_NY + 1 };
+
+/* The result is built in local arrays and copied out at the end, so x, u, dx and y may
+ * overlap in any way (dx = x advances a state in place). */
+void pnmodel_derivatives(const pnmodel_params *p, const double *x, const double *u, double *dx, double *y)
+{
+	double w[PNMODEL_NP + 1], next[STATES], out[OUTPUTS];
+	weights(p, w);
+	for (int i = 0; i < PNMODEL_NX && dx; i++) {
+		double sum = 0;
+		for (int t = 0; t <= PNMODEL_NP; t++)
+			if (w[t] != 0)   /* a parameter at its netlist value: the slope is skipped */
+				sum += w[t] * (row_times(terms[t].A, terms[t].sA, i, x) + row_times(terms[t].B, terms[t].sB, i, u));
+		next[i] = sum;
+	}
+	for (int i = 0; i < PNMODEL_NY && y; i++) {
+		double sum = 0;
+		for (int t = 0; t <= PNMODEL_NP; t++)
+			if (w[t] != 0)
+				sum += w[t] * (row_times(terms[t].C, terms[t].sC, i, x) + row_times(terms[t].D, terms[t].sD, i, u));
+		out[i] = sum;
+	}
+	for (int i = 0; i < PNMODEL_NX && dx; i++)
+		dx[i] = next[i];
+	for (int i = 0; i < PNMODEL_NY && y; i++)
+		y[i] = out[i];
+}
 
 void pnmodel_step_rk4(const pnmodel_params *p, double *x, const double *u, double dt)
 {
@@ -298,13 +314,14 @@ static int solve(double *L, double *R)
  * b5 M4 + b3 M2 + b1 I), V = M6 (b12 M6 + b10 M4 + b8 M2) + b6 M6 + b4 M4 + b2 M2 + b0 I,
  * r13 = (V - U)^-1 (V + U). In the block form, (V - U) X = V + U reduces to
  * (V1 - U1) X1 = V1 + U1 and (V1 - U1) X2 = 2 U2 (the bottom blocks are b0 I on both sides). */
-static int pade13(double *M)
+static int pade13(double *M, double *work)
 {
 	static const double b[14] = {
 		64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
 		129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0,
 		40840800.0, 960960.0, 16380.0, 182.0, 1.0};
-	double M2[WORK], M4[WORK], M6[WORK], T[WORK], U[WORK], V[WORK];
+	double *M2 = work, *M4 = work + WORK, *M6 = work + 2 * WORK, *T = work + 3 * WORK;
+	double *U = work + 4 * WORK, *V = work + 5 * WORK;
 	multiply(M, M, 0, M2);
 	multiply(M2, M2, 0, M4);
 	multiply(M4, M2, 0, M6);
@@ -331,9 +348,8 @@ static int pade13(double *M)
 	return solve(M2, M);
 }
 
-static void square(double *M, int s)
+static void square(double *M, int s, double *T)
 {
-	double T[WORK];
 	for (; s > 0; s--) {
 		multiply(M, M, 1, T);
 		for (int i = 0; i < ROWS * COLS; i++)
@@ -346,11 +362,13 @@ static int is_finite(double v)
 	return v - v == 0;
 }
 
-int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd)
+/* work: PNMODEL_DISCRETIZE_WORK doubles, M, the balancing and six Pade terms, so that the
+ * function's own stack stays a few scalars (the header states the measured figure). */
+int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd, double *work)
 {
 	static const double theta13 = 5.371920351148152;
-	double M[WORK], d[STATES];
-	if (!Ad || (!Bd && PNMODEL_NU > 0) || !is_finite(dt))
+	double *M = work, *d = work + WORK, *scratch = work + WORK + STATES;
+	if (!Ad || (!Bd && PNMODEL_NU > 0) || !work || !(dt > 0) || !is_finite(dt))
 		return -1;
 	pnmodel_matrices(p, M, M + ROWS * ROWS, 0, 0);
 	for (int i = 0; i < ROWS * COLS; i++)
@@ -366,9 +384,9 @@ int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *B
 		return 1;
 	for (int i = 0; i < ROWS * COLS; i++)
 		M[i] *= scale;
-	if (pade13(M))
+	if (pade13(M, scratch))
 		return 1;
-	square(M, s);
+	square(M, s, scratch);
 	for (int j = 0; j < COLS; j++)   /* undo the balancing: e^M = D e^(D^-1 M D) D^-1 */
 		for (int i = 0; i < ROWS; i++) {
 			M[i + ROWS * j] *= j < ROWS ? d[i] / d[j] : d[i];

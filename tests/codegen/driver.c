@@ -28,6 +28,7 @@
  *                    u ||M|| (the exponential's own conditioning)
  *   discretize-rk4   impulse and step responses through Ad, Bd against NAME_step_rk4 at
  *                    a step 500 times smaller */
+#include <complex.h>
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -45,6 +46,7 @@
 static const GeneratedModel *gm = &generated_model;
 static int failures;
 static int verbose;
+static double *zoh_work;          /* NAME_DISCRETIZE_WORK doubles for discretize */
 
 static void report(const char *check, const char *at, double measured, double limit)
 {
@@ -467,7 +469,7 @@ static double discretize_error(const void *p, double dt)
 	int nx = gm->nx, nu = gm->nu;
 	double *Ad = vector(nx * nx), *Bd = vector(nx * nu), *Ar = vector(nx * nx), *Br = vector(nx * nu);
 	double *d = vector(nx + nu), ratio = INFINITY;
-	if (gm->discretize(p, dt, Ad, Bd) == 0) {
+	if (gm->discretize(p, dt, Ad, Bd, zoh_work) == 0) {
 		double norm = reference_zoh(&s, dt, Ar, Br, d);
 		double err = 0, size = 0, ea = 0, eb = 0;
 		for (int j = 0; j < nx + nu; j++)
@@ -524,7 +526,7 @@ static double zoh_vs_rk4(const void *p, double dt, int steps, int substeps, unsi
 	double *Ad = vector(nx * nx), *Bd = vector(nx * nu), *u0 = vector(nu), *zero_u = vector(nu);
 	double *x = vector(nx), *z = vector(nx), *t = vector(nx), *yx = vector(ny), *yz = vector(ny);
 	double *diff = vector(ny), *size = vector(ny), worst = 0;
-	if (gm->discretize(p, dt, Ad, Bd))
+	if (gm->discretize(p, dt, Ad, Bd, zoh_work))
 		worst = INFINITY;
 	for (int i = 0; i < nu; i++)
 		u0[i] = unit_random(seed);
@@ -579,19 +581,257 @@ static void check_discretize_status(void)
 {
 	int nx = gm->nx, nu = gm->nu, wrong = 0;
 	double *Ad = vector(nx * nx), *Bd = vector(nx * nu);
-	wrong |= gm->discretize(NULL, INFINITY, Ad, Bd) != -1 || gm->discretize(NULL, NAN, Ad, Bd) != -1;
-	wrong |= gm->discretize(NULL, 1e-3, NULL, Bd) != -1;
+	wrong |= gm->discretize(NULL, INFINITY, Ad, Bd, zoh_work) != -1 || gm->discretize(NULL, NAN, Ad, Bd, zoh_work) != -1;
+	wrong |= gm->discretize(NULL, 0, Ad, Bd, zoh_work) != -1 || gm->discretize(NULL, -1e-3, Ad, Bd, zoh_work) != -1;
+	wrong |= gm->discretize(NULL, -INFINITY, Ad, Bd, zoh_work) != -1 || gm->discretize(NULL, 1e-3, Ad, Bd, NULL) != -1;
+	wrong |= gm->discretize(NULL, 1e-3, NULL, Bd, zoh_work) != -1;
 	if (gm->param && nx > 0) {
 		void *p = alloc(gm->params_size);
 		gm->default_params(p);
 		gm->set_param(p, NAN);
 		Ad[0] = 42;
-		wrong |= gm->discretize(p, 1e-3, Ad, Bd) != 1 || Ad[0] != 42;
+		wrong |= gm->discretize(p, 1e-3, Ad, Bd, zoh_work) != 1 || Ad[0] != 42;
 		free(p);
 	}
 	report("discretize-status", "", wrong, 0);
 	free(Ad);
 	free(Bd);
+}
+
+/* ---- the discrete model (emit-c --dt) ---------------------------------------------------------- */
+
+typedef struct {
+	double *A, *B, *C, *D;
+} Discrete;
+
+static Discrete discrete_new(void)
+{
+	return (Discrete){vector(gm->nx * gm->nx), vector(gm->nx * gm->nu), vector(gm->ny * gm->nx),
+	                  vector(gm->ny * gm->nu)};
+}
+
+static void discrete_free(Discrete *d)
+{
+	free(d->A);
+	free(d->B);
+	free(d->C);
+	free(d->D);
+}
+
+/* C (m x n) = A (m x k) B (k x n), column-major */
+static void times(int m, int k, int n, const double *A, const double *B, double *C)
+{
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < m; i++) {
+			double sum = 0;
+			for (int l = 0; l < k; l++)
+				sum += A[i + m * l] * B[l + k * j];
+			C[i + m * j] = sum;
+		}
+}
+
+/* Tustin from its formulas with E = (I - A dt/2)^-1 formed explicitly by LAPACK dgesv. */
+static int tustin_reference(const pn_ss *s, double dt, Discrete *d)
+{
+	int nx = s->nx, nu = s->nu, ny = s->ny;
+	double *L = vector(nx * nx), *E = vector(nx * nx), *P = vector(nx * nx), *CE = vector(ny * nx);
+	lapack_int *piv = alloc(sizeof *piv * (size_t)(nx + 1));
+	for (int j = 0; j < nx; j++)
+		for (int i = 0; i < nx; i++) {
+			L[i + nx * j] = (i == j) - s->A[i + nx * j] * dt / 2;
+			P[i + nx * j] = (i == j) + s->A[i + nx * j] * dt / 2;
+			E[i + nx * j] = i == j;
+		}
+	int status = nx && LAPACKE_dgesv(LAPACK_COL_MAJOR, nx, nx, L, nx, piv, E, nx) ? -1 : 0;
+	times(nx, nx, nx, E, P, d->A);
+	times(nx, nx, nu, E, s->B, d->B);
+	for (int i = 0; i < nx * nu; i++)
+		d->B[i] *= dt;
+	times(ny, nx, nx, s->C, E, CE);
+	memcpy(d->C, CE, sizeof(double) * (size_t)(ny * nx));
+	times(ny, nx, nu, CE, s->B, d->D);
+	for (int i = 0; i < ny * nu; i++)
+		d->D[i] = s->D[i] + d->D[i] * dt / 2;
+	free(L);
+	free(E);
+	free(P);
+	free(CE);
+	free(piv);
+	return status;
+}
+
+/* The discrete model at p computed here: ZOH through NAME_discretize (checked against the
+ * long-double reference above) with Cd = C, Dd = D; Tustin as tustin_reference. */
+static int reference_discrete(const void *p, Discrete *d)
+{
+	pn_ss s;
+	generated(p, &s);
+	int status;
+	if (gm->tustin)
+		status = tustin_reference(&s, gm->dt, d);
+	else {
+		status = gm->discretize(p, gm->dt, d->A, d->B, zoh_work);
+		memcpy(d->C, s.C, sizeof(double) * (size_t)(gm->ny * gm->nx));
+		memcpy(d->D, s.D, sizeof(double) * (size_t)(gm->ny * gm->nu));
+	}
+	pn_ss_destroy(&s);
+	return status;
+}
+
+/* Largest error of a against b, block by block, relative to the block's largest entry in b. */
+static double discrete_error(const Discrete *a, const Discrete *b)
+{
+	const double *x[4] = {a->A, a->B, a->C, a->D}, *y[4] = {b->A, b->B, b->C, b->D};
+	int n[4] = {gm->nx * gm->nx, gm->nx * gm->nu, gm->ny * gm->nx, gm->ny * gm->nu};
+	double worst = 0;
+	for (int k = 0; k < 4; k++) {
+		double scale = largest(y[k], n[k]);
+		for (int i = 0; i < n[k]; i++)
+			worst = fmax(worst, scale > 0 ? fabs(x[k][i] - y[k][i]) / scale : fabs(x[k][i]));
+	}
+	return worst;
+}
+
+/* NAME_discrete_matrices at p against a fresh discretisation there. */
+static double discrete_matrices_error(const void *p)
+{
+	Discrete got = discrete_new(), want = discrete_new();
+	double err = INFINITY;
+	if (gm->discrete_matrices(p, got.A, got.B, got.C, got.D) == 0 && reference_discrete(p, &want) == 0)
+		err = discrete_error(&got, &want);
+	discrete_free(&got);
+	discrete_free(&want);
+	return err;
+}
+
+/* 30 steps of NAME_step (keep: without NAME_init first) from a random state with random inputs against the products with
+ * NAME_discrete_matrices written out here: x and y, relative to the largest of each. */
+static double step_error(const void *p, void *state, int keep, unsigned long long *seed)
+{
+	int nx = gm->nx, nu = gm->nu, ny = gm->ny;
+	Discrete d = discrete_new();
+	double *x = vector(nx + 1), *u = vector(nu + 1), *y = vector(ny + 1), *yr = vector(ny + 1), *t = vector(nx + 1);
+	double ex = 0, sx = 0, ey = 0, sy = 0;
+	for (int i = 0; i < nx; i++)
+		x[i] = unit_random(seed);
+	if (keep)   /* the state as the last step left it: S must follow p on its own */
+		memcpy(gm->state_x(state), x, sizeof(double) * (size_t)nx);
+	else
+		gm->init(state, x);
+	int bad = gm->discrete_matrices(p, d.A, d.B, d.C, d.D);
+	for (int k = 0; k < 30 && !bad; k++) {
+		for (int j = 0; j < nu; j++)
+			u[j] = unit_random(seed);
+		bad |= gm->step(p, state, u, y);
+		times(ny, nx, 1, d.C, x, yr);
+		for (int i = 0; i < ny; i++)
+			for (int j = 0; j < nu; j++)
+				yr[i] += d.D[i + ny * j] * u[j];
+		zoh_step(d.A, d.B, u, x, t);
+		const double *xs = gm->state_x(state);
+		for (int i = 0; i < nx; i++) {
+			ex = fmax(ex, fabs(xs[i] - x[i]));
+			sx = fmax(sx, fabs(x[i]));
+		}
+		for (int i = 0; i < ny; i++) {
+			ey = fmax(ey, fabs(y[i] - yr[i]));
+			sy = fmax(sy, fabs(yr[i]));
+		}
+	}
+	discrete_free(&d);
+	double *arrays[] = {x, u, y, yr, t};
+	for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
+		free(arrays[i]);
+	return bad ? INFINITY : fmax(sx > 0 ? ex / sx : ex, sy > 0 ? ey / sy : ey);
+}
+
+/* Tustin's transfer function is the continuous one at s = (2/dt)(z - 1)/(z + 1): at
+ * z = e^(j w dt), Cd (zI - Ad)^-1 Bd + Dd against G(j (2/dt) tan(w dt/2)) (pn_fr_eval), at
+ * 40 frequencies up to 0.45 of Nyquist, relative to max |G| there. */
+static double tustin_response(const void *p)
+{
+	int nx = gm->nx, nu = gm->nu, ny = gm->ny;
+	pn_ss s;
+	pn_fr *fr;
+	generated(p, &s);
+	Discrete d = discrete_new();
+	if (gm->discrete_matrices(p, d.A, d.B, d.C, d.D) || pn_fr_create(&fr, &s))
+		exit(2);
+	lapack_complex_double *M = alloc(sizeof *M * (size_t)(nx * nx + 1)), *R = alloc(sizeof *R * (size_t)(nx * nu + 1));
+	lapack_int *piv = alloc(sizeof *piv * (size_t)(nx + 1));
+	double *G = vector(2 * ny * nu), worst = 0;
+	for (int k = 0; k < 40; k++) {
+		double w = 2 * PN_PI * pow(10, k / 39.0 * log10(0.45 * 0.5 / gm->dt));   /* 1 Hz to 0.45 Nyquist */
+		double complex z = cexp(I * w * gm->dt);
+		if (pn_fr_eval(fr, 2 / gm->dt * tan(w * gm->dt / 2), G, NULL))
+			continue;
+		for (int j = 0; j < nx; j++)
+			for (int i = 0; i < nx; i++)
+				M[i + nx * j] = (i == j) * z - d.A[i + nx * j];
+		for (int i = 0; i < nx * nu; i++)
+			R[i] = d.B[i];
+		if (nx && LAPACKE_zgesv(LAPACK_COL_MAJOR, nx, nu, M, nx, piv, R, nx))
+			continue;
+		double scale = 0, err = 0;
+		for (int j = 0; j < nu; j++)
+			for (int i = 0; i < ny; i++) {
+				double complex h = d.D[i + ny * j];
+				for (int l = 0; l < nx; l++)
+					h += d.C[i + ny * l] * R[l + nx * j];
+				double complex g = G[2 * (i + ny * j)] + I * G[2 * (i + ny * j) + 1];
+				scale = fmax(scale, cabs(g));
+				err = fmax(err, cabs(h - g));
+			}
+		worst = fmax(worst, scale > 0 ? err / scale : err);
+	}
+	free(M);
+	free(R);
+	free(piv);
+	free(G);
+	discrete_free(&d);
+	pn_fr_destroy(fr);
+	pn_ss_destroy(&s);
+	return worst;
+}
+
+/* At p: the matrices step uses against a fresh discretisation; with a runtime parameter also
+ * at 40 random values across its declared range (the interpolation: limit EMIT_C_FIT_TOL,
+ * what the compiler targets) and outside it (-1, the state untouched); steps against the
+ * products written out; Tustin's transfer function. */
+static void check_step(const void *p, const char *at, unsigned long long *seed)
+{
+	if (!gm->step)
+		return;
+	void *state = alloc(gm->state_size);
+	report("discrete-S", at, discrete_matrices_error(p), gm->param ? 1e-12 : 1e-13);
+	report("step", at, step_error(p, state, 0, seed), 1e-13);
+	if (gm->tustin)
+		report("tustin-response", at, tustin_response(p), 1e-9);
+	if (gm->param && p) {
+		void *q = alloc(gm->params_size);
+		memcpy(q, p, gm->params_size);
+		double worst = 0;
+		for (int k = 0; k < 40; k++) {
+			double v = gm->range[0] + (gm->range[1] - gm->range[0]) * (unit_random(seed) + 1) / 2;
+			gm->set_param(q, k == 0 ? gm->range[0] : k == 1 ? gm->range[1] : v);
+			worst = fmax(worst, discrete_matrices_error(q));
+		}
+		report("fit-in-range", at, worst, 1e-12);
+		report("step-new-speed", at, step_error(q, state, 1, seed), 1e-13);
+		double x0 = gm->nx ? gm->state_x(state)[0] : 0, *u = vector(gm->nu + 1), *y = vector(gm->ny + 1);
+		int wrong = 0;
+		const double outside[3] = {gm->range[1] * (1 + 1e-9) + 1e-9, gm->range[0] - 1 - fabs(gm->range[0]), NAN};
+		for (int k = 0; k < 3; k++) {
+			gm->set_param(q, outside[k]);
+			wrong |= gm->step(q, state, u, y) != -1 || (gm->nx && gm->state_x(state)[0] != x0);
+			wrong |= gm->discrete_matrices(q, zoh_work, zoh_work, zoh_work, zoh_work) != -1;
+		}
+		report("step-out-of-range", at, wrong, 0);
+		free(q);
+		free(u);
+		free(y);
+	}
+	free(state);
 }
 
 /* ---- main ------------------------------------------------------------------------------------ */
@@ -624,6 +864,7 @@ static void check_at(const void *p, const char *at, const char *label, const Mod
 	pn_ss_destroy(&s);
 	check_derivatives(p, at, seed);
 	check_discretize(p, at, seed);
+	check_step(p, at, seed);
 }
 
 static int parse_sweep(const char *spec, SweepFiles *sweep)
@@ -698,6 +939,7 @@ int main(int argc, char **argv)
 		return 2;
 	}
 	verbose = getenv("CG_VERBOSE") != NULL;
+	zoh_work = vector(gm->discretize_work);
 	Arena arena;
 	Diag diag;
 	arena_init(&arena);

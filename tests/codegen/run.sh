@@ -67,22 +67,29 @@ driver_object() {
 	$CC $PROJECT_FLAGS -Iruntime -Icompiler -Itests/codegen -c tests/codegen/driver.c -o "$OUT/driver.o"
 }
 
-# model NETLIST NAME PARAM|- IN OUT VALUE...
+# model NETLIST NAME PARAM|- IN OUT zoh|tustin VALUE...: emitted with --dt 1ms (PARAM live
+# over 0 to 100 Hz), the discrete model by that method
 model() {
-	netlist=$1 name=$2 param=$3 in=$4 out=$5
-	shift 5
+	netlist=$1 name=$2 param=$3 in=$4 out=$5 method=$6
+	shift 6
 	upper=$(echo "$name" | tr a-z A-Z)
-	runtime= define=
+	runtime= define="-DCG_DT -DCG_RANGE_LO=0 -DCG_RANGE_HI=628.31853071795865"
 	# the range the driver's values span (0 to 100 of the param's declared unit, Hz for Omega)
-	[ "$param" != - ] && runtime="--runtime-param $param=0:100" define="-DCG_PARAM=$param"
-	"$PORTNET" emit-c "$netlist" -o "$OUT/$name" $runtime > /dev/null || { fail "emit-c $netlist"; return; }
+	[ "$param" != - ] && runtime="--runtime-param $param=0:100" define="$define -DCG_PARAM=$param"
+	tustin=0
+	[ "$method" = tustin ] && tustin=1
+	"$PORTNET" emit-c "$netlist" -o "$OUT/$name" $runtime --dt 1ms --discrete "$method" > /dev/null ||
+		{ fail "emit-c $netlist"; return; }
 	gcc $STRICT -c "$OUT/$name.c" -o "$OUT/$name.gcc.o" || { fail "gcc $name.c"; return; }
 	clang $STRICT $SANITIZE -c "$OUT/$name.c" -o "$OUT/$name.clang.o" || { fail "clang $name.c"; return; }
-	g++ -x c++ -std=c++11 -Wall -Wextra -Werror -pedantic -fsyntax-only "$OUT/$name.c" ||
-		{ fail "g++ -x c++ $name.c"; return; }
-	$CC $PROJECT_FLAGS -Itests/codegen -I"$OUT" -DCG_NAME="$name" -DCG_UPPER="$upper" $define -include "$name.h" \
+	for std in c++11 c++20; do
+		g++ -x c++ -std=$std -Wall -Wextra -Werror -pedantic -fsyntax-only "$OUT/$name.c" ||
+			{ fail "g++ -x c++ -std=$std $name.c"; return; }
+	done
+	$CC $PROJECT_FLAGS -Itests/codegen -I"$OUT" -DCG_NAME="$name" -DCG_UPPER="$upper" $define -DCG_TUSTIN=$tustin -include "$name.h" \
 		-c tests/codegen/glue.c -o "$OUT/$name.glue.o" || { fail "glue for $name"; return; }
 	pass
+	stack "$name"
 	mkdir -p "$OUT/$name.sweep"
 	for v in default "$@"; do
 		ov=
@@ -103,6 +110,38 @@ model() {
 		status=$?
 		sed -n "s/^ok .*/ok/p; s/^FAIL /FAIL codegen: $name ($compiler) /p" "$log" >> "$TALLY"
 		[ $status -eq 0 ] || grep -q '^FAIL' "$log" || fail "driver for $name ($compiler) exited $status"
+	done
+}
+
+# ---- stack: what the header states against gcc's and clang's -fstack-usage --------------------
+# stack NAME: each function's frame plus the frames of every static helper it may call (a
+# bound on its deepest chain) must not exceed the header's figure, at -O0 and -O2.
+stack() {
+	name=$1
+	stated=$(sed -n '/Stack, in bytes/,/^ \* - A NULL/p' "$OUT/$name.h" | tr -d '\n*' | tr -s ' ')
+	for cc in "gcc -O0" "gcc -O2" "clang -O2"; do
+		( cd "$OUT" && $cc -std=c99 -fstack-usage -c "$name.c" -o "$name.stack.o" && rm "$name.stack.o" ) || { fail "$cc -fstack-usage $name.c"; return; }
+		awk -v name="$name" -v stated="$stated" -v cc="$cc" -F'\t' '
+			{ split($1, a, ":"); f = a[length(a)]; frame[f] = $2 }
+			function limit(what,   i, n, w) { n = split(stated, w, /[ ,;()]+/)
+				for (i = 1; i < n; i++) if (w[i] == what) return w[i + 1] + 0; return -1 }
+			function check(fn, what, helpers,   total, n, h, i, l) {
+				if (!((name "_" fn) in frame)) return
+				total = frame[name "_" fn]; n = split(helpers, h, " ")
+				for (i = 1; i <= n; i++) total += frame[h[i]] + 0
+				l = limit(what)
+				if (l < 0) { printf "FAIL codegen: %s.h states no stack for %s\n", name, what; bad = 1; return }
+				if (total > l) { printf "FAIL codegen: %s %s_%s takes %d bytes of stack, %s.h says %d\n", cc, name, fn, total, name, l; bad = 1 }
+			}
+			END {
+				check("derivatives", "derivatives", "weights row_times")
+				check("step_rk4", "step_rk4", name "_derivatives weights row_times")
+				check("discretize", "discretize", name "_matrices zero scatter weights balance norm1 pade13 multiply combine solve square magnitude is_finite")
+				check("step", "step", "fit_checked fit_value fit_all fitted")
+				check("matrices", "others", "weights zero scatter")
+				check("discrete_matrices", "others", "fit_checked fit_value fitted place")
+				if (!bad) print "ok"
+			}' "$OUT/$name.stack.su" >> "$TALLY"
 	done
 }
 
@@ -159,6 +198,12 @@ refusals() {
 	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/int" --runtime-param Omega
 	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/2small"
 	refuse 2 - emit-c tests/codegen/small.pn
+	# --dt: a time with its unit, > 0 and finite; --discrete zoh|tustin, with --dt only
+	for dt in 0s -1ms 1 nan 1e400s 1kg ms; do
+		refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/x" --dt "$dt"
+	done
+	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/x" --dt 1ms --discrete foh
+	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/x" --discrete tustin
 	[ -e "$OUT/x.h" ] || [ -e "$OUT/x.c" ] && fail "a refused emit-c wrote files"
 	# both or neither: NAME.c cannot be written (a directory), so the old NAME.h stays
 	mkdir -p "$OUT/atomic/pair.c/x"
@@ -191,10 +236,24 @@ example() {
 		fail "examples/harmonic output differs from tests/codegen/harmonic.expected:"
 		diff tests/codegen/harmonic.expected "$OUT/harmonic.out"
 	fi
+	# examples/host_1khz.c, the 20-line host of the discrete model with the wheel speed
+	# moving every step, against the same run through a fresh rwa_sc_discretize at each step
+	mkdir -p "$OUT/host"
+	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$OUT/host/rwa_sc" --runtime-param Omega=0:100 --dt 1ms > /dev/null ||
+		{ fail "emit-c --dt for examples/host_1khz.c"; return; }
+	for program in examples/host_1khz.c tests/codegen/host_reference.c; do
+		out=$OUT/host/$(basename "$program" .c)
+		gcc $STRICT -I"$OUT/host" "$program" "$OUT/host/rwa_sc.c" -lm -o "$out" && "$out" > "$out.out" ||
+			{ fail "building or running $program"; return; }
+	done
+	if same_numbers "$OUT/host/host_reference.out" "$OUT/host/host_1khz.out" && grep -q '^peak |acc.rx| [1-9]' "$OUT/host/host_1khz.out"; then pass; else
+		fail "examples/host_1khz.c and tests/codegen/host_reference.c differ:"
+		cat "$OUT/host/host_1khz.out" "$OUT/host/host_reference.out"
+	fi
 }
 
 # ---- 5. the template ------------------------------------------------------------------------
-TEMPLATE=compiler/templates/evaluation.c
+TEMPLATE=compiler/templates/evaluation.c STEP_TEMPLATE=compiler/templates/step.c
 template() {
 	# the substitution emit-c makes (scripts/embed.sh, then put_template in emit_c.c)
 	sed 's/pnmodel/sample/g; s/PNMODEL/SAMPLE/g' "$TEMPLATE" > "$OUT/template_sample.c"
@@ -206,6 +265,19 @@ template() {
 		pass
 	done
 	nm "$OUT/template.gcc.o" | grep -q ' T sample_discretize$' || fail "template_sample.c defines no sample_discretize"
+	# the discrete model's template, in each of the three forms S takes
+	for form in "-DSTEP_FIT=1" "-DSTEP_FIT=0 -DSTEP_SPARSE=0" "-DSTEP_FIT=0 -DSTEP_SPARSE=1"; do
+		gcc $STRICT $form -c "$STEP_TEMPLATE" -o "$OUT/step.gcc.o" && clang $STRICT $form -c "$STEP_TEMPLATE" -o "$OUT/step.clang.o" &&
+			g++ -x c++ -std=c++20 -Wall -Wextra -Werror -pedantic $form -fsyntax-only "$STEP_TEMPLATE" && pass ||
+			fail "$STEP_TEMPLATE $form does not compile cleanly"
+	done
+	# with --dt, what follows the evaluation code is the step template below its marker
+	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/sample_dt" --dt 1ms || { fail "emit-c small.pn -o sample_dt --dt 1ms"; return; }
+	sed 's/pnmodel/sample_dt/g; s/PNMODEL/SAMPLE_DT/g; 1,/^\/\* ==== emit-c copies/d' "$STEP_TEMPLATE" > "$OUT/step_sample.body"
+	steplines=$(wc -l < "$OUT/step_sample.body")
+	if tail -n "$steplines" "$OUT/sample_dt.c" | cmp -s - "$OUT/step_sample.body"; then pass; else
+		fail "the end of sample_dt.c is not the $steplines lines of $STEP_TEMPLATE below its marker"
+	fi
 	# what emit-c writes after the tables is the template below its marker, line for line
 	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/sample" || { fail "emit-c small.pn -o sample"; return; }
 	sed '1,/^\/\* ==== emit-c copies/d' "$OUT/template_sample.c" > "$OUT/template_sample.body"
@@ -230,19 +302,20 @@ template() {
 
 job golden golden
 driver_object || fail "compiling tests/codegen/driver.c"
-job small model tests/codegen/small.pn small Omega d T 0 10 50 100
-job rwa model netlists/rwa.pn rwa Omega d F 0 10 50 100
+job small model tests/codegen/small.pn small Omega d T zoh 0 10 50 100
+job rwa model netlists/rwa.pn rwa Omega d F tustin 0 10 50 100
 wait
-job rwa_isolator model netlists/rwa_isolator.pn rwa_isolator Omega d F 0 10 50 100
-job rwa_on_spacecraft model netlists/rwa_on_spacecraft.pn rwa_on_spacecraft Omega d acc 0 10 50 100
+job rwa_isolator model netlists/rwa_isolator.pn rwa_isolator Omega d F zoh 0 10 50 100
+job rwa_on_spacecraft model netlists/rwa_on_spacecraft.pn rwa_on_spacecraft Omega d acc zoh 0 10 50 100
 wait
-job rwa_isolator_on_spacecraft model netlists/rwa_isolator_on_spacecraft.pn rwa_isolator_on_spacecraft Omega d acc 0 10 50 100
-job spacecraft model netlists/spacecraft.pn spacecraft - T acc
+job rwa_isolator_on_spacecraft model netlists/rwa_isolator_on_spacecraft.pn rwa_isolator_on_spacecraft Omega d acc zoh 0 10 50 100
+job spacecraft model netlists/spacecraft.pn spacecraft - T acc tustin
 wait
 job refusals refusals
 job example example
 wait
 job template template
+job small_fixed model tests/codegen/small.pn small_fixed - d T zoh
 wait
 cat "$OUT"/tally.* >> "$TALLY" 2>/dev/null
 checks=$(grep -c '^ok$\|^FAIL codegen' "$TALLY")

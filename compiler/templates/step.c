@@ -1,0 +1,197 @@
+/* step.c — the discrete model's code in every NAME.c that `portnet emit-c --dt` writes
+ * (docs/CODEGEN.md, "The discrete model"), after evaluation.c's. Embedded like it (see
+ * evaluation.c's opening comment): the lines below the marker go into NAME.c with
+ * "pnmodel" replaced by NAME; what is above is a stand-in for what emit_c.c writes first.
+ *
+ * The model is S = [Ad Bd; Cd Dd], (NX + NY) x (NX + NU), row-major, so that one product
+ * [x[k+1]; y[k]] = S [x[k]; u[k]] is a step. emit_c.c writes the form S takes:
+ *   STEP_FIT 0, STEP_SPARSE 0: S_dense, the netlist's values;
+ *   STEP_FIT 0, STEP_SPARSE 1: S_start, S_cells, its nonzeros by rows;
+ *   STEP_FIT 1: a runtime parameter (the wheel speed) is live, and NAME_step evaluates S
+ *     into the state from a piecewise Chebyshev interpolation over its declared range,
+ *     fit_lo .. fit_hi: FIT_PIECES pieces of degree FIT_DEGREE, for the FIT_ENTRIES entries
+ *     fit_entry[] of S that are not zero, coefficients fit_coef[piece][entry][k]. */
+
+/* ---- stand-in: NAME.h and the tables of NAME.c ------------------------------------------------ */
+#define PNMODEL_NX 2
+#define PNMODEL_NU 1
+#define PNMODEL_NY 1
+
+typedef struct {
+	double Omega;
+} pnmodel_params;
+
+typedef struct {
+	double x[PNMODEL_NX + 1];
+	double S[(PNMODEL_NX + PNMODEL_NY) * (PNMODEL_NX + PNMODEL_NU)];
+	double at;
+	int valid;
+} pnmodel_state;
+
+void pnmodel_init(pnmodel_state *s, const double *x0);
+int pnmodel_step(const pnmodel_params *p, pnmodel_state *s, const double *u, double *y);
+int pnmodel_discrete_matrices(const pnmodel_params *p, double *Ad, double *Bd, double *Cd, double *Dd);
+
+/* The form of S: run.sh compiles this file with each (-DSTEP_FIT=0 -DSTEP_SPARSE=0|1). */
+#ifndef STEP_FIT
+#define STEP_FIT 1
+#endif
+#ifndef STEP_SPARSE
+#define STEP_SPARSE 0
+#endif
+#if STEP_FIT
+static const pnmodel_params defaults = {1};
+#define FIT_PIECES 2
+#define FIT_DEGREE 1
+#define FIT_ENTRIES 2
+static const double fit_lo = 0, fit_hi = 2;
+static const int fit_entry[FIT_ENTRIES] = {0, 4};
+static const double fit_coef[FIT_PIECES * FIT_ENTRIES * (FIT_DEGREE + 1)] = {1, 0.5, 1, 0, 2, 0.5, 1, 0};
+
+static double fit_value(const pnmodel_params *p)
+{
+	return p ? p->Omega : defaults.Omega;
+}
+#elif STEP_SPARSE
+static const struct {
+	int col;
+	double value;
+} S_cells[3] = {{0, 1}, {1, 0.5}, {1, 2}};
+static const int S_start[4] = {0, 2, 3, 3};
+#else
+static const double S_dense[9] = {1, 0.5, 0, 0, 2, 0, 0, 0, 0};
+#endif
+
+/* ==== emit-c copies every line below this one into NAME.c ==================================== */
+/* ---- the discrete model: [x[k+1]; y[k]] = S [x[k]; u[k]] --------------------------------- */
+
+enum { DROWS = PNMODEL_NX + PNMODEL_NY, DCOLS = PNMODEL_NX + PNMODEL_NU };
+
+#if STEP_FIT
+/* Entry e of S at the runtime parameter's value v, fit_lo <= v <= fit_hi: the piece holding
+ * v, v mapped to t in [-1, 1] on it, and Clenshaw's recurrence for sum c_k T_k(t). */
+static double fitted(int e, double v)
+{
+	double width = (fit_hi - fit_lo) / FIT_PIECES;
+	int piece = (int)((v - fit_lo) / width);
+	if (piece > FIT_PIECES - 1)
+		piece = FIT_PIECES - 1;
+	double t = 2 * (v - (fit_lo + piece * width)) / width - 1;
+	const double *c = fit_coef + (piece * FIT_ENTRIES + e) * (FIT_DEGREE + 1);
+	double b1 = 0, b2 = 0;
+	for (int k = FIT_DEGREE; k >= 1; k--) {
+		double b = c[k] + 2 * t * b1 - b2;
+		b2 = b1;
+		b1 = b;
+	}
+	return c[0] + t * b1 - b2;
+}
+
+/* The value S follows, checked: -1 outside the declared range (or NaN). */
+static int fit_checked(const pnmodel_params *p, double *v)
+{
+	*v = fit_value(p);
+	return *v >= fit_lo && *v <= fit_hi ? 0 : -1;
+}
+
+/* S at v into out (row-major), the entries that are zero everywhere in the range left 0. */
+static void fit_all(double v, double *out)
+{
+	for (int i = 0; i < DROWS * DCOLS; i++)
+		out[i] = 0;
+	for (int e = 0; e < FIT_ENTRIES; e++)
+		out[fit_entry[e]] = fitted(e, v);
+}
+#endif
+
+void pnmodel_init(pnmodel_state *s, const double *x0)
+{
+	for (int i = 0; i < PNMODEL_NX; i++)
+		s->x[i] = x0 ? x0[i] : 0;
+	s->x[PNMODEL_NX] = 0;
+#if STEP_FIT
+	s->valid = 0;
+	s->at = 0;
+#endif
+}
+
+int pnmodel_step(const pnmodel_params *p, pnmodel_state *s, const double *u, double *y)
+{
+	double v[DCOLS + 1], next[DROWS + 1];
+#if STEP_FIT
+	double value;
+	if (fit_checked(p, &value))
+		return -1;
+	if (!s->valid || value != s->at) {   /* a new speed: S afresh, FIT_ENTRIES evaluations */
+		fit_all(value, s->S);
+		s->at = value;
+		s->valid = 1;
+	}
+	const double *S = s->S;
+#elif !STEP_SPARSE
+	const double *S = S_dense;
+	(void)p;
+#else
+	(void)p;
+#endif
+	for (int i = 0; i < PNMODEL_NX; i++)
+		v[i] = s->x[i];
+	for (int j = 0; j < PNMODEL_NU; j++)
+		v[PNMODEL_NX + j] = u[j];
+	for (int i = 0; i < DROWS; i++) {
+		double sum = 0;
+#if !STEP_FIT && STEP_SPARSE
+		for (int k = S_start[i]; k < S_start[i + 1]; k++)
+			sum += S_cells[k].value * v[S_cells[k].col];
+#else
+		for (int j = 0; j < DCOLS; j++)
+			sum += S[DCOLS * i + j] * v[j];
+#endif
+		next[i] = sum;
+	}
+	for (int i = 0; i < PNMODEL_NX; i++)
+		s->x[i] = next[i];
+	for (int i = 0; i < PNMODEL_NY && y; i++)
+		y[i] = next[PNMODEL_NX + i];
+	return 0;
+}
+
+/* Entry index (row-major in S) of the value into the block it belongs to, column-major. */
+static void place(int index, double value, double *Ad, double *Bd, double *Cd, double *Dd)
+{
+	int i = index / DCOLS, j = index % DCOLS;
+	if (i < PNMODEL_NX && j < PNMODEL_NX)
+		Ad[i + PNMODEL_NX * j] = value;
+	else if (i < PNMODEL_NX)
+		Bd[i + PNMODEL_NX * (j - PNMODEL_NX)] = value;
+	else if (j < PNMODEL_NX)
+		Cd[i - PNMODEL_NX + PNMODEL_NY * j] = value;
+	else
+		Dd[i - PNMODEL_NX + PNMODEL_NY * (j - PNMODEL_NX)] = value;
+}
+
+int pnmodel_discrete_matrices(const pnmodel_params *p, double *Ad, double *Bd, double *Cd, double *Dd)
+{
+	if ((!Ad && PNMODEL_NX > 0) || (!Bd && PNMODEL_NX * PNMODEL_NU > 0) || (!Cd && PNMODEL_NY * PNMODEL_NX > 0) ||
+	    (!Dd && PNMODEL_NY * PNMODEL_NU > 0))
+		return -1;
+	for (int i = 0; i < DROWS * DCOLS; i++)
+		place(i, 0, Ad, Bd, Cd, Dd);
+#if STEP_FIT
+	double v;
+	if (fit_checked(p, &v))
+		return -1;
+	for (int e = 0; e < FIT_ENTRIES; e++)
+		place(fit_entry[e], fitted(e, v), Ad, Bd, Cd, Dd);
+#elif STEP_SPARSE
+	(void)p;
+	for (int i = 0; i < DROWS; i++)
+		for (int k = S_start[i]; k < S_start[i + 1]; k++)
+			place(DCOLS * i + S_cells[k].col, S_cells[k].value, Ad, Bd, Cd, Dd);
+#else
+	(void)p;
+	for (int i = 0; i < DROWS * DCOLS; i++)
+		place(i, S_dense[i], Ad, Bd, Cd, Dd);
+#endif
+	return 0;
+}
