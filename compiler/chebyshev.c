@@ -44,18 +44,23 @@ int chebyshev_fit(ChebyshevFn f, void *context, ChebyshevFit *fit, double *value
 	return 0;
 }
 
+/* The sum of c_k T_k(x) with T_0 .. T_N formed once by T_k+1 = 2 x T_k - T_k-1 (each within
+ * a few ulps of a number of magnitude at most 1 on [-1, 1]): the entries are then independent
+ * dot products, which pipeline, where Clenshaw's recurrence is a chain of dependent steps
+ * per entry. The generated code (compiler/templates/step.c) sums the same way. */
 void chebyshev_eval(const ChebyshevFit *fit, double t, double *out)
 {
-	double x;
+	double x, T[64];
 	int piece = piece_of(fit, t, &x), n = fit->degree + 1;
+	T[0] = 1;
+	T[1] = x;
+	for (int k = 2; k < n && k < 64; k++)
+		T[k] = 2 * x * T[k - 1] - T[k - 2];
 	for (int e = 0; e < fit->m; e++) {
 		const double *c = fit->coef + ((size_t)piece * (size_t)fit->m + (size_t)e) * (size_t)n;
-		double b1 = 0, b2 = 0;              /* Clenshaw: b_k = c_k + 2 x b_k+1 - b_k+2 */
-		for (int k = n - 1; k >= 1; k--) {
-			double b = c[k] + 2 * x * b1 - b2;
-			b2 = b1;
-			b1 = b;
-		}
-		out[e] = c[0] + x * b1 - b2;
+		double sum = 0;
+		for (int k = 0; k < n; k++)
+			sum += c[k] * T[k];
+		out[e] = sum;
 	}
 }

@@ -22,7 +22,7 @@ typedef struct {
  * m * (degree + 1) doubles of work. Returns 0, or f's non-zero status. */
 int chebyshev_fit(ChebyshevFn f, void *context, ChebyshevFit *fit, double *values);
 
-/* The fit at t in [lo, hi] (clamped to it) into out (m values). */
+/* The fit at t in [lo, hi] (clamped to it) into out (m values); degree at most 63. */
 void chebyshev_eval(const ChebyshevFit *fit, double t, double *out);
 
 #endif

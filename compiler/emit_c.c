@@ -549,7 +549,7 @@ static void header_channels(FILE *fp, const EmitC *e, const char *up)
 /* Bytes of the arrays each function keeps on its stack (the header states them with a
  * margin for the frame; tests/codegen measures them with gcc -fstack-usage). */
 typedef struct {
-	long derivatives, rk4, discretize, step;
+	long derivatives, rk4, discretize, step, discrete_matrices;
 } StackUse;
 
 static StackUse stack_use(const EmitC *e)
@@ -560,7 +560,9 @@ static StackUse stack_use(const EmitC *e)
 	u.derivatives = d * (e->n_params + 1 + s->nx + 1 + s->ny + 1);
 	u.rk4 = d * 5 * (s->nx + 1) + u.derivatives;
 	u.discretize = 0;
-	u.step = e->discrete ? d * (2 * s->nx + s->nu + s->ny + 2) : 0;
+	int fit = e->discrete && e->discrete->param >= 0, degree = fit ? e->discrete->fit.degree : 0;
+	u.step = e->discrete ? d * (2 * s->nx + s->nu + s->ny + 2 + (fit ? degree + 1 : 0)) : 0;
+	u.discrete_matrices = fit ? d * (degree + 1) : 0;
 	return u;
 }
 
@@ -588,10 +590,10 @@ static void header_contracts(FILE *fp, const EmitC *e, const Words *w)
 	            " *   discretize %d (its work arrays are the caller's: %s_DISCRETIZE_WORK doubles)",
 	        u.derivatives + STACK_MARGIN, u.rk4 + 2 * STACK_MARGIN, 4 * STACK_MARGIN, w->upper);
 	if (e->discrete)
-		fprintf(fp, ", step %ld", u.step + STACK_MARGIN);
+		fprintf(fp, ", step %ld,\n *   discrete_matrices %ld", u.step + 2 * STACK_MARGIN, u.discrete_matrices + STACK_MARGIN);
 	fprintf(fp, ";\n *   others %d (matrices, default_params%s).\n"
 	            " * - A NULL params pointer means the netlist's values.\n",
-	        STACK_MARGIN, e->discrete ? ", init, discrete_matrices" : "");
+	        STACK_MARGIN, e->discrete ? ", init" : "");
 }
 
 /* ---- the header: the discrete model --------------------------------------------------------- */
@@ -625,7 +627,7 @@ static void header_discrete(FILE *fp, const EmitC *e, const Words *w)
 	            " * value it last stepped at, %d Chebyshev evaluations of degree %d (%d multiply-adds)\n"
 	            " * to interpolate [Ad Bd; Cd Dd] at the new value. The interpolation: %d piece%s over\n"
 	            " * the declared range %s = ",
-	        p->name, d->n_entries, d->fit.degree, d->n_entries * 2 * d->fit.degree, d->fit.pieces,
+	        p->name, d->n_entries, d->fit.degree, d->n_entries * (d->fit.degree + 1) + 2 * d->fit.degree, d->fit.pieces,
 	        d->fit.pieces == 1 ? "" : "s", p->name);
 	put_declared(fp, p, d->fit.lo);
 	fprintf(fp, " to ");
@@ -962,7 +964,7 @@ static void put_discrete_tables(FILE *fp, const EmitC *e)
 	const EmitDiscrete *d = e->discrete;
 	int n = d->rows * d->cols, nonzeros = count_nonzeros(d->S, n);
 	int fit = d->param >= 0, sparse = !fit && nonzeros < DENSE_SHARE * n;
-	fprintf(fp, "/* The discrete model S = [Ad Bd; Cd Dd] at step %.17g s, row-major: %d of %d entries\n"
+	fprintf(fp, "/* The discrete model S = [Ad Bd; Cd Dd] at step %.17g s, column-major: %d of %d entries\n"
 	            " * nonzero at the netlist's values. */\n#define STEP_FIT %d\n#define STEP_SPARSE %d\n",
 	        d->dt, nonzeros, n, fit, sparse);
 	if (fit) {
@@ -987,25 +989,26 @@ static void put_discrete_tables(FILE *fp, const EmitC *e)
 	}
 	if (sparse) {
 		fprintf(fp, "static const struct {\n\tint col;\n\tdouble value;\n} S_cells[%d] = {\n", nonzeros ? nonzeros : 1);
-		for (int i = 0; i < n; i++)
-			if (d->S[i] != 0)
-				fprintf(fp, "\t{%d, %.17g},\n", i % d->cols, d->S[i]);
+		for (int i = 0; i < d->rows; i++)
+			for (int j = 0; j < d->cols; j++)
+				if (d->S[i + d->rows * j] != 0)
+					fprintf(fp, "\t{%d, %.17g},\n", j, d->S[i + d->rows * j]);
 		if (!nonzeros)
 			fprintf(fp, "\t{0, 0}\n");
 		fprintf(fp, "};\nstatic const int S_start[%d] = {", d->rows + 1);
 		for (int i = 0, at = 0; i <= d->rows; i++) {
 			fprintf(fp, "%s%d", i ? ", " : "", at);
 			for (int j = 0; j < d->cols && i < d->rows; j++)
-				at += d->S[i * d->cols + j] != 0;
+				at += d->S[i + d->rows * j] != 0;
 		}
 		fprintf(fp, "};\n\n");
 		return;
 	}
 	fprintf(fp, "static const double S_dense[%d] = {\n", n ? n : 1);
-	for (int i = 0; i < d->rows; i++) {
+	for (int j = 0; j < d->cols; j++) {   /* one column per line */
 		fprintf(fp, "\t");
-		for (int j = 0; j < d->cols; j++)
-			fprintf(fp, "%.17g,%s", d->S[i * d->cols + j], j + 1 < d->cols ? " " : "\n");
+		for (int i = 0; i < d->rows; i++)
+			fprintf(fp, "%.17g,%s", d->S[i + d->rows * j], i + 1 < d->rows ? " " : "\n");
 	}
 	fprintf(fp, "%s};\n\n", n ? "" : "\t0\n");
 }

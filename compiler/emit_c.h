@@ -60,18 +60,18 @@ typedef struct {
 } EmitParam;
 
 /* The discrete model of emit-c --dt (emit_c_discrete.c): S = [Ad Bd; Cd Dd], a (NX + NY) x
- * (NX + NU) matrix stored row-major, at the netlist's values; with a runtime parameter
+ * (NX + NU) matrix stored column-major, at the netlist's values; with a runtime parameter
  * (at most one) also its piecewise Chebyshev interpolation over the declared range, of the
  * entries that are nonzero somewhere in it. */
 typedef struct {
 	double dt;                /* s, > 0 and finite */
 	DiscreteMethod method;
 	int rows, cols;           /* NX + NY, NX + NU */
-	double *S;                /* at the netlist's values, row-major */
+	double *S;                /* at the netlist's values, column-major */
 	double check_balanced;    /* ZOH at the netlist's values against the long-double */
 	double check_ad, check_bd;/* reference (discrete_zoh_check); 0 for Tustin */
 	int param;                /* index into EmitC.params of the interpolated one, or -1 */
-	int n_entries;            /* interpolated entries of S, their row-major positions: */
+	int n_entries;            /* interpolated entries of S, their column-major positions: */
 	int *entries;
 	ChebyshevFit fit;         /* over [lo, hi] of the param, SI; m = n_entries */
 	double fit_error;         /* largest error of the fit against fresh discretisations,

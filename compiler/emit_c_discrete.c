@@ -23,7 +23,7 @@ typedef struct {
 	double *S;                /* rows x cols work */
 } Context;
 
-/* The continuous model at value (only when ctx->param is set), then S, row-major. */
+/* The continuous model at value (only when ctx->param is set), then S, column-major. */
 static int discrete_at(Context *ctx, double value, double *S)
 {
 	const pn_ss *s = &ctx->model->sys;
@@ -50,7 +50,7 @@ static int discrete_at(Context *ctx, double value, double *S)
 			int x = i < nx, in_x = j < nx, r = x ? i : i - nx, c = in_x ? j : j - nx;
 			const double *M = x ? (in_x ? ctx->disc.A : ctx->disc.B) : (in_x ? ctx->disc.C : ctx->disc.D);
 			int ld = x ? nx : ny;
-			S[i * cols + j] = M[r + ld * c];
+			S[i + (nx + ny) * j] = M[r + ld * c];
 		}
 	return 0;
 }
@@ -64,10 +64,10 @@ static int fit_values(void *context, double t, double *values)
 	return status;
 }
 
-/* Which block of S (0 Ad, 1 Bd, 2 Cd, 3 Dd) entry e (row-major) is in. */
-static int block_of(int e, int nx, int cols)
+/* Which block of S (0 Ad, 1 Bd, 2 Cd, 3 Dd) entry e (column-major, rows rows) is in. */
+static int block_of(int e, int nx, int rows)
 {
-	return 2 * (e / cols >= nx) + (e % cols >= nx);
+	return 2 * (e % rows >= nx) + (e / rows >= nx);
 }
 
 /* The fit against fresh discretisations at 2 (degree + 1) + 1 equally spaced points of each
@@ -86,10 +86,10 @@ static int fit_error(Context *ctx, EmitDiscrete *d, double *fitted)
 			chebyshev_eval(&d->fit, t, fitted);
 			double scale[4] = {0, 0, 0, 0}, err[4] = {0, 0, 0, 0};
 			for (int e = 0; e < rows * cols; e++)
-				scale[block_of(e, nx, cols)] = fmax(scale[block_of(e, nx, cols)], fabs(ctx->S[e]));
+				scale[block_of(e, nx, rows)] = fmax(scale[block_of(e, nx, rows)], fabs(ctx->S[e]));
 			for (int e = 0, k = 0; e < rows * cols; e++) {
 				double got = k < d->n_entries && d->entries[k] == e ? fitted[k++] : 0;
-				int b = block_of(e, nx, cols);
+				int b = block_of(e, nx, rows);
 				err[b] = fmax(err[b], fabs(got - ctx->S[e]));
 			}
 			for (int b = 0; b < 4; b++)

@@ -3,10 +3,10 @@
  * evaluation.c's opening comment): the lines below the marker go into NAME.c with
  * "pnmodel" replaced by NAME; what is above is a stand-in for what emit_c.c writes first.
  *
- * The model is S = [Ad Bd; Cd Dd], (NX + NY) x (NX + NU), row-major, so that one product
+ * The model is S = [Ad Bd; Cd Dd], (NX + NY) x (NX + NU), column-major, so that one product
  * [x[k+1]; y[k]] = S [x[k]; u[k]] is a step. emit_c.c writes the form S takes:
  *   STEP_FIT 0, STEP_SPARSE 0: S_dense, the netlist's values;
- *   STEP_FIT 0, STEP_SPARSE 1: S_start, S_cells, its nonzeros by rows;
+ *   STEP_FIT 0, STEP_SPARSE 1: S_start, S_cells, its nonzeros by rows (their columns);
  *   STEP_FIT 1: a runtime parameter (the wheel speed) is live, and NAME_step evaluates S
  *     into the state from a piecewise Chebyshev interpolation over its declared range,
  *     fit_lo .. fit_hi: FIT_PIECES pieces of degree FIT_DEGREE, for the FIT_ENTRIES entries
@@ -68,23 +68,30 @@ static const double S_dense[9] = {1, 0.5, 0, 0, 2, 0, 0, 0, 0};
 enum { DROWS = PNMODEL_NX + PNMODEL_NY, DCOLS = PNMODEL_NX + PNMODEL_NU };
 
 #if STEP_FIT
-/* Entry e of S at the runtime parameter's value v, fit_lo <= v <= fit_hi: the piece holding
- * v, v mapped to t in [-1, 1] on it, and Clenshaw's recurrence for sum c_k T_k(t). */
-static double fitted(int e, double v)
+/* The piece holding v (fit_lo <= v <= fit_hi) and the Chebyshev polynomials T_0 .. T_DEGREE
+ * at v mapped to [-1, 1] on it (each at most 1 in magnitude: the recurrence is stable). */
+static int polynomials(double v, double *T)
 {
 	double width = (fit_hi - fit_lo) / FIT_PIECES;
 	int piece = (int)((v - fit_lo) / width);
 	if (piece > FIT_PIECES - 1)
 		piece = FIT_PIECES - 1;
 	double t = 2 * (v - (fit_lo + piece * width)) / width - 1;
+	T[0] = 1;
+	for (int k = 1; k <= FIT_DEGREE; k++)
+		T[k] = k == 1 ? t : 2 * t * T[k - 1] - T[k - 2];
+	return piece;
+}
+
+/* Entry e of S: sum over k of c_k T_k, a dot product independent of the other entries' (so
+ * that they pipeline; Clenshaw's recurrence would chain each entry's steps). */
+static double fitted(int piece, int e, const double *T)
+{
 	const double *c = fit_coef + (piece * FIT_ENTRIES + e) * (FIT_DEGREE + 1);
-	double b1 = 0, b2 = 0;
-	for (int k = FIT_DEGREE; k >= 1; k--) {
-		double b = c[k] + 2 * t * b1 - b2;
-		b2 = b1;
-		b1 = b;
-	}
-	return c[0] + t * b1 - b2;
+	double sum = 0;
+	for (int k = 0; k <= FIT_DEGREE; k++)
+		sum += c[k] * T[k];
+	return sum;
 }
 
 /* The value S follows, checked: -1 outside the declared range (or NaN). */
@@ -94,13 +101,15 @@ static int fit_checked(const pnmodel_params *p, double *v)
 	return *v >= fit_lo && *v <= fit_hi ? 0 : -1;
 }
 
-/* S at v into out (row-major), the entries that are zero everywhere in the range left 0. */
+/* S at v into out (column-major), the entries that are zero everywhere in the range left 0. */
 static void fit_all(double v, double *out)
 {
+	double T[FIT_DEGREE + 1];
+	int piece = polynomials(v, T);
 	for (int i = 0; i < DROWS * DCOLS; i++)
 		out[i] = 0;
 	for (int e = 0; e < FIT_ENTRIES; e++)
-		out[fit_entry[e]] = fitted(e, v);
+		out[fit_entry[e]] = fitted(piece, e, T);
 }
 #endif
 
@@ -138,17 +147,20 @@ int pnmodel_step(const pnmodel_params *p, pnmodel_state *s, const double *u, dou
 		v[i] = s->x[i];
 	for (int j = 0; j < PNMODEL_NU; j++)
 		v[PNMODEL_NX + j] = u[j];
-	for (int i = 0; i < DROWS; i++) {
-		double sum = 0;
 #if !STEP_FIT && STEP_SPARSE
+	for (int i = 0; i < DROWS; i++) {   /* by rows: the nonzeros summed in one accumulator */
+		double sum = 0;
 		for (int k = S_start[i]; k < S_start[i + 1]; k++)
 			sum += S_cells[k].value * v[S_cells[k].col];
-#else
-		for (int j = 0; j < DCOLS; j++)
-			sum += S[DCOLS * i + j] * v[j];
-#endif
 		next[i] = sum;
 	}
+#else
+	for (int i = 0; i < DROWS; i++)     /* by columns: each pass over a column vectorises */
+		next[i] = 0;
+	for (int j = 0; j < DCOLS; j++)
+		for (int i = 0; i < DROWS; i++)
+			next[i] += S[i + DROWS * j] * v[j];
+#endif
 	for (int i = 0; i < PNMODEL_NX; i++)
 		s->x[i] = next[i];
 	for (int i = 0; i < PNMODEL_NY && y; i++)
@@ -156,10 +168,10 @@ int pnmodel_step(const pnmodel_params *p, pnmodel_state *s, const double *u, dou
 	return 0;
 }
 
-/* Entry index (row-major in S) of the value into the block it belongs to, column-major. */
+/* Entry index (column-major in S) of the value into the block it belongs to, column-major. */
 static void place(int index, double value, double *Ad, double *Bd, double *Cd, double *Dd)
 {
-	int i = index / DCOLS, j = index % DCOLS;
+	int i = index % DROWS, j = index / DROWS;
 	if (i < PNMODEL_NX && j < PNMODEL_NX)
 		Ad[i + PNMODEL_NX * j] = value;
 	else if (i < PNMODEL_NX)
@@ -178,16 +190,17 @@ int pnmodel_discrete_matrices(const pnmodel_params *p, double *Ad, double *Bd, d
 	for (int i = 0; i < DROWS * DCOLS; i++)
 		place(i, 0, Ad, Bd, Cd, Dd);
 #if STEP_FIT
-	double v;
+	double v, T[FIT_DEGREE + 1];
 	if (fit_checked(p, &v))
 		return -1;
+	int piece = polynomials(v, T);
 	for (int e = 0; e < FIT_ENTRIES; e++)
-		place(fit_entry[e], fitted(e, v), Ad, Bd, Cd, Dd);
+		place(fit_entry[e], fitted(piece, e, T), Ad, Bd, Cd, Dd);
 #elif STEP_SPARSE
 	(void)p;
 	for (int i = 0; i < DROWS; i++)
 		for (int k = S_start[i]; k < S_start[i + 1]; k++)
-			place(DCOLS * i + S_cells[k].col, S_cells[k].value, Ad, Bd, Cd, Dd);
+			place(i + DROWS * S_cells[k].col, S_cells[k].value, Ad, Bd, Cd, Dd);
 #else
 	(void)p;
 	for (int i = 0; i < DROWS * DCOLS; i++)

@@ -137,9 +137,9 @@ stack() {
 				check("derivatives", "derivatives", "weights row_times")
 				check("step_rk4", "step_rk4", name "_derivatives weights row_times")
 				check("discretize", "discretize", name "_matrices zero scatter weights balance norm1 pade13 multiply combine solve square magnitude is_finite")
-				check("step", "step", "fit_checked fit_value fit_all fitted")
+				check("step", "step", "fit_checked fit_value fit_all polynomials fitted")
 				check("matrices", "others", "weights zero scatter")
-				check("discrete_matrices", "others", "fit_checked fit_value fitted place")
+				check("discrete_matrices", "discrete_matrices", "fit_checked fit_value polynomials fitted place")
 				if (!bad) print "ok"
 			}' "$OUT/$name.stack.su" >> "$TALLY"
 	done
