@@ -367,9 +367,9 @@ static int is_finite(double v)
 int pnmodel_discretize(const pnmodel_params *p, double dt, double *Ad, double *Bd, double *work)
 {
 	static const double theta13 = 5.371920351148152;
-	double *M = work, *d = work + WORK, *scratch = work + WORK + STATES;
 	if (!Ad || (!Bd && PNMODEL_NU > 0) || !work || !(dt > 0) || !is_finite(dt))
 		return -1;
+	double *M = work, *d = work + WORK, *scratch = work + WORK + STATES;
 	pnmodel_matrices(p, M, M + ROWS * ROWS, 0, 0);
 	for (int i = 0; i < ROWS * COLS; i++)
 		M[i] *= dt;
