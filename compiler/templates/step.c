@@ -187,12 +187,14 @@ int pnmodel_discrete_matrices(const pnmodel_params *p, double *Ad, double *Bd, d
 	if ((!Ad && PNMODEL_NX > 0) || (!Bd && PNMODEL_NX * PNMODEL_NU > 0) || (!Cd && PNMODEL_NY * PNMODEL_NX > 0) ||
 	    (!Dd && PNMODEL_NY * PNMODEL_NU > 0))
 		return -1;
+#if STEP_FIT
+	double v, T[FIT_DEGREE + 1];
+	if (fit_checked(p, &v))   /* before anything is written: -1 changes nothing */
+		return -1;
+#endif
 	for (int i = 0; i < DROWS * DCOLS; i++)
 		place(i, 0, Ad, Bd, Cd, Dd);
 #if STEP_FIT
-	double v, T[FIT_DEGREE + 1];
-	if (fit_checked(p, &v))
-		return -1;
 	int piece = polynomials(v, T);
 	for (int e = 0; e < FIT_ENTRIES; e++)
 		place(fit_entry[e], fitted(piece, e, T), Ad, Bd, Cd, Dd);
