@@ -135,6 +135,9 @@ struct Module {
 	Loc close_loc;         /* the closing brace */
 };
 
+/* `param k = EXPR uncertain 20 %;`, `... uncertain (LO, HI);`, `... varying (LO, HI);` */
+typedef enum { PR_NONE, PR_PERCENT, PR_INTERVAL, PR_VARYING } ParamRangeKind;
+
 struct Stmt {
 	StmtKind kind;
 	Loc loc;               /* whole statement */
@@ -142,6 +145,8 @@ struct Stmt {
 	Loc name_loc;
 	Expr *name_index;      /* instance, clamp, motor, port, input, output: the [i] of `rw[i]`, or NULL */
 	Expr *value;           /* ST_PARAM; ST_FOR: what the loop runs over */
+	ParamRangeKind range_kind; /* ST_PARAM: PR_NONE, or how `range` reads */
+	Expr *range;           /* ST_PARAM: the percentage, or the (LO, HI) tuple */
 	Block *block;          /* ST_ELEMENT, ST_FRAME, ST_ANALYSIS */
 	Path *a, *b;           /* connect a -- b; clamp = a; motor a on b; port/input/output = a */
 	Module *module;        /* ST_MODULE; ST_FOR: the loop body */

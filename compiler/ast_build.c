@@ -392,6 +392,15 @@ Stmt *ast_param(ParseCtx *ctx, Span span, const char *name, Span name_span, Expr
 	return s;
 }
 
+Stmt *ast_param_range(ParseCtx *ctx, Span span, const char *name, Span name_span, Expr *value,
+                      ParamRangeKind kind, Expr *range)
+{
+	Stmt *s = ast_param(ctx, span, name, name_span, value);
+	s->range_kind = kind;
+	s->range = range;
+	return s;
+}
+
 Stmt *ast_include(ParseCtx *ctx, Span span, const char *text, Span text_span)
 {
 	Stmt *s = stmt_new(ctx, ST_INCLUDE, span);

@@ -123,6 +123,8 @@ void ast_report_unclosed(ParseCtx *ctx, Span at);
 void ast_stmt_add(ParseCtx *ctx, Stmt *stmt_or_null);
 Stmt *ast_block_stmt(ParseCtx *ctx, Span span, StmtKind kind);
 Stmt *ast_param(ParseCtx *ctx, Span span, const char *name, Span name_span, Expr *value);
+Stmt *ast_param_range(ParseCtx *ctx, Span span, const char *name, Span name_span, Expr *value,
+                      ParamRangeKind kind, Expr *range);
 Stmt *ast_include(ParseCtx *ctx, Span span, const char *text, Span text_span);
 void ast_open_module(ParseCtx *ctx, Span opener, const char *name, Span name_span,
                      ArgList *formals);

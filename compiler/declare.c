@@ -146,6 +146,11 @@ int declare_frame(Resolver *r, Scope *s, const Block *b, Transform *out)
 	if (rot && declare_rotation(r, &rot->loc, &rot->value, local.R))
 		return -1;
 	transform_compose(&bv->frame, &local, out);
+	for (int i = 0; i < bv->n_fields; i++)   /* a frame that moves with a param */
+		if (bv->fields[i].value.dep && !r->net->geometry_dep) {
+			r->net->geometry_dep = bv->fields[i].value.dep;
+			r->net->geometry_loc = bv->fields[i].loc;
+		}
 	return 0;
 }
 
@@ -308,7 +313,26 @@ static int check_residual_mass(Resolver *r, const Loc *loc, const char *what, co
 	return 0;
 }
 
-static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const Item *it, Mode *m)
+/* ---- dependence on uncertain params ---------------------------------------------------- */
+static void add_dep(Element *e, const char *field, const Value *v, const Loc *loc)
+{
+	if (v->dep)
+		e->deps[e->n_deps++] = (FieldDeps){field, v->dep, v->nonlin, *loc};
+}
+
+/* The fields and ports of e that depend on uncertain params (modes add theirs as they are read). */
+static void record_deps(Resolver *r, const BlockValues *bv, Element *e)
+{
+	e->deps = arena_alloc(r->arena, sizeof *e->deps * (size_t)(bv->n_fields + bv->n_ports + 3 * bv->n_blocks + 1));
+	e->n_deps = 0;
+	for (int i = 0; i < bv->n_fields; i++)
+		add_dep(e, bv->fields[i].name, &bv->fields[i].value, &bv->fields[i].loc);
+	for (int i = 0; i < bv->n_ports; i++)
+		add_dep(e, arena_printf(r->arena, "port %s", bv->ports[i]->name), &bv->port_values[i],
+		        &bv->ports[i]->value->loc);
+}
+
+static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const Item *it, Mode *m, Element *e)
 {
 	BlockValues *bv = arena_alloc(r->arena, sizeof *bv);
 	bv->what = arena_printf(r->arena, "%s, mode", owner->what);
@@ -322,6 +346,9 @@ static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const I
 		return -1;
 	m->omega = scalar(bv, "freq", 0);
 	m->zeta = scalar(bv, "damping", 0);
+	for (int i = 0; i < bv->n_fields; i++)
+		add_dep(e, arena_printf(r->arena, "mode %d %s", e->n_modes, bv->fields[i].name), &bv->fields[i].value,
+		        &bv->fields[i].loc);
 	m->loc = it->block->keyword_loc;
 	if (!(m->omega > 0) || m->zeta < 0) {
 		diag_error(r->diag, &it->block->keyword_loc, "%s: frequency must be positive and damping non-negative",
@@ -348,7 +375,7 @@ static int declare_appendage(Resolver *r, Scope *s, const BlockValues *bv, Eleme
 	e->modes = arena_alloc(r->arena, sizeof *e->modes * (size_t)(bv->n_blocks + 1));
 	int status = 0;
 	for (int i = 0; i < bv->n_blocks; i++)
-		status |= declare_mode(r, s, bv, bv->blocks[i], &e->modes[e->n_modes++]);
+		status |= declare_mode(r, s, bv, bv->blocks[i], &e->modes[e->n_modes++], e);
 	return status ? -1 : check_residual_mass(r, loc, bv->what, e);
 }
 
@@ -387,6 +414,7 @@ static int declare_kind(Resolver *r, Scope *s, const Block *b, int kind, BlockVa
 	const FieldSpec *specs = element_kinds[kind].fields;
 	if (fields_read(r, s, b, specs, bv) | fields_check(r, &b->name_loc, specs, bv) | add_ports(r, bv, e))
 		return -1;
+	record_deps(r, bv, e);
 	if (e->kind != EL_APPENDAGE && bv->n_blocks) {
 		diag_error(r->diag, &bv->blocks[0]->block->keyword_loc, "%s: unexpected block '%s'", bv->what,
 		           bv->blocks[0]->block->keyword);

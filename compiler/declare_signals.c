@@ -300,6 +300,13 @@ int declare_signals_block(Resolver *r, Scope *s, const Stmt *st)
 		diag_error(r->diag, &bv->ports[0]->name_loc, "%s: a signal block has no mechanical ports", bv->what);
 		status = -1;
 	}
+	if (!status) {   /* the fields that depend on uncertain params, for the LFR (lfr.c) */
+		blk.deps = arena_alloc(r->arena, sizeof *blk.deps * (size_t)(bv->n_fields + 1));
+		for (int i = 0; i < bv->n_fields; i++)
+			if (bv->fields[i].value.dep)
+				blk.deps[blk.n_deps++] = (FieldDeps){bv->fields[i].name, bv->fields[i].value.dep,
+				                                     bv->fields[i].value.nonlin, bv->fields[i].loc};
+	}
 	if (!status) {
 		Build b = {r, bv, &blk, &bl->name_loc};
 		static int (*const build[])(Build *) = {build_gain, build_integrator, build_pd, build_ss,

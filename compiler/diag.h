@@ -28,6 +28,11 @@ typedef struct {
 	unsigned long long *warned;   /* hashes of the warnings printed: a pass run again (once per
 	                               * --vary value) does not repeat them */
 	int n_warned, cap_warned;
+	/* How the run treats uncertain params (docs/LANGUAGE.md, Uncertain parameters): */
+	int nominal_only;    /* --nominal: resolve fixes every one at its nominal value, silently */
+	int uses_ranges;     /* the command analyses the ranges (worst, --lfr): no warning that
+	                        the nominal model is analysed */
+	int nominal_warned;  /* that warning was given: once per run, whatever --vary resolves again */
 } Diag;
 
 void diag_init(Diag *diag, FILE *out);

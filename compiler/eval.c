@@ -7,7 +7,7 @@
 Value value_matrix(Arena *arena, int rows, int cols)
 {
 	Value v = {rows, cols, arena_alloc(arena, sizeof(double) * (size_t)(rows * cols)),
-	           arena_alloc(arena, sizeof(Dim) * (size_t)(rows * cols))};
+	           arena_alloc(arena, sizeof(Dim) * (size_t)(rows * cols)), 0, 0};
 	return v;
 }
 
@@ -458,14 +458,55 @@ static int eval_inner(EvalEnv *env, const Expr *e, Value *out)
 	die("unknown expression kind %d", (int)e->kind);
 }
 
+/* How a node's value depends on the uncertain params, from its operands': affine through
+ * sums, scalings by a certain factor, tuples, matrices, diag(); non-affine through a product of
+ * two uncertain operands, a quotient by an uncertain one, a power, any other function. A name
+ * and a netlist function (total_inertia) bring their own deps in *out. */
+static void node_deps(const EvalEnv *env, const Expr *e, Value *out)
+{
+	ValueDeps extra = 0;
+	const ValueDeps *c = env->child_dep;
+	if (e->kind == EX_BINOP && e->op == '*' && env->n_child >= 2 && c[0] && c[1])
+		extra = c[0] | c[1];
+	else if (e->kind == EX_BINOP && e->op == '/' && env->n_child >= 2)
+		extra = c[1];
+	else if (e->kind == EX_BINOP && e->op == '^')
+		extra = env->acc_dep;
+	else if (e->kind == EX_CALL && strcmp(e->text, "diag") && strcmp(e->text, "diagonal") &&
+	         strcmp(e->text, "total_inertia"))
+		extra = env->acc_dep;
+	out->dep |= env->acc_dep;
+	out->nonlin |= env->acc_nonlin | extra;
+}
+
 int eval_expr(EvalEnv *env, const Expr *e, Value *out)
 {
 	if (env->depth >= EVAL_MAX_DEPTH)
 		return fail(env, &e->loc, "expression nested too deeply (limit %s)", "256");
+	ValueDeps saved_dep = env->acc_dep, saved_nonlin = env->acc_nonlin;
+	ValueDeps saved_child[2] = {env->child_dep[0], env->child_dep[1]};
+	int saved_n = env->n_child;
+	env->acc_dep = env->acc_nonlin = 0;
+	env->child_dep[0] = env->child_dep[1] = 0;
+	env->n_child = 0;
 	env->depth++;
 	int status = eval_inner(env, e, out);
 	env->depth--;
+	if (status == 0)
+		node_deps(env, e, out);
+	env->acc_dep = saved_dep;
+	env->acc_nonlin = saved_nonlin;
+	env->child_dep[0] = saved_child[0];
+	env->child_dep[1] = saved_child[1];
+	env->n_child = saved_n;
 	if (status == 0 && finite_or_fail(env, e, out))
 		return -1;
+	if (status == 0) {   /* the caller's node sees this operand's deps */
+		env->acc_dep |= out->dep;
+		env->acc_nonlin |= out->nonlin;
+		if (env->n_child < 2)
+			env->child_dep[env->n_child] = out->dep;
+		env->n_child++;
+	}
 	return status;
 }

@@ -11,10 +11,17 @@
 #include "ast.h"
 #include "units.h"
 
+/* dep: the uncertain params (bit i: the i-th uncertain param of the netlist, Param.uncertain)
+ * the value depends on, for the whole matrix; nonlin: those among them it depends on other than
+ * affinely (through a product of two uncertain factors, a quotient by one, a power, a function).
+ * Set by eval_expr from the operands; the linear-fractional representation (lfr.c) reads them
+ * off each element's fields (Element.deps). */
+typedef unsigned long long ValueDeps;
 typedef struct {
 	int rows, cols;
 	double *v;    /* rows*cols, row-major */
 	Dim *dim;     /* per entry */
+	ValueDeps dep, nonlin;
 } Value;
 
 /* Returns 1 (found: *out set), 0 (not a known name), or -1 (error already reported). */
@@ -31,6 +38,9 @@ typedef struct {
 	int depth;          /* recursion guard */
 	CallHook call;      /* may be NULL */
 	const char *(*nearest)(void *ctx, const char *name);   /* "did you mean"; may be NULL */
+	/* eval_expr's own: the deps of the operands evaluated so far at the current node */
+	ValueDeps acc_dep, acc_nonlin, child_dep[2];
+	int n_child;
 } EvalEnv;
 
 enum { EVAL_MAX_DEPTH = 256, EVAL_MAX_ENTRIES = 1 << 20 };   /* a value has at most 2^20 entries */

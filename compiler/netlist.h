@@ -24,6 +24,13 @@ typedef struct {
 	Loc loc;
 } Mode;
 
+/* A field of an element or signal block whose value depends on uncertain params (eval.h). */
+typedef struct {
+	const char *field;       /* "stiffness", "mode 2 freq", "port P" */
+	ValueDeps dep, nonlin;
+	Loc loc;
+} FieldDeps;
+
 /* Every element; which fields are used depends on kind. Rigid kinds (body, flywheel,
  * appendage) carry mass, com and inertia. */
 typedef struct {
@@ -43,6 +50,8 @@ typedef struct {
 	/* appendage */
 	int n_modes;
 	Mode *modes;
+	int n_deps;              /* the fields that depend on uncertain params (lfr.c reads them) */
+	FieldDeps *deps;
 } Element;
 
 typedef struct {           /* one port of one element */
@@ -99,6 +108,8 @@ typedef struct {
 	double *A, *B, *C, *D;
 	int n_in, n_out;
 	BlockPort *in, *out;
+	int n_deps;              /* fields that depend on uncertain params */
+	FieldDeps *deps;
 } SignalBlock;
 
 typedef enum { END_SOURCE, END_PROBE, END_BLOCK_IN, END_BLOCK_OUT } EndKind;
@@ -134,6 +145,13 @@ typedef struct Param {
 	const char *unit;        /* the unit it was declared with ("Hz"), NULL for SI */
 	double unit_scale;       /* SI value of one declared unit */
 	Loc loc;
+	/* `uncertain 20 %`, `uncertain (LO, HI)`, `varying (LO, HI)` (top level only) */
+	ParamRangeKind range;    /* PR_NONE: a certain param */
+	double lo, hi;           /* SI, lo < hi, lo <= value <= hi */
+	double percent;          /* PR_PERCENT: as written */
+	Loc range_loc;
+	int fixed;               /* an uncertain param fixed by --param (1) or --nominal (2): certain */
+	int uncertain;           /* range && !fixed: its index among Netlist.uncertain */
 } Param;
 
 typedef struct {           /* an exported port of an instance, for `info` */
@@ -236,6 +254,10 @@ typedef struct Netlist {
 	InputDecl *inputs;       /* top-level inputs: the model's inputs, in order */
 	OutputDecl *outputs;     /* top-level outputs */
 	Param *params;           /* top-level params */
+	ValueDeps geometry_dep;  /* uncertain params a frame or an instance placement depends on */
+	Loc geometry_loc;        /* the first such value */
+	int n_uncertain;         /* uncertain and varying params not fixed by --param, in order: */
+	int *uncertain;          /* indices into params; bit i of a ValueDeps is uncertain[i] */
 	ExportedPort *exports;
 	int n_mates, n_free, n_top_instances;
 	Mate *mates;

@@ -160,6 +160,112 @@ static int apply_override(Resolver *r, Scope *s, const ParamOverride *ov, Param 
 	return value_from_text(r, s, p, "--param", ov->value, &p->value);
 }
 
+enum { RESOLVE_MAX_UNCERTAIN = 64 };   /* one bit each in a ValueDeps */
+
+/* One end of `uncertain (LO, HI)`: a scalar in the param's dimension. */
+static int range_end(Resolver *r, Scope *s, const Param *p, const Expr *e, double *si)
+{
+	Value v;
+	if (scope_eval(r, s, &s->frame, NULL, 0, e, &v))
+		return -1;
+	if (v.dep) {
+		diag_error(r->diag, &e->loc, "the range of '%s' depends on an uncertain param", p->name);
+		return -1;
+	}
+	char want[64];
+	const char *unit = p->unit ? p->unit : dim_format(p->value.dim[0], want, sizeof want);
+	if (!value_is_scalar(&v) || value_check_dim(r->diag, &e->loc, arena_printf(r->arena, "the range of '%s'", p->name),
+	                                            &v, p->value.dim[0], unit))
+		return value_is_scalar(&v) ? -1 : (diag_error(r->diag, &e->loc, "the range of '%s' needs scalars", p->name), -1);
+	*si = v.v[0];
+	return 0;
+}
+
+/* `uncertain 20 %` (0 < 20 < 100, symmetric about the value), `uncertain (LO, HI)` or
+ * `varying (LO, HI)` in the param's unit, the value inside. Sets p->range, lo, hi. */
+/* "50 Hz": a value in the unit the param was written in, for messages. */
+static const char *in_unit(Resolver *r, const Param *p, double si)
+{
+	char buf[64];
+	const char *unit = p->unit ? p->unit : units_si_text(p->value.dim[0], buf, sizeof buf);
+	return arena_printf(r->arena, "%g%s%s", si / p->unit_scale, unit && *unit ? " " : "", unit ? unit : "");
+}
+
+static int read_range(Resolver *r, Scope *s, const Stmt *st, Param *p)
+{
+	const Expr *e = st->range;
+	const char *word = st->range_kind == PR_VARYING ? "varying" : "uncertain";
+	if (!value_is_scalar(&p->value)) {
+		diag_error(r->diag, &st->value->loc, "an %s param must be a scalar", word);
+		return -1;
+	}
+	if (p->value.dep) {
+		diag_error(r->diag, &st->value->loc, "the value of %s param '%s' depends on an uncertain param",
+		           word, p->name);
+		return -1;
+	}
+	double x = p->value.v[0];
+	if (st->range_kind == PR_PERCENT) {
+		Value v;
+		if (scope_eval(r, s, &s->frame, NULL, 0, e, &v))
+			return -1;
+		if (!value_is_scalar(&v) || !dim_is_none(v.dim[0]) || v.dep) {
+			diag_error(r->diag, &e->loc, "'uncertain ... %%' needs a plain number of percent");
+			return -1;
+		}
+		if (!(v.v[0] > 0 && v.v[0] < 100)) {
+			diag_error(r->diag, &e->loc, "an uncertainty of %g %% is outside (0 %%, 100 %%)", v.v[0]);
+			return -1;
+		}
+		if (x == 0) {
+			diag_error(r->diag, &e->loc, "'%s' is 0: a relative uncertainty needs a non-zero value; write (LO, HI)", p->name);
+			return -1;
+		}
+		double d = fabs(x) * v.v[0] / 100;
+		p->lo = x - d;
+		p->hi = x + d;
+		p->percent = v.v[0];
+	} else {
+		if (e->kind != EX_TUPLE || e->n != 2) {
+			diag_error(r->diag, &e->loc, "'%s' needs a range (LO, HI) in the unit of '%s'%s", word, p->name,
+			           st->range_kind == PR_VARYING ? "" : ", or a percentage (20 %)");
+			return -1;
+		}
+		if (range_end(r, s, p, e->a[0], &p->lo) || range_end(r, s, p, e->a[1], &p->hi))
+			return -1;
+		if (!(p->lo < p->hi)) {
+			diag_error(r->diag, &e->loc, "the range of '%s' is empty: LO = %s is not below HI = %s", p->name,
+			           in_unit(r, p, p->lo), in_unit(r, p, p->hi));
+			return -1;
+		}
+		if (x < p->lo || x > p->hi) {
+			diag_error(r->diag, &st->value->loc, "the value of '%s', %s, is outside its range (%s, %s)",
+			           p->name, in_unit(r, p, x), in_unit(r, p, p->lo), in_unit(r, p, p->hi));
+			return -1;
+		}
+	}
+	p->range = st->range_kind;
+	p->range_loc = e->loc;
+	return 0;
+}
+
+/* An uncertain param not fixed by --param gets its bit: every value computed from it knows. */
+static int add_uncertain(Resolver *r, Param *p)
+{
+	Netlist *net = r->net;
+	if (net->n_uncertain == RESOLVE_MAX_UNCERTAIN) {
+		diag_error(r->diag, &p->range_loc, "more than %d uncertain params", RESOLVE_MAX_UNCERTAIN);
+		return -1;
+	}
+	if (!net->uncertain)
+		net->uncertain = arena_alloc(r->arena, sizeof(int) * RESOLVE_MAX_UNCERTAIN);
+	p->uncertain = net->n_uncertain;
+	net->uncertain[net->n_uncertain++] = net->n_params;   /* the index it is about to take */
+	p->value.dep = 1ull << p->uncertain;
+	p->value.nonlin = 0;
+	return 0;
+}
+
 static int resolve_param(Resolver *r, Scope *s, const Stmt *st, int top)
 {
 	Value v;
@@ -176,8 +282,21 @@ static int resolve_param(Resolver *r, Scope *s, const Stmt *st, int top)
 	sym->param.loc = st->name_loc;
 	declared_unit(st->value, &sym->param);
 	top &= !s->owner;   /* a loop body's params are the iteration's, not the netlist's */
+	if (st->range_kind != PR_NONE && !top) {
+		diag_error(r->diag, &st->range->loc, "'%s' can only be %s at the top level of the netlist", st->name,
+		           st->range_kind == PR_VARYING ? "varying" : "uncertain");
+		sym->poisoned = 1;
+		return -1;
+	}
+	if (st->range_kind != PR_NONE && read_range(r, s, st, &sym->param)) {
+		sym->poisoned = 1;
+		return -1;
+	}
 	const ParamOverride *ov = top ? find_override(r, st->name) : NULL;
 	if (ov && apply_override(r, s, ov, &sym->param))
+		return -1;
+	sym->param.fixed = sym->param.range == PR_NONE ? 0 : ov ? 1 : r->diag->nominal_only ? 2 : 0;
+	if (sym->param.range != PR_NONE && !sym->param.fixed && add_uncertain(r, &sym->param))
 		return -1;
 	if (top) {
 		Netlist *net = r->net;
@@ -516,7 +635,7 @@ static int bind_arguments(Resolver *r, Scope *caller, Scope *inner, const Stmt *
 			status = -1;
 			continue;
 		}
-		sym->param = (Param){formal->name, v, NULL, 1, formal->name_loc};
+		sym->param = (Param){.name = formal->name, .value = v, .unit_scale = 1, .loc = formal->name_loc};
 	}
 	for (int j = 0; j < st->n_args; j++) {
 		const Arg *arg = &st->args[j];
@@ -608,6 +727,10 @@ static int place_instance(Resolver *r, Scope *caller, const Stmt *st, Transform 
 		}
 		if (scope_eval(r, caller, &caller->frame, NULL, 0, pl->value, &v))
 			return -1;
+		if (v.dep && !r->net->geometry_dep) {   /* the instance moves with a param */
+			r->net->geometry_dep = v.dep;
+			r->net->geometry_loc = pl->value->loc;
+		}
 		if (pl->kind == PL_AT) {
 			Dim metre = {{2, 0, 0, 0}};
 			if (v.rows != 3 || v.cols != 1) {
@@ -944,7 +1067,8 @@ static LoopRun *start_loop(Resolver *r, Scope *s, const Stmt *st)
 			run->n = 0;
 			return run;
 		}
-		var->param = (Param){st->name, value_scalar(r->arena, v.v[i], v.dim[i]), NULL, 1, st->name_loc};
+		var->param = (Param){.name = st->name, .value = value_scalar(r->arena, v.v[i], v.dim[i]), .unit_scale = 1,
+		                     .loc = st->name_loc};
 		run->iterations[i] = it;
 	}
 	return run;
@@ -1035,6 +1159,19 @@ static void check_unused_modules(Resolver *r, Scope *top)
 	}
 }
 
+/* Once per run (diag_warning does not repeat itself): a command that analyses one model
+ * analyses the nominal one, and says so. */
+static void warn_nominal(Arena *arena, Diag *diag, const Netlist *net)
+{
+	const char *names = "";
+	for (int i = 0; i < net->n_uncertain && i < 4; i++)
+		names = arena_printf(arena, "%s%s%s", names, i ? ", " : "", net->params[net->uncertain[i]].name);
+	diag_warning(diag, NULL, "%d uncertain param%s (%s%s) taken at %s nominal value%s: this command analyses the "
+	             "nominal model ('portnet worst' uses the ranges; --nominal says so and silences this)",
+	             net->n_uncertain, net->n_uncertain == 1 ? "" : "s", names, net->n_uncertain > 4 ? ", ..." : "",
+	             net->n_uncertain == 1 ? "its" : "their", net->n_uncertain == 1 ? "" : "s");
+}
+
 int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride *overrides,
                  int n_overrides, Netlist *net)
 {
@@ -1087,6 +1224,10 @@ int resolve_file(Arena *arena, Diag *diag, const char *path, const ParamOverride
 	if (!status && !diag->errors)   /* every name and param is known now */
 		for (int i = 0; i < r.n_analysis_blocks; i++)
 			status |= declare_analysis_block(&r, top, r.analysis_blocks[i]);
+	if (!status && !diag->errors && net->n_uncertain && !diag->uses_ranges && !diag->nominal_warned) {
+		warn_nominal(arena, diag, net);
+		diag->nominal_warned = 1;
+	}
 	return status || diag->errors ? -1 : 0;
 }
 

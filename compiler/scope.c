@@ -558,7 +558,7 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 		return -1;
 	}
 	Value point;
-	EvalEnv env = {c->r->arena, c->r->diag, lookup_name, c, 0, NULL, nearest_name};
+	EvalEnv env = {c->r->arena, c->r->diag, lookup_name, c, 0, NULL, nearest_name, 0, 0, {0, 0}, 0};
 	if (eval_expr(&env, e->a[0], &point))
 		return -1;
 	if (point.rows != 3 || point.cols != 1) {
@@ -569,6 +569,7 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 	transform_point(c->frame, point.v, o);
 	const Netlist *net = c->r->net;
 	double J[9] = {0};
+	ValueDeps dep = 0, nonlin = 0;
 	for (int k = 1; k < e->n; k++) {
 		int first, last, whole = elements_of(c, e->a[k], &first, &last);
 		if (whole < 0)
@@ -584,6 +585,13 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 			for (int a = 0; a < 3; a++)
 				for (int b = 0; b < 3; b++)
 					J[a * 3 + b] += el->inertia[a * 3 + b] + el->mass * ((a == b ? d2 : 0) - d[a] * d[b]);
+			for (int q = 0; q < el->n_deps; q++) {   /* affine in masses and inertias, not in places */
+				const FieldDeps *fd = &el->deps[q];
+				dep |= fd->dep;
+				int inertial = !strcmp(fd->field, "mass") || !strcmp(fd->field, "inertia") ||
+				               !strcmp(fd->field, "Jr") || !strcmp(fd->field, "Jz");
+				nonlin |= inertial ? fd->nonlin : fd->dep;
+			}
 		}
 	}
 	/* in the coordinates of the caller: R^T J R */
@@ -591,6 +599,8 @@ static int call_total_inertia(LookupCtx *c, const Expr *e, Value *out)
 	mat3_transpose(c->frame->R, Rt);
 	mat3_rotate(Rt, J, J);
 	*out = value_matrix(c->r->arena, 3, 3);
+	out->dep = dep;
+	out->nonlin = nonlin;
 	Dim inertia = {{4, 2, 0, 0}};
 	for (int i = 0; i < 9; i++) {
 		out->v[i] = J[i];
@@ -627,6 +637,6 @@ int scope_eval(Resolver *r, Scope *s, const Transform *frame, LocalField *fields
                const Expr *e, Value *out)
 {
 	LookupCtx ctx = {r, s, frame, fields, n_fields};
-	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0, call_hook, nearest_name};
+	EvalEnv env = {r->arena, r->diag, lookup_name, &ctx, 0, call_hook, nearest_name, 0, 0, {0, 0}, 0};
 	return eval_expr(&env, e, out);
 }

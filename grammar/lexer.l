@@ -47,7 +47,7 @@ UNITNAME  (Hz|kHz|rpm|rad|mrad|urad|deg|mm|cm|m|km|um|g|kg|N|mN|s|ms|us|min|h)
 UNITATOM  {UNITNAME}(\^-?{DIGIT}+)?
 UNIT      {UNITATOM}([*/]{UNITATOM})*
  /* A byte that starts no token. */
-STRAY     [^ \t\r\n\f\v#"A-Za-z0-9_.;,()\[\]{}=:+\-*/^]
+STRAY     [^ \t\r\n\f\v#"A-Za-z0-9_.;,()\[\]{}=:+\-*/^%]
 
 %%
 
@@ -92,7 +92,7 @@ STRAY     [^ \t\r\n\f\v#"A-Za-z0-9_.;,()\[\]{}=:+\-*/^]
 "->"                return token(yyextra, yylloc, TOK_ARROW);
 [(\[{]              return open_bracket(yyextra, yylloc, yytext[0]);
 [)\]}]              return close_bracket(yyextra, yylloc, yytext[0]);
-[;,=:.+\-*/^]       return token(yyextra, yylloc, yytext[0]);
+[;,=:.+\-*/^%]      return token(yyextra, yylloc, yytext[0]);
 
 {STRAY}+            stray(yyextra, yylloc, yytext, (int)yyleng);
 
@@ -158,7 +158,7 @@ static const struct Keyword { const char *name; int kind; } keywords[] = {
 	{ "input", TOK_INPUT }, { "instance", TOK_INSTANCE }, { "mate", TOK_MATE },
 	{ "module", TOK_MODULE }, { "motor", TOK_MOTOR }, { "on", TOK_ON },
 	{ "output", TOK_OUTPUT }, { "param", TOK_PARAM }, { "port", TOK_PORT },
-	{ "rotate", TOK_ROTATE }, { "wire", TOK_WIRE },
+	{ "rotate", TOK_ROTATE }, { "uncertain", TOK_UNCERTAIN }, { "varying", TOK_VARYING }, { "wire", TOK_WIRE },
 };
 
 static int keyword_cmp(const void *key, const void *entry)

@@ -77,6 +77,7 @@ static int in_step(const ParseCtx *ctx)
 %token <str> CONNECT "connect" CLAMP "clamp" MOTOR "motor" PORT "port"
 %token <str> INPUT "input" OUTPUT "output" ANALYSIS "analysis" FRAME "frame"
 %token <str> AT "at" ROTATE "rotate" MATE "mate" ON "on" WIRE "wire" FREE "free" FOR "for"
+%token <str> UNCERTAIN "uncertain" VARYING "varying"
 %token DASHDASH "--"
 %token ARROW "->"
 
@@ -108,6 +109,12 @@ file
 /* ---- statements ------------------------------------------------------------------- */
 stmt
 	: "param" IDENT '=' expr ';'               { $$ = ast_param(ctx, @$, $2, @2, $4); }
+	| "param" IDENT '=' expr "uncertain" expr '%' ';'
+	                                           { $$ = ast_param_range(ctx, @$, $2, @2, $4, PR_PERCENT, $6); }
+	| "param" IDENT '=' expr "uncertain" expr ';'
+	                                           { $$ = ast_param_range(ctx, @$, $2, @2, $4, PR_INTERVAL, $6); }
+	| "param" IDENT '=' expr "varying" expr ';'
+	                                           { $$ = ast_param_range(ctx, @$, $2, @2, $4, PR_VARYING, $6); }
 	| "include" STRING ';'                     { $$ = ast_include(ctx, @$, $2, @2); }
 	| IDENT IDENT '{'                          { ast_open(ctx, ast_join(@1, @3), $1, @1, $2, @2); }
 	  items '}'                                { $$ = ast_block_stmt(ctx, @$, ST_ELEMENT); }

@@ -40,6 +40,8 @@ typedef struct {
 	int threads;                 /* --threads N; 0: one per online processor */
 	int json;
 	int force;                   /* --force: past the soft limits on sweep sizes */
+	int nominal;                 /* --nominal: every uncertain param at its nominal value */
+	int lfr;                     /* export --lfr: the linear-fractional representation */
 	int n_overrides;
 	ParamOverride overrides[CLI_MAX_OVERRIDES];
 	char override_names[CLI_MAX_OVERRIDES][CLI_MAX_NAME];

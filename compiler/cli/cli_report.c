@@ -105,9 +105,21 @@ static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const ch
 		char buf[64];
 		const char *si = units_si_text(p->value.dim[0], buf, sizeof buf);   /* "": dimensionless */
 		const char *unit = p->unit ? p->unit : si ? si : "(SI)";
-		if (value_is_scalar(&p->value))
-			fprintf(fp, "param  %s = %.10g%s%s\n", p->name, p->value.v[0] / p->unit_scale, *unit ? " " : "", unit);
+		if (!value_is_scalar(&p->value))
+			continue;
+		fprintf(fp, "param  %s = %.10g%s%s", p->name, p->value.v[0] / p->unit_scale, *unit ? " " : "", unit);
+		if (p->range != PR_NONE)
+			fprintf(fp, "%s%s %s[%.10g, %.10g]%s%s%s\n", p->fixed ? " (" : " ",
+			        p->range == PR_VARYING ? "varying" : "uncertain",
+			        p->range == PR_PERCENT ? arena_printf(arena, "%g %% ", p->percent) : "", p->lo / p->unit_scale,
+			        p->hi / p->unit_scale, *unit ? " " : "", unit,
+			        !p->fixed ? "" : p->fixed == 2 ? ", fixed at its nominal value by --nominal)" : ", fixed by --param)");
+		else
+			fputc('\n', fp);
 	}
+	if (net->n_uncertain)
+		fprintf(fp, "%d uncertain param%s: 'portnet worst' analyses the ranges, other commands the nominal model\n",
+		        net->n_uncertain, net->n_uncertain == 1 ? "" : "s");
 	for (int i = 0; i < net->n_elements; i++)
 		print_element(fp, &net->elements[i]);
 	for (int i = 0; i < net->n_connections; i++)
@@ -171,6 +183,7 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 		return EXIT_USAGE;
 	}
 	Netlist net;
+	diag->uses_ranges = 1;   /* it prints them */
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
 	Causality causality;   /* everything short of numbers (the resolver read the analysis blocks) */

@@ -25,7 +25,7 @@ enum {
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
 	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, OPT_DT, OPT_DISCRETE,
-	N_OPTIONS
+	OPT_NOMINAL, N_OPTIONS
 };
 
 typedef struct {
@@ -85,6 +85,8 @@ static const OptionDef options[N_OPTIONS] = {
 	[OPT_DT] = {"--dt", "T", "also a discrete model at step T (a time: 1ms, 1e-3 s), NAME_step", NULL, FIELD(dt)},
 	[OPT_DISCRETE] = {"--discrete", "zoh|tustin", "with --dt: the exact zero-order hold (the default) or Tustin",
 	                  NULL, FIELD(discrete)},
+	[OPT_NOMINAL] = {"--nominal", NULL, "take every uncertain or varying param at its nominal value, "
+	                 "without the warning", NULL, FIELD(nominal)},
 };
 #undef FIELD
 
@@ -96,7 +98,7 @@ typedef struct {
 	const char *metavar, *help;/* NULL: the option's own */
 } CommandOption;
 
-enum { MAX_COMMAND_OPTIONS = 16 };
+enum { MAX_COMMAND_OPTIONS = 18 };
 
 typedef struct {
 	const char *name;
@@ -110,29 +112,29 @@ typedef struct {
 static const Command commands[] = {
 	{"check", cli_check, 1, "FILE", "parse and resolve: element inventory, rigid totals, analysis blocks read",
 	 {{OPT_DUMP, 0, "resolved", "print the resolved netlist instead of the inventory"},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
 	{"info", cli_info, 1, "FILE", "states, inputs, outputs, each element's form and inversions",
-	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
+	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
 	{"modes", cli_modes, 1, "FILE", "frequencies, damping and dominant states of the model",
 	 {{OPT_VARY, 0, NULL, "the modes for each value of the top-level param P"},
 	  {OPT_BAND, 0, NULL, "only the modes in this band (Hz unless a unit is given); a big model's by "
 	   "shift-invert Arnoldi"},
 	  {OPT_FORMAT, 0, "table|csv", "a table (the default) or CSV"}, {OPT_FORCE, 0, NULL, "more than 1000 --vary values"},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"sweep", cli_sweep, 1, "FILE", "frequency response (Hz): singular values, one channel, or the peak gain",
 	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_SIGMA, 0, NULL, NULL},
 	  {OPT_SIGMA_MAX, 0, NULL, NULL}, {OPT_CHANNEL, 0, NULL, NULL}, {OPT_PEAK, 0, NULL, NULL}, {OPT_WORST, 0, NULL, NULL},
 	  {OPT_VARY, 0, NULL, "one curve per value of the top-level param P"},
-	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
+	  {OPT_FORCE, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
 	{"campbell", cli_campbell, 1, "FILE", "modes against a parameter, tracked from value to value; whirl sense",
 	 {{OPT_VARY, 1, NULL, "the top-level param P and its values"}, {OPT_BAND, 0, NULL, NULL},
-	  {OPT_FORCE, 0, NULL, "more than 1000 --vary values"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
+	  {OPT_FORCE, 0, NULL, "more than 1000 --vary values"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}, {OPT_PLOT, 0, NULL, NULL}}},
 	{"export", cli_export, 1, "FILE", "the model as an Octave/MATLAB script or JSON",
 	 {{OPT_FORMAT, 1, "m|json", "an Octave/MATLAB script or JSON"},
 	  {OPT_FROM, 0, NULL, "keep only the input group IN"}, {OPT_TO, 0, NULL, "keep only the output group OUT"},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"compare", cli_compare, 2, "A.csv B.csv", "numeric comparison of two CSV files (a golden test)",
 	 {{OPT_RTOL, 0, NULL, NULL}, {OPT_ATOL, 0, NULL, NULL}, {OPT_KEY, 0, NULL, NULL}, {OPT_COLUMNS, 0, NULL, NULL}}},
 	{"test", cli_test, -1, "NETLIST...", "every analysis block (and the modes) against its golden: PASS/FAIL",
@@ -141,17 +143,17 @@ static const Command commands[] = {
 	  {OPT_ATOL, 0, NULL, "absolute tolerance where a block declares none, and of the modes (default 0)"},
 	  {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
 	{"run", cli_run, 1, "FILE", "the netlist's analysis blocks, each writing the files it names",
-	 {{OPT_ANALYSIS, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
+	 {{OPT_ANALYSIS, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, NULL, "with --analysis: write its CSV file to FILE instead"},
 	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
 	{"pointing", cli_pointing, 1, "FILE", "RPE budget per axis (margin, PASS/FAIL) and harmonic response",
-	 {{OPT_ANALYSIS, 0, NULL, "only the pointing or harmonic block NAME"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
+	 {{OPT_ANALYSIS, 0, NULL, "only the pointing or harmonic block NAME"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", "with --analysis: write its CSV file to FILE.csv instead"},
 	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
 	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",
 	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
 	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_DT, 0, NULL, NULL}, {OPT_DISCRETE, 0, NULL, NULL},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
+	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
 };
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
 
@@ -510,6 +512,7 @@ static int run(int argc, char **argv)
 	if (strcmp(cmd->name, "emit-c"))
 		outfile_name(opt.output, "-o", NULL);
 	outfile_name(opt.plot, "--plot", NULL);
+	diag.nominal_only = opt.nominal;
 	status = cmd->run(&opt, &arena, &diag);
 	diag_free(&diag);
 	arena_free(&arena);
