@@ -346,7 +346,7 @@ static int declare_mode(Resolver *r, Scope *s, const BlockValues *owner, const I
 		return -1;
 	m->omega = scalar(bv, "freq", 0);
 	m->zeta = scalar(bv, "damping", 0);
-	for (int i = 0; i < bv->n_fields; i++)
+	for (int i = 0; i < bv->n_fields; i++)   /* "mode 2 freq": the caller has counted this mode */
 		add_dep(e, arena_printf(r->arena, "mode %d %s", e->n_modes, bv->fields[i].name), &bv->fields[i].value,
 		        &bv->fields[i].loc);
 	m->loc = it->block->keyword_loc;

@@ -177,11 +177,13 @@ static int invert_port(pn_ss *sys, int port, ElementForm *form)
 	return 0;
 }
 
-int elements_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form)
+int elements_direct_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form,
+                          int *invert_at)
 {
 	memset(form, 0, sizeof *form);
 	form->inverted_port = -1;
 	form->rcond = 1;
+	*invert_at = -1;
 	if (e->kind == EL_SPRING)
 		return spring_model(e, sys, form);
 	int np = element_signal_ports(e), parent = -1;
@@ -189,10 +191,18 @@ int elements_model(const Element *e, const unsigned char *roles, pn_ss *sys, Ele
 		if (roles[k] == ROLE_ACC)
 			parent = k;
 	int direct_at = parent >= 0 ? parent : 0;
-	int status = e->kind == EL_APPENDAGE ? appendage_direct(e, sys) : rigid_direct(e, direct_at, sys);
-	if (status || parent >= 0)
+	if (parent < 0)
+		*invert_at = direct_at;   /* free-free: no port takes an acceleration */
+	return e->kind == EL_APPENDAGE ? appendage_direct(e, sys) : rigid_direct(e, direct_at, sys);
+}
+
+int elements_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form)
+{
+	int invert_at;
+	int status = elements_direct_model(e, roles, sys, form, &invert_at);
+	if (status || invert_at < 0)
 		return status;
-	return invert_port(sys, direct_at, form);   /* free-free: no port takes an acceleration */
+	return invert_port(sys, invert_at, form);
 }
 
 void elements_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names)

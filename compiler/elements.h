@@ -31,6 +31,12 @@ typedef struct {
  * *sys is created; returns a pn status (PN_ESINGULAR names a singular inversion). */
 int elements_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form);
 
+/* The direct model elements_model starts from (no channel inverted yet), and the port whose
+ * channel it then inverts (*invert_at, -1: none): for the linear-fractional representation
+ * (lfr.c), which inverts the channel itself after pulling the parameters out. */
+int elements_direct_model(const Element *e, const unsigned char *roles, pn_ss *sys, ElementForm *form,
+                          int *invert_at);
+
 /* Names of an element's states (arena), in the order elements_model puts them. */
 void elements_state_names(Arena *arena, const Element *e, const ElementForm *form, const char **names);
 

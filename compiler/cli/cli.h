@@ -59,6 +59,7 @@ int cli_modes(const Options *opt, Arena *arena, Diag *diag);
 int cli_sweep(const Options *opt, Arena *arena, Diag *diag);
 int cli_campbell(const Options *opt, Arena *arena, Diag *diag);
 int cli_export(const Options *opt, Arena *arena, Diag *diag);
+int cli_export_lfr(const Options *opt, Arena *arena, Diag *diag);   /* export --lfr */
 int cli_compare(const Options *opt, Arena *arena, Diag *diag);
 int cli_test(const Options *opt, Arena *arena, Diag *diag);     /* cli_test.c */
 /* A tolerance as typed (text NULL: fallback) into *out: 0, or -1 after a message naming

@@ -7,6 +7,7 @@
  *   --format json  {"generator", "source", "params", "nx", "nu", "ny", "A", "B", "C", "D"
  *                  (arrays of rows), "StateName", "InputName", "OutputName",
  *                  "inputs", "outputs" (the groups: name, offset, count)}
+ * --lfr writes the linear-fractional representation instead (cli_export_lfr.c).
  * --from IN keeps only the inputs of group IN, --to OUT only the outputs of OUT. Numbers are
  * printed with %.17g, which reads back to the same double. Parameter values are listed in
  * their declared units, with %.15g (that conversion is itself rounded). Every name and the
@@ -164,6 +165,8 @@ int cli_export(const Options *opt, Arena *arena, Diag *diag)
 		fprintf(stderr, "(portnet --help lists the commands and options)\n");
 		return EXIT_USAGE;
 	}
+	if (opt->lfr)
+		return cli_export_lfr(opt, arena, diag);
 	Netlist net;
 	Model m;
 	if (analysis_compile(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net, &m))

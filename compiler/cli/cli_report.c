@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "escape.h"
+#include "lfr.h"
 #include "resolve.h"
 #include "units.h"
 
@@ -210,9 +211,9 @@ static void json_list(FILE *fp, const char *key, const char *const *items, int n
 	fprintf(fp, "]%s\n", last ? "" : ",");
 }
 
-static void print_info_json(FILE *fp, const Model *m)
+static void print_info_json_body(FILE *fp, const Model *m)
 {
-	fprintf(fp, "{\n  \"nx\": %d, \"nu\": %d, \"ny\": %d,\n", m->sys.nx, m->sys.nu, m->sys.ny);
+	fprintf(fp, "  \"nx\": %d, \"nu\": %d, \"ny\": %d,\n", m->sys.nx, m->sys.nu, m->sys.ny);
 	json_list(fp, "states", m->state_names, m->sys.nx, 0);
 	json_list(fp, "inputs", m->input_names, m->sys.nu, 0);
 	json_list(fp, "outputs", m->output_names, m->sys.ny, 0);
@@ -238,6 +239,12 @@ static void print_wheel_axes(FILE *fp, const Netlist *net)
 		fprintf(fp, "  %s: e1 (%.6g, %.6g, %.6g), e2 (%.6g, %.6g, %.6g), spin (%.6g, %.6g, %.6g)\n", e->path, e->e1[0],
 		        e->e1[1], e->e1[2], e->e2[0], e->e2[1], e->e2[2], e->axis[0], e->axis[1], e->axis[2]);
 	}
+}
+
+static void print_info_json(FILE *fp, const Model *m)
+{
+	fprintf(fp, "{\n");
+	print_info_json_body(fp, m);
 }
 
 static void print_info_text(FILE *fp, const Model *m, const Netlist *net, const char *file)
@@ -275,22 +282,76 @@ static void print_info_text(FILE *fp, const Model *m, const Netlist *net, const 
 		fprintf(fp, "  %4d %s\n", i + 1, m->output_names[i]);
 }
 
+/* The block structure of the linear-fractional representation (docs/ROBUST.md). */
+static void print_lfr_text(FILE *fp, Arena *arena, const Netlist *net, const Lfr *l)
+{
+	fprintf(fp, "uncertain params: the linear-fractional representation (docs/ROBUST.md), delta in [-1, 1] each:\n");
+	fprintf(fp, "  %-14s %-10s %-34s %-14s %s\n", "param", "kind", "range", "nominal", "repetitions (as assembled -> reduced)");
+	for (int b = 0; b < l->n_blocks; b++) {
+		const LfrBlock *k = &l->blocks[b];
+		const Param *p = &net->params[k->param];
+		char buf[64];
+		const char *si = units_si_text(p->value.dim[0], buf, sizeof buf);
+		const char *unit = p->unit ? p->unit : si ? si : "";
+		fprintf(fp, "  %-14s %-10s %-34s %-14s %d -> %d\n", k->name, k->varying ? "varying" : "uncertain",
+		        arena_printf(arena, "[%.6g, %.6g]%s%s", k->lo / p->unit_scale, k->hi / p->unit_scale, *unit ? " " : "", unit),
+		        arena_printf(arena, "%.6g", k->nominal / p->unit_scale), k->rep_before, k->rep);
+	}
+	int before = 0;
+	for (int b = 0; b < l->n_blocks; b++)
+		before += l->blocks[b].rep_before;
+	fprintf(fp, "  Delta: %d channels (%d as assembled; reduction tolerance %.0e); M(s): %d states, %d + %d inputs, %d + %d outputs\n",
+	        l->nd, before, l->reduce_tol, l->sys.nx, l->nd, l->sys.nu - l->nd, l->nd, l->sys.ny - l->nd);
+}
+
+static void print_lfr_json(FILE *fp, const Lfr *l)
+{
+	fprintf(fp, "{\n  \"uncertain\": [");
+	for (int b = 0; b < l->n_blocks; b++) {
+		const LfrBlock *k = &l->blocks[b];
+		fprintf(fp, "%s\n    {\"name\": ", b ? "," : "");
+		escape_json(fp, k->name);
+		fprintf(fp, ", \"kind\": \"%s\", \"lo\": %.17g, \"hi\": %.17g, \"nominal\": %.17g, \"repetitions_assembled\": %d, "
+		        "\"repetitions\": %d}", k->varying ? "varying" : "uncertain", k->lo, k->hi, k->nominal, k->rep_before, k->rep);
+	}
+	fprintf(fp, "\n  ],\n  \"delta_channels\": %d,\n", l->nd);
+}
+
 int cli_info(const Options *opt, Arena *arena, Diag *diag)
 {
 	Model model = {0};
 	Netlist net;
-	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net) ||
-	    compile_netlist(arena, diag, &net, &model))
+	Lfr lfr = {0};
+	int uncertain = 0;
+	diag->uses_ranges = 1;   /* it prints them, and their representation */
+	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
+	if (net.n_uncertain) {
+		if (lfr_build(arena, diag, opt->file, opt->overrides, opt->n_overrides, &lfr))
+			return EXIT_MODEL;
+		model = lfr.model;
+		uncertain = 1;
+	} else if (compile_netlist(arena, diag, &net, &model)) {
+		return EXIT_MODEL;
+	}
 	OutFile out;
 	int status = outfile_open(&out, opt->output);
 	if (!status) {
-		if (opt->json)
+		if (opt->json && uncertain) {   /* the same object, with the uncertain params first */
+			print_lfr_json(out.fp, &lfr);
+			print_info_json_body(out.fp, &model);
+		} else if (opt->json) {
 			print_info_json(out.fp, &model);
-		else
+		} else {
 			print_info_text(out.fp, &model, &net, opt->file);
+			if (uncertain)
+				print_lfr_text(out.fp, arena, &net, &lfr);
+		}
 		status = outfile_commit(&out);
 	}
-	model_free(&model);
+	if (uncertain)
+		lfr_free(&lfr);
+	else
+		model_free(&model);
 	return status ? EXIT_MODEL : 0;
 }

@@ -25,7 +25,7 @@ enum {
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
 	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, OPT_DT, OPT_DISCRETE,
-	OPT_NOMINAL, N_OPTIONS
+	OPT_NOMINAL, OPT_LFR, N_OPTIONS
 };
 
 typedef struct {
@@ -87,6 +87,8 @@ static const OptionDef options[N_OPTIONS] = {
 	                  NULL, FIELD(discrete)},
 	[OPT_NOMINAL] = {"--nominal", NULL, "take every uncertain or varying param at its nominal value, "
 	                 "without the warning", NULL, FIELD(nominal)},
+	[OPT_LFR] = {"--lfr", NULL, "the linear-fractional representation of the uncertain params (docs/ROBUST.md)",
+	             NULL, FIELD(lfr)},
 };
 #undef FIELD
 
@@ -134,6 +136,7 @@ static const Command commands[] = {
 	{"export", cli_export, 1, "FILE", "the model as an Octave/MATLAB script or JSON",
 	 {{OPT_FORMAT, 1, "m|json", "an Octave/MATLAB script or JSON"},
 	  {OPT_FROM, 0, NULL, "keep only the input group IN"}, {OPT_TO, 0, NULL, "keep only the output group OUT"},
+	  {OPT_LFR, 0, NULL, NULL},
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, NULL}}},
 	{"compare", cli_compare, 2, "A.csv B.csv", "numeric comparison of two CSV files (a golden test)",
 	 {{OPT_RTOL, 0, NULL, NULL}, {OPT_ATOL, 0, NULL, NULL}, {OPT_KEY, 0, NULL, NULL}, {OPT_COLUMNS, 0, NULL, NULL}}},
