@@ -28,6 +28,13 @@
 #include "compile.h"
 #include "elements.h"
 
+/* memcpy of n bytes that may be 0 (an array of size 0 may be NULL: pn_ss, no overrides) */
+static void copy(void *dst, const void *src, size_t n)
+{
+	if (n)
+		memcpy(dst, src, n);
+}
+
 static const double element_rank_tol = 1e-13;   /* of an element's dS_i, relative to its largest σ */
 static const double reduce_rank_tol = 1e-11;    /* lfr_reduce.c's, relative to each block's largest σ */
 
@@ -149,7 +156,7 @@ static int resolve_at(Arena *arena, Diag *diag, const char *file, const ParamOve
                       const Netlist *net0, const double *values, Netlist *net)
 {
 	ParamOverride *all = arena_alloc(arena, sizeof *all * (size_t)(n_ov + net0->n_uncertain + 1));
-	memcpy(all, ov, sizeof *all * (size_t)n_ov);
+	copy(all, ov, sizeof *all * (size_t)n_ov);
 	for (int i = 0; i < net0->n_uncertain; i++) {
 		const Param *p = &net0->params[net0->uncertain[i]];
 		all[n_ov + i] = (ParamOverride){p->name, resolve_value_text(arena, p, values[i])};
@@ -248,12 +255,12 @@ static int augment(const pn_ss *s, const Factor *f, int n_blocks, int nd, pn_ss 
 	int status = pn_ss_create(out, nx, nu + nd, ny + nd);
 	if (status)
 		return status;
-	memcpy(out->A, s->A, sizeof(double) * (size_t)nx * nx);
-	memcpy(out->B, s->B, sizeof(double) * (size_t)nx * nu);
+	copy(out->A, s->A, sizeof(double) * (size_t)nx * nx);
+	copy(out->B, s->B, sizeof(double) * (size_t)nx * nu);
 	for (int j = 0; j < nx; j++)
-		memcpy(out->C + (size_t)j * (ny + nd), s->C + (size_t)j * ny, sizeof(double) * (size_t)ny);
+		copy(out->C + (size_t)j * (ny + nd), s->C + (size_t)j * ny, sizeof(double) * (size_t)ny);
 	for (int j = 0; j < nu; j++)
-		memcpy(out->D + (size_t)j * (ny + nd), s->D + (size_t)j * ny, sizeof(double) * (size_t)ny);
+		copy(out->D + (size_t)j * (ny + nd), s->D + (size_t)j * ny, sizeof(double) * (size_t)ny);
 	int ch = 0;
 	for (int b = 0; b < n_blocks; b++)
 		for (int k = 0; k < f[b].r; k++, ch++) {

@@ -68,6 +68,7 @@ int cli_tolerance(const char *text, const char *what, double fallback, double *o
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
+int cli_worst(const Options *opt, Arena *arena, Diag *diag);    /* cli_worst.c */
 /* The smallest RPE margin per axis of the pointing block a on model m (speed: the wheel
  * speed of the fixed normalisation, rad/s), found as `portnet pointing` finds it: margin,
  * its frequency (Hz) and PN_EXTREMUM_* (a band edge or inside). Returns 0, or -1 after a

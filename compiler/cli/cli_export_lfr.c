@@ -20,6 +20,13 @@
 #include "escape.h"
 #include "lfr.h"
 
+/* memcpy of n bytes that may be 0 (an array of size 0 may be NULL: pn_ss, no overrides) */
+static void copy(void *dst, const void *src, size_t n)
+{
+	if (n)
+		memcpy(dst, src, n);
+}
+
 typedef struct {
 	const Lfr *l;
 	pn_ss s;                 /* M with the selected external channels */
@@ -32,10 +39,10 @@ static int select_channels(Export *x)
 	int nd = x->l->nd, nu = nd + x->nin, ny = nd + x->nout;
 	if (pn_ss_create(&x->s, m->nx, nu, ny))
 		return -1;
-	memcpy(x->s.A, m->A, sizeof(double) * (size_t)m->nx * (size_t)m->nx);
+	copy(x->s.A, m->A, sizeof(double) * (size_t)m->nx * (size_t)m->nx);
 	for (int j = 0; j < nu; j++) {
 		int jj = j < nd ? j : nd + x->in0 + (j - nd);
-		memcpy(x->s.B + (size_t)j * m->nx, m->B + (size_t)jj * m->nx, sizeof(double) * (size_t)m->nx);
+		copy(x->s.B + (size_t)j * m->nx, m->B + (size_t)jj * m->nx, sizeof(double) * (size_t)m->nx);
 		for (int i = 0; i < ny; i++) {
 			int ii = i < nd ? i : nd + x->out0 + (i - nd);
 			x->s.D[(size_t)j * ny + i] = m->D[(size_t)jj * m->ny + ii];
