@@ -7,7 +7,9 @@
  * gain of the nominal model (sigma-max of the IN -> OUT block, or |G_IJ| with --channel);
  * lower is a gain attained in the box, at the param values P1 .. Pk (SI, netlist order) that
  * follow it: compiling the netlist with those values gives it back; upper is the certified
- * upper bound, empty while this build has no mu upper bound (and then stderr says so).
+ * upper bound of the runtime's mu kernel (pn_worst_gain_upper: D-G scalings checked by
+ * pn_worst_gain_certify, warm-started from the previous frequency), inf where it found no
+ * certificate (stderr counts them).
  *
  * The lower bound is a search on the cheap LFR evaluation: M(jw) once per frequency
  * (lfr_eval_m), then Fu(M, Delta) = M22 + M21 Delta (I - M11 Delta)^-1 M12 at each candidate
@@ -42,10 +44,18 @@ typedef struct {
 	double *work;
 	unsigned long long seed;
 	long evals, freqs;           /* Fu evaluations and M(jw) evaluations, for the report */
+	/* the certified upper bound (runtime mu kernel, pn_worst_gain_upper) */
+	int n_mu;                    /* blocks with a repetition */
+	pn_mu_block *mu;
+	double complex *msel;        /* M restricted to the delta channels and the block asked for */
+	pn_mu_cert cert;
+	int warm;                    /* cert holds the previous frequency's scalings */
+	long uncertified;            /* frequencies where no certificate was found (upper = inf) */
+	double *mu_work;
 } Worst;
 
 typedef struct {
-	double hz, nominal, lower;
+	double hz, nominal, lower, upper;   /* upper: certified; INFINITY when robust stability is not */
 	double *delta;               /* k values: where lower is attained */
 } Row;
 
@@ -162,6 +172,33 @@ static void search(Worst *w, const double *nominal_delta, const double *warm, do
 	free(x);
 }
 
+/* The certified upper bound at the current M(jw): the delta channels and the block asked for,
+ * as pn_worst_gain_upper takes them (interleaved, column-major, leading dimension nd + rows). */
+static int upper_bound(Worst *w, double *upper)
+{
+	const Lfr *l = w->l;
+	int nd = l->nd, ld = l->sys.ny, rows = nd + w->rows, cols = nd + w->cols;
+	for (int j = 0; j < cols; j++) {
+		int jj = j < nd ? j : nd + w->col0 + (j - nd);
+		for (int i = 0; i < rows; i++) {
+			int ii = i < nd ? i : nd + w->row0 + (i - nd);
+			w->msel[(size_t)j * rows + i] = w->m[(size_t)jj * ld + ii];
+		}
+	}
+	pn_mu_opts o = {0};
+	o.warm = w->warm;
+	double gamma;
+	int status = pn_worst_gain_upper(w->n_mu, w->mu, w->rows, w->cols, (const double *)w->msel, &o, &gamma, &w->cert,
+	                                 w->mu_work);
+	w->warm = !status && isfinite(gamma);
+	*upper = status ? INFINITY : gamma;
+	if (status == PN_ECERT || !isfinite(*upper)) {   /* no certificate: inf, the only bound proven */
+		w->uncertified++;
+		return 0;
+	}
+	return status;
+}
+
 static int at_frequency(Worst *w, double hz, const double *nominal_delta, const double *warm, Row *row)
 {
 	if (lfr_eval_m(w->l, 2 * PN_PI * hz, w->m))
@@ -170,6 +207,9 @@ static int at_frequency(Worst *w, double hz, const double *nominal_delta, const 
 	row->hz = hz;
 	row->nominal = gain(w, nominal_delta);
 	search(w, nominal_delta, warm, &row->lower, row->delta);
+	row->upper = row->lower;   /* no uncertain param: the gain is certain */
+	if (w->n_mu && upper_bound(w, &row->upper))
+		return -1;
 	return row->nominal < 0 || row->lower < 0 ? -1 : 0;
 }
 
@@ -200,7 +240,7 @@ static int refine_peak(Worst *w, const double *nominal_delta, const Row *peak, d
 			status = at_frequency(w, exp(c), nominal_delta, warm, &t);
 			gc = t.lower;
 			if (!status && t.lower > best.lower) {
-				best.hz = t.hz, best.nominal = t.nominal, best.lower = t.lower;
+				best.hz = t.hz, best.nominal = t.nominal, best.lower = t.lower, best.upper = t.upper;
 				memcpy(best.delta, t.delta, sizeof(double) * (size_t)w->k);
 			}
 		}
@@ -208,7 +248,7 @@ static int refine_peak(Worst *w, const double *nominal_delta, const Row *peak, d
 			status = at_frequency(w, exp(d), nominal_delta, warm, &t);
 			gd = t.lower;
 			if (!status && t.lower > best.lower) {
-				best.hz = t.hz, best.nominal = t.nominal, best.lower = t.lower;
+				best.hz = t.hz, best.nominal = t.nominal, best.lower = t.lower, best.upper = t.upper;
 				memcpy(best.delta, t.delta, sizeof(double) * (size_t)w->k);
 			}
 		}
@@ -252,11 +292,13 @@ static void write_rows(FILE *fp, const Lfr *l, const Row *rows, int n)
 	fputc('\n', fp);
 	for (int i = 0; i < n; i++) {
 		const Row *r = &rows[i];
-		/* with no uncertain param left, the gain is certain: upper = lower = nominal */
-		if (l->n_blocks)
-			fprintf(fp, "%.12e,%.12e,%.12e,", r->hz, r->nominal, r->lower);
+		/* upper: certified (inf where robust stability could not be); with no uncertain param
+		 * left, the gain is certain and upper = lower = nominal */
+		fprintf(fp, "%.12e,%.12e,%.12e,", r->hz, r->nominal, r->lower);
+		if (isfinite(r->upper))
+			fprintf(fp, "%.12e", r->upper);
 		else
-			fprintf(fp, "%.12e,%.12e,%.12e,%.12e", r->hz, r->nominal, r->lower, r->lower);
+			fprintf(fp, "inf");
 		for (int b = 0; b < l->n_blocks; b++)
 			fprintf(fp, ",%.17g", lfr_value(&l->blocks[b], r->delta[b]));
 		fputc('\n', fp);
@@ -317,6 +359,26 @@ static int refine(Worst *w, const double *nominal_delta, Row *rows, int n, int *
 	return 0;
 }
 
+/* The structure for the mu kernel: one repeated real block per param that kept a repetition. */
+static int mu_setup(Worst *w)
+{
+	const Lfr *l = w->l;
+	w->mu = malloc(sizeof *w->mu * (size_t)(l->n_blocks + 1));
+	if (!w->mu)
+		return -1;
+	for (int b = 0; b < l->n_blocks; b++)
+		if (l->blocks[b].rep)
+			w->mu[w->n_mu++] = (pn_mu_block){PN_MU_REAL, l->blocks[b].rep};
+	if (!w->n_mu)
+		return 0;
+	size_t n = (size_t)(l->nd + (w->rows > w->cols ? w->rows : w->cols));
+	w->msel = malloc(sizeof *w->msel * (size_t)(l->nd + w->rows) * (size_t)(l->nd + w->cols) + 1);
+	w->cert.D = malloc(sizeof(double) * 2 * n * n + 1);
+	w->cert.G = malloc(sizeof(double) * 2 * n * n + 1);
+	w->mu_work = malloc(sizeof(double) * pn_worst_work_size(w->n_mu, w->mu, w->rows, w->cols) + 1);
+	return !w->msel || !w->cert.D || !w->cert.G || !w->mu_work ? -1 : 0;
+}
+
 int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 {
 	if (!opt->from || !opt->to)
@@ -331,8 +393,14 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 	Lfr l;
 	if (lfr_build(arena, diag, opt->file, opt->overrides, opt->n_overrides, &l))
 		return EXIT_MODEL;
-	Worst w = {&l, l.n_blocks, 0, 0, 0, 0, NULL, NULL, NULL, NULL, 0x243f6a8885a308d3ull, 0, 0};
+	Worst w;
+	memset(&w, 0, sizeof w);
+	w.l = &l;
+	w.k = l.n_blocks;
+	w.seed = 0x243f6a8885a308d3ull;
 	int status = select_block(diag, opt, &l, &w);
+	if (!status && mu_setup(&w))
+		die("out of memory");
 	int k = l.n_blocks, cap = grid.n + WORST_PEAKS;
 	Row *rows = calloc((size_t)cap, sizeof *rows);
 	double *deltas = calloc((size_t)cap * (size_t)(k + 1), sizeof *deltas), *hz = malloc(sizeof *hz * (size_t)grid.n);
@@ -350,7 +418,8 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 	analysis_freq_grid_values(&grid, hz);
 	for (int i = 0; !status && i < grid.n; i++)
 		if (at_frequency(&w, hz[i], nominal_delta, i ? rows[i - 1].delta : NULL, &rows[i])) {
-			diag_error(diag, NULL, "worst: the model has a pole at %g Hz, or the box reaches one (I - M11 Delta singular)", hz[i]);
+			diag_error(diag, NULL, "worst: at %g Hz: a pole of the model, a point of the box where I - M11 Delta "
+			           "is singular, or the mu upper bound failed", hz[i]);
 			status = EXIT_MODEL;
 		}
 	int n = grid.n;
@@ -358,6 +427,10 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 		diag_error(diag, NULL, "worst: the refinement between grid frequencies met a pole");
 		status = EXIT_MODEL;
 	}
+	if (!status && w.uncertified)
+		fprintf(stderr, "portnet: note: worst: at %ld of %ld frequencies the mu upper bound found no certificate "
+		                "(robust stability not proven, or the D-G search failed): upper is inf there\n",
+		        w.uncertified, w.freqs);
 	if (!status) {
 		qsort(rows, (size_t)n, sizeof *rows, by_frequency);
 		OutFile out;
@@ -366,10 +439,7 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 			write_rows(out.fp, &l, rows, n);
 			status = outfile_commit(&out) ? EXIT_MODEL : 0;
 		}
-		if (!status && k)
-			fprintf(stderr, "portnet: note: worst: the upper column is empty: this build has no certified (mu) upper "
-			                "bound yet; lower is attained at the params printed (%ld frequencies, %ld evaluations "
-			                "of the LFR; docs/ROBUST.md)\n", w.freqs, w.evals);
+
 	}
 	free(rows);
 	free(deltas);
@@ -379,6 +449,11 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 	free(w.dc);
 	free(w.g);
 	free(w.work);
+	free(w.mu);
+	free(w.msel);
+	free(w.cert.D);
+	free(w.cert.G);
+	free(w.mu_work);
 	lfr_free(&l);
 	return status;
 }

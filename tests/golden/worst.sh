@@ -1,5 +1,6 @@
-# portnet worst (docs/ROBUST.md): the CSV contract, the lower bound against a closed form, and
-# the lower bound given back by compiling the netlist at the params it prints.
+# portnet worst (docs/ROBUST.md): the CSV contract, the bounds against a closed form (lower never
+# above it, the certified upper never below it, lower <= upper), and the lower bound given back
+# by compiling the netlist at the params it prints.
 # 1. tests/unit/data/lfr_msd.pn, channel x -> x: |acc.x / F.Fx| = w^2 / |k - m w^2 + j c w| with
 #    k in [640, 960] N/m, c in [0.2, 1] N*s/m, m in [1.8, 2.2] kg. Its maximum over the box at a
 #    given w is w / c_lo where k = m w^2 is reachable (w^2 in [640/2.2, 960/1.8]), else at the
@@ -15,7 +16,6 @@ msd=tests/unit/data/lfr_msd.pn
 "$PORTNET" worst $msd --from F --to acc --freq 0.5:10:24 --channel 1,1 -o "$dir/msd.csv" 2> "$dir/err" || fail "worst msd: $(cat "$dir/err")"
 [ "$(head -1 "$dir/msd.csv")" = "freq_hz,nominal,lower,upper,k,c,m1" ] || fail "header: $(head -1 "$dir/msd.csv")"
 [ "$(wc -l < "$dir/msd.csv")" -ge 25 ] || fail "expected 24 rows and the refined peaks"
-grep -q "the upper column is empty" "$dir/err" || fail "no note about the upper column: $(cat "$dir/err")"
 awk -F, 'function abs(x) { return x < 0 ? -x : x }
 	function g(w, k, c, m) { return w * w / sqrt((k - m * w * w)^2 + (c * w)^2) }
 	NR == 1 { next }
@@ -25,7 +25,8 @@ awk -F, 'function abs(x) { return x < 0 ? -x : x }
 	  if ($3 > exact * (1 + 1e-9)) { print "row " NR ": lower " $3 " above the maximum " exact; bad = 1 }
 	  if ($3 < exact * (1 - tol)) { print "row " NR ": lower " $3 " below the maximum " exact " by more than " tol; bad = 1 }
 	  if ($3 < $2 * (1 - 1e-12)) { print "row " NR ": lower below nominal"; bad = 1 }
-	  if ($4 != "") { print "row " NR ": upper not empty"; bad = 1 } }
+	  if ($4 != "inf" && $3 > $4 * (1 + 1e-12)) { print "row " NR ": lower " $3 " above the certified upper " $4; bad = 1 }
+	  if ($4 != "inf" && $4 < exact * (1 - 1e-9)) { print "row " NR ": upper " $4 " below the maximum " exact; bad = 1 } }
 	END { exit bad }' "$dir/msd.csv" || fail "msd against the closed form"
 # Recompile at each printed point (the first column of a 2-point sweep is exactly the start).
 back() {   # $1 csv, $2 netlist, $3 from, $4 to, $5 sweep option, $6 awk column, $7 units (one per param)
