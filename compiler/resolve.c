@@ -507,7 +507,9 @@ static const char *path_as_written(Resolver *r, const Path *p)
 /* free PART;  PART is an instance (all its elements) or an element. */
 static int resolve_free(Resolver *r, Scope *s, const Stmt *st)
 {
-	const Path *p = st->a;
+	const Path *p = scope_bind(r, s, st->a);
+	if (!p)
+		return -1;
 	FreePart part = {arena_printf(r->arena, "%s%s", s->prefix, path_as_written(r, p)), NULL, -1, st->loc};
 	for (int i = 0; i < p->n; i++) {
 		Symbol *sym = scope_find_local(s, p->names[i]);
