@@ -139,12 +139,16 @@ static int check_netlist(Arena *arena, Diag *diag, const Netlist *net)
 		           "supported by the linear-fractional representation", names_of(arena, net, net->geometry_dep));
 		return -1;
 	}
-	if (net->n_blocks || net->n_wires) {
-		diag_error(diag, &net->blocks[0].loc, "the linear-fractional representation of a netlist with control "
-		           "blocks is not implemented yet (docs/ROBUST.md)");
-		return -1;
-	}
 	int status = 0;
+	for (int b = 0; b < net->n_blocks; b++) {   /* lfr_signals.c closes the loop of certain blocks */
+		const SignalBlock *k = &net->blocks[b];
+		for (int f = 0; f < k->n_deps; f++) {
+			diag_error(diag, &k->deps[f].loc, "%s block '%s': '%s' depends on %s: the linear-fractional representation "
+			           "takes certain control blocks only (a controller designed on nominal values)",
+			           k->kind_name, k->path, k->deps[f].field, names_of(arena, net, k->deps[f].dep));
+			status = -1;
+		}
+	}
 	for (int e = 0; e < net->n_elements; e++)
 		status |= check_element(arena, diag, net, &net->elements[e]);
 	return status;
@@ -473,7 +477,8 @@ int lfr_build(Arena *arena, Diag *diag, const char *file, const ParamOverride *o
 	for (int e = 0; !status && e < ne; e++)
 		status = element_model(&b, e);
 	if (!status)
-		status = lfr_assemble(arena, diag, &b.mid, &b.c, b.els, lfr->nd, &lfr->sys);
+		status = b.mid.n_blocks || b.mid.n_wires ? lfr_signals_close(arena, diag, &b.mid, &b.c, b.els, lfr->nd, &lfr->sys)
+		                                         : lfr_assemble(arena, diag, &b.mid, &b.c, b.els, lfr->nd, &lfr->sys);
 	lfr->n_states_before = lfr->sys.nx;
 	lfr->reduce_tol = reduce_rank_tol;
 	if (!status && lfr_reduce(&lfr->sys, lfr->blocks, nb, &lfr->nd, reduce_rank_tol)) {

@@ -19,6 +19,13 @@ typedef struct {           /* one element's model in its causality form, with it
 int lfr_assemble(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, const LfrElement *els,
                  int nd, pn_ss *out);
 
+/* The same with control blocks (lfr_signals.c): the plant (every source and probe an input,
+ * an output or a wire touches) by lfr_assemble, stacked with the netlist's certain blocks and
+ * closed by its wires; out has inputs [w (nd); the model's inputs] and outputs [z (nd); the
+ * model's outputs]. Returns 0, or -1 after a diagnostic. */
+int lfr_signals_close(Arena *arena, Diag *diag, const Netlist *net, const Causality *c, const LfrElement *els,
+                      int nd, pn_ss *out);
+
 /* Removes, block by block, the directions of the delta channels that nothing feeds or that
  * nothing sees (lfr_reduce.c): sys is replaced, blocks' rep and offset and *nd updated.
  * tol: the rank tolerance, relative to the largest singular value of the block's columns or

@@ -166,6 +166,13 @@ static void test_box_rwa_isolator_on_spacecraft(void **state)
 	check_box("netlists/rwa_isolator_on_spacecraft_uncertain.pn", 0.1, 1000);
 }
 
+/* With the AOCS loop closed (lfr_signals.c): certain control blocks around the uncertain plant. */
+static void test_box_pointing_isolator(void **state)
+{
+	(void)state;
+	check_box("netlists/pointing_isolator_uncertain.pn", 0.01, 1000);
+}
+
 static void test_box_msd(void **state)
 {
 	(void)state;
@@ -213,6 +220,7 @@ int main(void)
 		cmocka_unit_test(test_box_parallel),
 		cmocka_unit_test(test_box_rwa_isolator),
 		cmocka_unit_test(test_box_rwa_isolator_on_spacecraft),
+		cmocka_unit_test(test_box_pointing_isolator),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
