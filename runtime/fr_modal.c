@@ -14,10 +14,12 @@
  * rest) has no modal path and the caller takes the Hessenberg one. */
 #include "fr_modal.h"
 
+#include "fr_error.h"
 #include "portnet.h"
 #include "storage.h"
 
 #include <complex.h>
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -31,7 +33,10 @@ struct FrModal {
 	double *D;            /* entries */
 	double *coef;         /* 4 * terms: this point's multipliers of Rr, Ri (see pni_fr_modal_eval) */
 	double *re, *im;      /* entries: this point's sum */
+	double *rmax;         /* terms: the largest modulus of the term's residue entries */
 	double kappa, hnorm;  /* |V|_1 |W|_1, |H|_1 */
+	double dmax;          /* the largest modulus of D's entries */
+	double eta;           /* the residues' measured relative accuracy (pni_fr_modal_calibrate) */
 };
 
 void pni_fr_modal_destroy(FrModal *m)
@@ -46,6 +51,7 @@ void pni_fr_modal_destroy(FrModal *m)
 	pni_storage_free(m->coef);
 	pni_storage_free(m->re);
 	pni_storage_free(m->im);
+	pni_storage_free(m->rmax);
 	pni_storage_free(m);
 }
 
@@ -111,7 +117,7 @@ static int eigen_decompose(Eigen *e, int n, const double *H)
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
-/* Term t's residue (C v_k)(w_k B) for eigenvalue k. */
+/* Term t's residue (C v_k)(w_k B) for eigenvalue k, and the size of its largest entry. */
 static void residue(FrModal *m, const Eigen *e, int k, int t, int nu, int ny, const double *B,
                     const double *C)
 {
@@ -127,6 +133,7 @@ static void residue(FrModal *m, const Eigen *e, int k, int t, int nu, int ny, co
 			size_t at = count(m->entries, t) + r + count(ny, c);
 			m->Rr[at] = creal(cv * wb);
 			m->Ri[at] = cimag(cv * wb);
+			m->rmax[t] = fmax(m->rmax[t], cabs(cv * wb));
 		}
 	}
 }
@@ -143,6 +150,7 @@ static int allocate(FrModal *m, int n, int entries)
 	m->coef = pni_storage_alloc(4 * (size_t)n, sizeof(double), &failed);
 	m->re = pni_storage_alloc((size_t)entries, sizeof(double), &failed);
 	m->im = pni_storage_alloc((size_t)entries, sizeof(double), &failed);
+	m->rmax = pni_storage_alloc((size_t)n, sizeof(double), &failed);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -172,6 +180,8 @@ int pni_fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, c
 	if (status == PN_OK) {
 		if (m->entries > 0)
 			memcpy(m->D, D, sizeof(double) * (size_t)m->entries);
+		for (int i = 0; i < m->entries; i++)
+			m->dmax = fmax(m->dmax, fabs(D[i]));
 		m->kappa = e.kappa;
 		m->hnorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', n, n, H, n);
 		*out = m;
@@ -203,6 +213,9 @@ int pni_fr_modal_copy(FrModal **out, const FrModal *src)
 	m->terms = src->terms;
 	m->kappa = src->kappa;
 	m->hnorm = src->hnorm;
+	m->eta = src->eta;
+	m->dmax = src->dmax;
+	copy_doubles(m->rmax, src->rmax, (size_t)src->terms);
 	copy_doubles(m->lr, src->lr, (size_t)src->terms);
 	copy_doubles(m->li, src->li, (size_t)src->terms);
 	copy_doubles(m->Rr, src->Rr, count(src->terms, src->entries));
@@ -248,10 +261,12 @@ static double inverse(double x, double y, double *re, double *im, int *squared)
 /* The multipliers of term t at jω, and the distance from jω to its nearer pole, squared
  * when *squared is set. Real λ: a R, so Re += ar Rr − ai Ri, Im += ai Rr + ar Ri. A pair:
  * a R + conj(b R), so Re += (ar + br) Rr − (ai + bi) Ri, Im += (ai − bi) Rr + (ar − br) Ri. */
-static double multipliers(double lr, double li, double omega, double *coef, int *squared)
+static double multipliers(double lr, double li, double omega, double *coef, int *squared,
+                          double *size)
 {
 	double ar, ai;
 	double d1 = inverse(-lr, omega - li, &ar, &ai, squared);   /* jω − λ */
+	*size = fabs(ar) + fabs(ai);   /* |a| within a factor √2, without a square root */
 	if (li == 0.0) {
 		coef[0] = ar;
 		coef[1] = -ai;
@@ -262,6 +277,7 @@ static double multipliers(double lr, double li, double omega, double *coef, int 
 	double br, bi;
 	int squared2;
 	double d2 = inverse(-lr, -omega - li, &br, &bi, &squared2);   /* −jω − λ */
+	*size += fabs(br) + fabs(bi);
 	coef[0] = ar + br;
 	coef[1] = -(ai + bi);
 	coef[2] = ai - bi;
@@ -284,17 +300,20 @@ static void accumulate(int entries, const double *coef, const double *restrict r
 	}
 }
 
-int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond)
+int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond, double *error)
 {
 	double near2 = INFINITY, near = INFINITY;   /* squared distances, and plain ones */
+	double scale = m->dmax;   /* Σ_t max|R_t| (|a_t| + |b_t|) + max|D|: what the sum cancels from */
 	for (int t = 0; t < m->terms; t++) {
 		int squared;
-		double d = multipliers(m->lr[t], m->li[t], omega, m->coef + 4 * t, &squared);
+		double size, d = multipliers(m->lr[t], m->li[t], omega, m->coef + 4 * t, &squared, &size);
 		if (squared)
 			near2 = d < near2 ? d : near2;
 		else
 			near = d < near ? d : near;
+		scale += m->rmax[t] * size;
 	}
+	*error = PNI_FR_ERROR_SAFETY * (m->eta + sqrt((double)m->terms) * DBL_EPSILON) * scale;
 	*rcond = fmin(sqrt(near2), near) / (m->kappa * (fabs(omega) + m->hnorm));
 	if (!(*rcond >= PN_FR_RCOND_TOL))
 		return PN_EPOLE;
@@ -314,4 +333,37 @@ int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond)
 		G[2 * e + 1] = m->im[e];
 	}
 	return PN_OK;
+}
+
+/* η = the largest defect of the residues' first two moments, Σ R_k and Σ λ_k R_k, against
+ * C0 B0 and C0 A0 B0 from the balanced model itself (every structural zero exact there),
+ * less the rounding of those products, relative to Σ |R_k| |λ_k|^j. The cancellation that
+ * makes G small (far above the modes, or between them) is exactly the one these moments
+ * express, so their defect measures how far the residues are from cancelling as they should. */
+void pni_fr_modal_calibrate(FrModal *m, int n, int nu, int ny, const double *A0,
+                            const double *B0, const double *C0)
+{
+	double worst = 0.0;
+	for (int j = 0; j <= 1; j++) {
+		double scale = 0.0;
+		for (int t = 0; t < m->terms; t++) {
+			double lam = hypot(m->lr[t], m->li[t]);
+			scale += (m->li[t] == 0.0 ? 1.0 : 2.0) * m->rmax[t] * (j ? lam : 1.0);
+		}
+		for (int c = 0; c < nu; c++)
+			for (int r = 0; r < ny; r++) {
+				double exact, size, sum = 0.0;
+				pni_fr_moment(n, ny, A0, B0, C0, j, r, c, &exact, &size);
+				size_t e = (size_t)r + count(ny, c);
+				for (int t = 0; t < m->terms; t++) {
+					double rr = m->Rr[count(m->entries, t) + e], ri = m->Ri[count(m->entries, t) + e];
+					double f = m->li[t] == 0.0 ? 1.0 : 2.0;
+					sum += j ? f * (m->lr[t] * rr - m->li[t] * ri) : f * rr;
+				}
+				double defect = fabs(sum - exact) - 4.0 * n * DBL_EPSILON * size;
+				if (scale > 0.0 && defect / scale > worst)
+					worst = defect / scale;
+			}
+	}
+	m->eta = worst;
 }

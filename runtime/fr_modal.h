@@ -19,8 +19,15 @@ int pni_fr_modal_copy(FrModal **out, const FrModal *src);
 
 /* G(jω) (2 ny nu doubles, interleaved) for omega != 0. *rcond receives the bound
  * min|jω − λ| / (κ (|ω| + |H|_1)) on the reciprocal condition of jωI − H; below
- * PN_FR_RCOND_TOL, or when the sum is not finite, PN_EPOLE and G untouched. Writes the
- * workspace inside m: one thread at a time. */
-int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond);
+ * PN_FR_RCOND_TOL, or when the sum is not finite, PN_EPOLE and G untouched. *error receives
+ * the estimated error of every entry (fr_error.h): PNI_FR_ERROR_SAFETY (η + sqrt(terms) ε)
+ * times Σ_k max|R_k| |1/(jω − λ_k)| + max|D|, the moduli the sum cancels from, with η from
+ * pni_fr_modal_calibrate (0 before it). Writes the workspace inside m: one thread at a time. */
+int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond, double *error);
+
+/* Measures η, the residues' accuracy, on the balanced model (A0, B0, C0; n x n, n x nu,
+ * ny x n) that H, B, C were reduced from: see fr_modal.c. */
+void pni_fr_modal_calibrate(FrModal *m, int n, int nu, int ny, const double *A0,
+                            const double *B0, const double *C0);
 
 #endif

@@ -8,11 +8,13 @@
  * every point:
  * a point on or numerically at a pole is refused with PN_EPOLE instead of producing inf/NaN.
  * When the eigenvector basis of H is well conditioned, pn_fr_eval sums the modes instead
- * (fr_modal.c), except at ω = 0.
+ * (fr_modal.c), except at ω = 0. Either fast result is kept only where its error estimate
+ * (fr_error.c) allows; elsewhere the point is solved on the direct path.
  * pn_fr_dense is the dense-LU oracle (zgetrf/zgecon/zgetrs of jωI − A) for the tests. */
 #include "portnet.h"
 
 #include "fr_direct.h"
+#include "fr_error.h"
 #include "fr_modal.h"
 #include "fr_sparse.h"
 #include "small_matrix.h"
@@ -47,6 +49,8 @@ struct pn_fr {
 	                           0: a workspace for the direct path only (pn_fr_create_path) */
 	FrSparse *sparse;       /* the direct path by sparse LU (fr_sparse.c), or NULL */
 	int sparse_pays;        /* the cost rule chose it for PN_FR_PATH_DIRECT */
+	double eta;             /* the Hessenberg form's measured accuracy (fr_error.h) */
+	long fallbacks;         /* points where PN_FR_PATH_AUTO took the direct path */
 };
 
 static int from_lapack(lapack_int info)
@@ -561,6 +565,7 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 			{fr->C0, src->C0, count(fr->ny, n)}};
 		fr->path = src->path;
 		fr->reduced = src->reduced;
+		fr->eta = src->eta;
 		for (int i = 0; i < 7; i++)
 			if (parts[i].n > 0)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
@@ -629,6 +634,11 @@ int pn_fr_create_path(pn_fr **out, const pn_ss *sys, int path)
 	if (status == PN_OK && fr->nx > 0 && fr->reduced)
 		status = pni_fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->D,
 		                         PN_FR_MODAL_KAPPA);
+	if (status == PN_OK && fr->modal)
+		pni_fr_modal_calibrate(fr->modal, fr->nx, fr->nu, fr->ny, fr->A0, fr->B0, fr->C0);
+	if (status == PN_OK && fr->nx > 0 && fr->reduced)
+		fr->eta = pni_fr_hessenberg_eta(fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->A0,
+		                                fr->B0, fr->C0);
 	if (status == PN_OK && fr->nx >= PNI_SPARSE_MIN_STATES && path != PN_FR_PATH_DENSE_LU)
 		status = make_sparse(fr);
 	if (status == PN_OK)
@@ -717,6 +727,36 @@ void pni_freqresp_sparse_stats(const pn_fr *fr, long *refactored, long *fresh)
 	pni_fr_sparse_counts(fr ? fr->sparse : NULL, refactored, fresh);
 }
 
+/* Whether a fast path's G (interleaved, as the user gets it) with this estimated error of
+ * every entry is accurate to PN_FR_FAST_RTOL in norm: |δG|_2 <= sqrt(ny nu) max|δG_ij| against
+ * max|G_ij| <= σ̄(G) (a part of an entry stands for its modulus within a factor √2). */
+static int fast_enough(const struct pn_fr *fr, const double *G, double error)
+{
+	size_t entries = count(fr->ny, fr->nu);
+	double largest = 0.0;
+	for (size_t e = 0; e < 2 * entries; e++)
+		largest = fabs(G[e]) > largest ? fabs(G[e]) : largest;
+	return error * sqrt((double)entries) <= PN_FR_FAST_RTOL * largest;
+}
+
+/* The direct path at one point of a PN_FR_PATH_AUTO workspace, which keeps its path. */
+static int fall_back(struct pn_fr *fr, double omega, double *G, double *rcond)
+{
+	fr->fallbacks++;
+	fr->path = PN_FR_PATH_DIRECT;
+	int dense = !sparse_now(fr);
+	int status = direct_eval(fr, omega, G, rcond);
+	fr->path = PN_FR_PATH_AUTO;
+	if (dense)   /* the Hessenberg solver expects zeros below the subdiagonal of Z */
+		memset(fr->Z, 0, sizeof(double complex) * count(fr->nx, fr->nx));
+	return status;
+}
+
+long pni_freqresp_fallbacks(const pn_fr *fr)
+{
+	return fr ? fr->fallbacks : 0;
+}
+
 int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 {
 	if (rcond)
@@ -728,7 +768,10 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 	if (direct_now(fr) && n > 0)
 		return direct_eval(fr, omega, G, rcond);
 	if (fr->path == PN_FR_PATH_AUTO && fr->modal && omega != 0.0) {   /* at DC the solve keeps exact static zeros */
-		int status = pni_fr_modal_eval(fr->modal, omega, G, &rc);
+		double error;
+		int status = pni_fr_modal_eval(fr->modal, omega, G, &rc, &error);
+		if (status == PN_OK && !fast_enough(fr, G, error))
+			return fall_back(fr, omega, G, rcond);
 		if (rcond)
 			*rcond = rc;
 		return status;
@@ -747,7 +790,11 @@ int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)
 	if (n > 0 && fr->nu > 0)
 		hess_solve(n, fr->Z, fr->mult, fr->swapped, fr->rpiv, fr->X, fr->nu);
 	output_map(n, fr->nu, fr->ny, fr->C, fr->X, fr->D, fr->G);
-	return response_to_user(fr->ny, fr->nu, fr->G, G);
+	int status = response_to_user(fr->ny, fr->nu, fr->G, G);
+	if (status == PN_OK && fr->path == PN_FR_PATH_AUTO && omega != 0.0 && n > 0
+	    && !fast_enough(fr, G, pni_fr_output_error(n, fr->nu, fr->ny, fr->C, fr->X, fr->D, fr->eta)))
+		return fall_back(fr, omega, G, rcond);
+	return status;
 }
 
 /* ---- the dense oracle ------------------------------------------------------------------ */

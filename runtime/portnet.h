@@ -261,13 +261,22 @@ int pn_fr_copy(pn_fr **fr, const pn_fr *src);
  * The direct path: complex LU with partial pivoting of j omega I - A in the model's own
  * coordinates (permuted and scaled by powers of two only), refined once, O(nx^3) per point
  * (as the dense oracle, but plain C and thread-safe). The Hessenberg and modal paths change
- * coordinates first, which is stable only in norm: an entry of G far below the largest, or
- * one that rolls off by cancellation (an angle driven by a force at high frequency), carries
- * an error near eps kappa max|G|, more than the entry itself on the pointing netlists at
- * 3 kHz. The direct path keeps every entry within 1e-8 of itself there; the sweeps take it
- * whenever single entries are returned (PN_SWEEP_RESPONSE, a channel's peak), the fast
- * paths for singular values, which are only defined in norm. */
+ * coordinates first, which is stable only in norm: an entry of G far below the largest
+ * carries an error near eps kappa max|G|, and where all of G rolls off by cancellation (an
+ * angle driven by a force at high frequency) the fast result alone can be off by more than
+ * G itself (a factor 8 on pointing.pn at 100 kHz). PN_FR_PATH_AUTO therefore checks every
+ * point (PN_FR_FAST_RTOL below) and takes the direct path where the fast one would not keep
+ * σ̄ to 1e-10; the sweeps take the direct path throughout whenever single entries are
+ * returned (PN_SWEEP_RESPONSE, a channel's peak). */
 #define PN_FR_MODAL_KAPPA 1e4
+/* On PN_FR_PATH_AUTO every point's fast result (modal or Hessenberg) comes with an estimate
+ * of its error, from the measured defect of the first two moments (C B, C A B) of the
+ * transformed model against the model itself, times the sum of the moduli the point's
+ * result cancels from. Where that estimate exceeds PN_FR_FAST_RTOL of the largest entry of G
+ * (times sqrt(ny nu), so that it bounds the relative error of σ̄ as well), pn_fr_eval takes
+ * the direct path at that point instead: so singular values too keep about 10 digits where G
+ * rolls off by cancellation (pointing.pn's angles above 100 Hz). */
+#define PN_FR_FAST_RTOL 1e-10
 /* The direct path's elimination is dense (fr_direct.c, O(nx^3) per point) or sparse (KLU,
  * fr_sparse.c: O(nnz(L + U)) per point, nnz(A) on the chains and appendage models); the
  * two give the same accuracy (the same coordinates, refinement and condition estimate).
@@ -306,7 +315,9 @@ int pn_fr_create_path(pn_fr **fr, const pn_ss *sys, int path);
  * Hessenberg path; the balanced A on the direct path; a lower bound from the eigenvalues on
  * the modal path (1 when nx = 0). When it is below
  * PN_FR_RCOND_TOL, or the result would not be finite, PN_EPOLE is returned and G is left
- * untouched: never an inf or NaN. */
+ * untouched: never an inf or NaN (one exception: where a fast result was refused as
+ * inaccurate and the direct path then finds the point on a pole, G holds that refused
+ * result; the status says not to use it). */
 int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond);
 
 /* The same G by a dense complex LU of j omega I - A (zgetrf, zgecon, zgetrs): O(nx^3) per

@@ -7,8 +7,10 @@
  * max |G_ij| at each point. The closed forms are compared with rtol 1e-12 (a few ulps of a
  * 4-state solve, with κ ~ 1e3 at the ζ = 0.005 resonance). Singular values: rtol 1e-14. */
 #include "assert_close.h"
+#include "fr_error.h"
 #include "portnet.h"
 
+#include <complex.h>
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -448,6 +450,90 @@ static void test_mass_spring_damper_closed_form(void **state)
 	pn_ss_destroy(&sys);
 }
 
+/* A chain of NCHAIN masses on springs and dampers, force on the first, position of the last:
+ * G falls as 1/ω^(2 NCHAIN) far above the modes, so a fast path that sums modes or works in
+ * Hessenberg coordinates cancels terms 1e20 times larger than G there. The reference is a
+ * second algorithm: the tridiagonal dynamic stiffness K + jω C − ω² M solved by elimination
+ * without pivoting, diagonally dominant far above the modes, so accurate entry by entry.
+ * grounded = 0 leaves the chain free (a double eigenvalue at 0: no modal path, the
+ * Hessenberg one runs). Masses and stiffnesses spread over 1e4, as a wheel's bearing sits
+ * on a spacecraft. */
+#define NCHAIN 4
+static const double chain_m[NCHAIN] = {2.0, 0.5, 30.0, 1.0};
+static const double chain_k[NCHAIN] = {4e5, 2e3, 8e6, 5e4};   /* k[0] to ground (if grounded), k[i] between i−1 and i */
+static const double chain_c[NCHAIN] = {40.0, 0.2, 80.0, 5.0};
+
+static void chain_system(pn_ss *sys, int grounded)
+{
+	int n = 2 * NCHAIN;
+	assert_int_equal(pn_ss_create(sys, n, 1, 1), PN_OK);
+	for (int i = 0; i < NCHAIN; i++) {
+		AT(sys->A, n, i, NCHAIN + i) = 1.0;
+		for (int side = 0; side < 2; side++) {   /* the spring below i (side 0) and above it */
+			int link = side == 0 ? i : i + 1, other = side == 0 ? i - 1 : i + 1;
+			if (link >= NCHAIN || (link == 0 && !grounded))
+				continue;
+			double k = chain_k[link] / chain_m[i], c = chain_c[link] / chain_m[i];
+			AT(sys->A, n, NCHAIN + i, i) -= k;
+			AT(sys->A, n, NCHAIN + i, NCHAIN + i) -= c;
+			if (other >= 0 && other < NCHAIN) {
+				AT(sys->A, n, NCHAIN + i, other) += k;
+				AT(sys->A, n, NCHAIN + i, NCHAIN + other) += c;
+			}
+		}
+	}
+	sys->B[NCHAIN] = 1.0 / chain_m[0];
+	sys->C[NCHAIN - 1] = 1.0;
+}
+
+/* x_last / F_first from (K + jω C − ω² M) x = e_1 F. */
+static double complex chain_reference(double omega, int grounded)
+{
+	double complex diag[NCHAIN], off[NCHAIN], rhs[NCHAIN];
+	for (int i = 0; i < NCHAIN; i++) {
+		diag[i] = -omega * omega * chain_m[i];
+		rhs[i] = i == 0 ? 1.0 : 0.0;
+		for (int link = i; link <= i + 1; link++)
+			if (link < NCHAIN && (link > 0 || grounded))
+				diag[i] += chain_k[link] + I * omega * chain_c[link];
+		off[i] = i + 1 < NCHAIN ? -(chain_k[i + 1] + I * omega * chain_c[i + 1]) : 0.0;
+	}
+	for (int i = 1; i < NCHAIN; i++) {   /* forward elimination, then the last unknown */
+		double complex f = off[i - 1] / diag[i - 1];
+		diag[i] -= f * off[i - 1];
+		rhs[i] -= f * rhs[i - 1];
+	}
+	return rhs[NCHAIN - 1] / diag[NCHAIN - 1];
+}
+
+/* From a tenth of the lowest mode to 1e4 times the highest (the chain's modes lie between
+ * 0.8 Hz and 90 Hz; G spans 1e-7 to 1e-43 m/N): σ̄ = |G| within 1e-9 on the path AUTO
+ * takes, modal (grounded) or Hessenberg (free), where before the fast result alone was off
+ * by a factor 1e3 at 10 kHz. The Hessenberg path set explicitly keeps its fast result. */
+static void test_roll_off_keeps_its_digits(void **state)
+{
+	(void)state;
+	for (int grounded = 1; grounded >= 0; grounded--) {
+		pn_ss sys;
+		pn_fr *fr;
+		chain_system(&sys, grounded);
+		assert_int_equal(pn_fr_create(&fr, &sys), PN_OK);
+		assert_int_equal(pn_fr_get_path(fr), grounded ? PN_FR_PATH_MODAL : PN_FR_PATH_HESSENBERG);
+		for (int p = 0; p <= 60; p++) {
+			double hz = 0.05 * pow(10.0, p / 10.0), w = two_pi * hz, G[2], sv;
+			double complex ref = chain_reference(w, grounded);
+			assert_int_equal(pn_fr_eval(fr, w, G, NULL), PN_OK);
+			assert_int_equal(pn_sigma(1, 1, G, &sv), PN_OK);
+			assert_close(sv, cabs(ref), 1e-9, 0.0);
+			assert_close(G[0], creal(ref), 0.0, 1e-9 * cabs(ref));
+			assert_close(G[1], cimag(ref), 0.0, 1e-9 * cabs(ref));
+		}
+		assert_true(pni_freqresp_fallbacks(fr) > 0);
+		pn_fr_destroy(fr);
+		pn_ss_destroy(&sys);
+	}
+}
+
 /* G must stay as it was when the point is refused. */
 static void assert_pole(pn_fr *fr, const pn_ss *sys, double omega)
 {
@@ -635,6 +721,7 @@ int main(void)
 		cmocka_unit_test(test_defective_takes_hessenberg),
 		cmocka_unit_test(test_balancing_permutation_matches_dense),
 		cmocka_unit_test(test_mass_spring_damper_closed_form),
+		cmocka_unit_test(test_roll_off_keeps_its_digits),
 		cmocka_unit_test(test_pole_hit_exactly),
 		cmocka_unit_test(test_rigid_mode_at_zero_frequency),
 		cmocka_unit_test(test_sigma_of_diagonal_system),
