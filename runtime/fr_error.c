@@ -8,41 +8,48 @@
 #include <math.h>
 
 void pni_fr_moment(int n, int ny, const double *A, const double *B, const double *C, int j,
-                   int r, int c, double *value, double *size)
+                   int c, double *x, double *ax, double *value, double *size)
 {
-	*value = 0.0;
-	*size = 0.0;
+	const double *b = B + count(n, c);
 	for (int i = 0; i < n; i++) {
-		double x = B[i + count(n, c)], ax = fabs(x);
-		if (j == 1) {
-			x = 0.0;
-			ax = 0.0;
-			for (int l = 0; l < n; l++) {
-				double term = A[i + count(n, l)] * B[l + count(n, c)];
-				x += term;
-				ax += fabs(term);
-			}
+		x[i] = j == 1 ? 0.0 : b[i];
+		ax[i] = fabs(x[i]);
+	}
+	for (int l = 0; j == 1 && l < n; l++)   /* A b column by column, and |A| |b| */
+		for (int i = 0; i < n; i++) {
+			double term = A[i + count(n, l)] * b[l];
+			x[i] += term;
+			ax[i] += fabs(term);
 		}
-		*value += C[r + count(ny, i)] * x;
-		*size += fabs(C[r + count(ny, i)]) * ax;
+	for (int r = 0; r < ny; r++) {
+		value[r] = 0.0;
+		size[r] = 0.0;
+		for (int i = 0; i < n; i++) {
+			value[r] += C[r + count(ny, i)] * x[i];
+			size[r] += fabs(C[r + count(ny, i)]) * ax[i];
+		}
 	}
 }
 
 double pni_fr_hessenberg_eta(int n, int nu, int ny, const double *H, const double *B,
                              const double *C, const double *A0, const double *B0,
-                             const double *C0)
+                             const double *C0, double *work)
 {
+	double *x = work, *ax = work + n;
+	double *reduced = work + 2 * (size_t)n, *size = reduced + ny;
+	double *exact = size + ny, *exact_size = exact + ny;
 	double worst = 0.0;
 	for (int j = 0; j <= 1; j++)
-		for (int c = 0; c < nu; c++)
+		for (int c = 0; c < nu; c++) {
+			pni_fr_moment(n, ny, H, B, C, j, c, x, ax, reduced, size);
+			pni_fr_moment(n, ny, A0, B0, C0, j, c, x, ax, exact, exact_size);
 			for (int r = 0; r < ny; r++) {
-				double reduced, size, exact, exact_size;
-				pni_fr_moment(n, ny, H, B, C, j, r, c, &reduced, &size);
-				pni_fr_moment(n, ny, A0, B0, C0, j, r, c, &exact, &exact_size);
-				double defect = fabs(reduced - exact) - 4.0 * n * DBL_EPSILON * (size + exact_size);
-				if (size > 0.0 && defect / size > worst)
-					worst = defect / size;
+				double defect = fabs(reduced[r] - exact[r])
+				                - 4.0 * n * DBL_EPSILON * (size[r] + exact_size[r]);
+				if (size[r] > 0.0 && defect / size[r] > worst)
+					worst = defect / size[r];
 			}
+		}
 	return worst;
 }
 

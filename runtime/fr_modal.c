@@ -117,23 +117,26 @@ static int eigen_decompose(Eigen *e, int n, const double *H)
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
-/* Term t's residue (C v_k)(w_k B) for eigenvalue k, and the size of its largest entry. */
+/* Term t's residue (C v_k)(w_k B) for eigenvalue k, and the size of its largest entry;
+ * cv holds ny complex numbers of workspace (C v_k, computed once for every input). */
 static void residue(FrModal *m, const Eigen *e, int k, int t, int nu, int ny, const double *B,
-                    const double *C)
+                    const double *C, double complex *cv)
 {
 	int n = e->n;
+	for (int r = 0; r < ny; r++) {
+		cv[r] = 0.0;
+		for (int i = 0; i < n; i++)
+			cv[r] += C[r + count(ny, i)] * e->V[i + count(n, k)];
+	}
 	for (int c = 0; c < nu; c++) {
 		double complex wb = 0.0;
 		for (int i = 0; i < n; i++)
 			wb += e->W[k + count(n, i)] * B[i + count(n, c)];
 		for (int r = 0; r < ny; r++) {
-			double complex cv = 0.0;
-			for (int i = 0; i < n; i++)
-				cv += C[r + count(ny, i)] * e->V[i + count(n, k)];
 			size_t at = count(m->entries, t) + r + count(ny, c);
-			m->Rr[at] = creal(cv * wb);
-			m->Ri[at] = cimag(cv * wb);
-			m->rmax[t] = fmax(m->rmax[t], cabs(cv * wb));
+			m->Rr[at] = creal(cv[r] * wb);
+			m->Ri[at] = cimag(cv[r] * wb);
+			m->rmax[t] = fmax(m->rmax[t], cabs(cv[r] * wb));
 		}
 	}
 }
@@ -169,14 +172,18 @@ int pni_fr_modal_create(FrModal **out, int n, int nu, int ny, const double *H, c
 	int failed = 0;
 	FrModal *m = pni_storage_alloc(1, sizeof *m, &failed);
 	status = m ? allocate(m, n, ny * nu) : PN_ENOMEM;
+	double complex *cv = pni_storage_alloc((size_t)ny, sizeof(double complex), &failed);
+	if (failed)
+		status = PN_ENOMEM;
 	for (int k = 0; status == PN_OK && k < n; k++) {
 		if (e.wi[k] < 0.0)
 			continue;   /* the lower member of a pair: its conjugate term carries it */
 		m->lr[m->terms] = e.wr[k];
 		m->li[m->terms] = e.wi[k];
-		residue(m, &e, k, m->terms, nu, ny, B, C);
+		residue(m, &e, k, m->terms, nu, ny, B, C, cv);
 		m->terms++;
 	}
+	pni_storage_free(cv);
 	if (status == PN_OK) {
 		if (m->entries > 0)
 			memcpy(m->D, D, sizeof(double) * (size_t)m->entries);
@@ -341,8 +348,9 @@ int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond, double
  * makes G small (far above the modes, or between them) is exactly the one these moments
  * express, so their defect measures how far the residues are from cancelling as they should. */
 void pni_fr_modal_calibrate(FrModal *m, int n, int nu, int ny, const double *A0,
-                            const double *B0, const double *C0)
+                            const double *B0, const double *C0, double *work)
 {
+	double *x = work, *ax = work + n, *exact = work + 2 * (size_t)n, *size = exact + ny;
 	double worst = 0.0;
 	for (int j = 0; j <= 1; j++) {
 		double scale = 0.0;
@@ -350,20 +358,21 @@ void pni_fr_modal_calibrate(FrModal *m, int n, int nu, int ny, const double *A0,
 			double lam = hypot(m->lr[t], m->li[t]);
 			scale += (m->li[t] == 0.0 ? 1.0 : 2.0) * m->rmax[t] * (j ? lam : 1.0);
 		}
-		for (int c = 0; c < nu; c++)
+		for (int c = 0; c < nu; c++) {
+			pni_fr_moment(n, ny, A0, B0, C0, j, c, x, ax, exact, size);
 			for (int r = 0; r < ny; r++) {
-				double exact, size, sum = 0.0;
-				pni_fr_moment(n, ny, A0, B0, C0, j, r, c, &exact, &size);
+				double sum = 0.0;
 				size_t e = (size_t)r + count(ny, c);
 				for (int t = 0; t < m->terms; t++) {
 					double rr = m->Rr[count(m->entries, t) + e], ri = m->Ri[count(m->entries, t) + e];
 					double f = m->li[t] == 0.0 ? 1.0 : 2.0;
 					sum += j ? f * (m->lr[t] * rr - m->li[t] * ri) : f * rr;
 				}
-				double defect = fabs(sum - exact) - 4.0 * n * DBL_EPSILON * size;
+				double defect = fabs(sum - exact[r]) - 4.0 * n * DBL_EPSILON * size[r];
 				if (scale > 0.0 && defect / scale > worst)
 					worst = defect / scale;
 			}
+		}
 	}
 	m->eta = worst;
 }

@@ -26,8 +26,9 @@ int pni_fr_modal_copy(FrModal **out, const FrModal *src);
 int pni_fr_modal_eval(FrModal *m, double omega, double *G, double *rcond, double *error);
 
 /* Measures η, the residues' accuracy, on the balanced model (A0, B0, C0; n x n, n x nu,
- * ny x n) that H, B, C were reduced from: see fr_modal.c. */
+ * ny x n) that H, B, C were reduced from: see fr_modal.c. work holds PNI_FR_ETA_WORK(n, ny)
+ * doubles (fr_error.h). */
 void pni_fr_modal_calibrate(FrModal *m, int n, int nu, int ny, const double *A0,
-                            const double *B0, const double *C0);
+                            const double *B0, const double *C0, double *work);
 
 #endif

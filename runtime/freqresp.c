@@ -612,6 +612,21 @@ int pn_fr_get_path(const pn_fr *fr)
 	return fr->path;
 }
 
+/* The fast paths' measured accuracy (fr_error.h): η of the Hessenberg form and of the modes. */
+static int calibrate(struct pn_fr *fr)
+{
+	int failed = 0;
+	double *work = pni_storage_alloc(PNI_FR_ETA_WORK(fr->nx, fr->ny), sizeof(double), &failed);
+	if (failed)
+		return PN_ENOMEM;
+	fr->eta = pni_fr_hessenberg_eta(fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->A0, fr->B0,
+	                                fr->C0, work);
+	if (fr->modal)
+		pni_fr_modal_calibrate(fr->modal, fr->nx, fr->nu, fr->ny, fr->A0, fr->B0, fr->C0, work);
+	pni_storage_free(work);
+	return PN_OK;
+}
+
 int pn_fr_create_path(pn_fr **out, const pn_ss *sys, int path)
 {
 	if (out == NULL)
@@ -634,11 +649,8 @@ int pn_fr_create_path(pn_fr **out, const pn_ss *sys, int path)
 	if (status == PN_OK && fr->nx > 0 && fr->reduced)
 		status = pni_fr_modal_create(&fr->modal, fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->D,
 		                         PN_FR_MODAL_KAPPA);
-	if (status == PN_OK && fr->modal)
-		pni_fr_modal_calibrate(fr->modal, fr->nx, fr->nu, fr->ny, fr->A0, fr->B0, fr->C0);
 	if (status == PN_OK && fr->nx > 0 && fr->reduced)
-		fr->eta = pni_fr_hessenberg_eta(fr->nx, fr->nu, fr->ny, fr->H, fr->B, fr->C, fr->A0,
-		                                fr->B0, fr->C0);
+		status = calibrate(fr);
 	if (status == PN_OK && fr->nx >= PNI_SPARSE_MIN_STATES && path != PN_FR_PATH_DENSE_LU)
 		status = make_sparse(fr);
 	if (status == PN_OK)
