@@ -17,41 +17,13 @@
 
 #include "analysis.h"
 #include "escape.h"
+#include "export_write.h"
 #include "resolve.h"
 
 typedef struct {
 	const char *const *names;
 	int offset, count;
 } NameRange;
-
-static void m_matrix(FILE *fp, const char *name, const double *M, int rows, int cols)
-{
-	if (rows == 0 || cols == 0) {
-		fprintf(fp, "%s = zeros(%d, %d);\n", name, rows, cols);
-		return;
-	}
-	fprintf(fp, "%s = [\n", name);
-	for (int i = 0; i < rows; i++) {
-		for (int j = 0; j < cols; j++)
-			fprintf(fp, "%s%.17g", j ? " " : "  ", M[(size_t)j * rows + i]);
-		fprintf(fp, "\n");
-	}
-	fprintf(fp, "];\n");
-}
-
-static void m_names(FILE *fp, const char *name, NameRange r)
-{
-	if (r.count == 0) {
-		fprintf(fp, "%s = cell(0, 1);\n", name);
-		return;
-	}
-	fprintf(fp, "%s = {", name);
-	for (int i = 0; i < r.count; i++) {
-		fprintf(fp, "%s", i ? "; " : "");
-		escape_octave(fp, r.names[r.offset + i]);
-	}
-	fprintf(fp, "};\n");
-}
 
 static const char *param_text(Arena *arena, const Param *p)
 {
@@ -78,35 +50,13 @@ static void write_m(FILE *fp, Arena *arena, const char *file, const Netlist *net
 	}
 	fprintf(fp, "%% %d states, %d inputs, %d outputs, SI units. Build the model with\n", s->nx, s->nu, s->ny);
 	fprintf(fp, "%%   sys = ss(A, B, C, D, 'StateName', StateName, 'InputName', InputName, 'OutputName', OutputName);\n");
-	m_matrix(fp, "A", s->A, s->nx, s->nx);
-	m_matrix(fp, "B", s->B, s->nx, s->nu);
-	m_matrix(fp, "C", s->C, s->ny, s->nx);
-	m_matrix(fp, "D", s->D, s->ny, s->nu);
-	m_names(fp, "StateName", states);
-	m_names(fp, "InputName", in);
-	m_names(fp, "OutputName", out);
-}
-
-static void json_matrix(FILE *fp, const char *name, const double *M, int rows, int cols)
-{
-	fprintf(fp, "  \"%s\": [", name);
-	for (int i = 0; i < rows; i++) {
-		fprintf(fp, "%s\n    [", i ? "," : "");
-		for (int j = 0; j < cols; j++)
-			fprintf(fp, "%s%.17g", j ? ", " : "", M[(size_t)j * rows + i]);
-		fprintf(fp, "]");
-	}
-	fprintf(fp, "%s],\n", rows ? "\n  " : "");
-}
-
-static void json_names(FILE *fp, const char *name, NameRange r)
-{
-	fprintf(fp, "  \"%s\": [", name);
-	for (int i = 0; i < r.count; i++) {
-		fprintf(fp, "%s", i ? ", " : "");
-		escape_json(fp, r.names[r.offset + i]);
-	}
-	fprintf(fp, "],\n");
+	export_m_matrix(fp, "A", s->A, s->nx, s->nx);
+	export_m_matrix(fp, "B", s->B, s->nx, s->nu);
+	export_m_matrix(fp, "C", s->C, s->ny, s->nx);
+	export_m_matrix(fp, "D", s->D, s->ny, s->nu);
+	export_m_names(fp, "StateName", states.names, states.offset, states.count);
+	export_m_names(fp, "InputName", in.names, in.offset, in.count);
+	export_m_names(fp, "OutputName", out.names, out.offset, out.count);
 }
 
 /* The groups that survive the selection, with offsets in the exported vectors. */
@@ -145,13 +95,13 @@ static void write_json(FILE *fp, Arena *arena, const char *file, const Netlist *
 		first = 0;
 	}
 	fprintf(fp, "],\n  \"nx\": %d,\n  \"nu\": %d,\n  \"ny\": %d,\n", s->nx, s->nu, s->ny);
-	json_matrix(fp, "A", s->A, s->nx, s->nx);
-	json_matrix(fp, "B", s->B, s->nx, s->nu);
-	json_matrix(fp, "C", s->C, s->ny, s->nx);
-	json_matrix(fp, "D", s->D, s->ny, s->nu);
-	json_names(fp, "StateName", states);
-	json_names(fp, "InputName", in);
-	json_names(fp, "OutputName", out);
+	export_json_matrix(fp, "A", s->A, s->nx, s->nx);
+	export_json_matrix(fp, "B", s->B, s->nx, s->nu);
+	export_json_matrix(fp, "C", s->C, s->ny, s->nx);
+	export_json_matrix(fp, "D", s->D, s->ny, s->nu);
+	export_json_names(fp, "StateName", states.names, states.offset, states.count);
+	export_json_names(fp, "InputName", in.names, in.offset, in.count);
+	export_json_names(fp, "OutputName", out.names, out.offset, out.count);
 	json_groups(fp, "inputs", m->inputs, m->n_inputs, from, 0);
 	json_groups(fp, "outputs", m->outputs, m->n_outputs, to, 1);
 	fprintf(fp, "}\n");

@@ -18,6 +18,7 @@
 
 #include "analysis.h"
 #include "escape.h"
+#include "export_write.h"
 #include "lfr.h"
 
 /* memcpy of n bytes that may be 0 (an array of size 0 may be NULL: pn_ss, no overrides) */
@@ -56,31 +57,6 @@ static int select_channels(Export *x)
 	return 0;
 }
 
-static void m_matrix(FILE *fp, const char *name, const double *M, int rows, int cols)
-{
-	if (rows == 0 || cols == 0) {
-		fprintf(fp, "%s = zeros(%d, %d);\n", name, rows, cols);
-		return;
-	}
-	fprintf(fp, "%s = [\n", name);
-	for (int i = 0; i < rows; i++) {
-		for (int j = 0; j < cols; j++)
-			fprintf(fp, "%s%.17g", j ? " " : "  ", M[(size_t)j * rows + i]);
-		fprintf(fp, "\n");
-	}
-	fprintf(fp, "];\n");
-}
-
-static void m_names(FILE *fp, const char *name, const char *const *names, int offset, int count)
-{
-	fprintf(fp, "%s = {", name);
-	for (int i = 0; i < count; i++) {
-		fprintf(fp, "%s", i ? "; " : "");
-		escape_octave(fp, names[offset + i]);
-	}
-	fprintf(fp, "}%s;\n", count ? "" : "'");
-}
-
 static void write_m(FILE *fp, const char *file, const Export *x)
 {
 	const Lfr *l = x->l;
@@ -91,10 +67,10 @@ static void write_m(FILE *fp, const char *file, const Export *x)
 	            "%% [z (nd); y], closed by w = Delta z, Delta = blkdiag(delta_1 eye(rep_1), ...), delta_i in [-1, 1],\n"
 	            "%% param_i = mid_i + half_i delta_i (SI). Fu(M, Delta) is the model compiled at those values.\n");
 	fprintf(fp, "nd = %d;\n", l->nd);
-	m_matrix(fp, "A", x->s.A, x->s.nx, x->s.nx);
-	m_matrix(fp, "B", x->s.B, x->s.nx, x->s.nu);
-	m_matrix(fp, "C", x->s.C, x->s.ny, x->s.nx);
-	m_matrix(fp, "D", x->s.D, x->s.ny, x->s.nu);
+	export_m_matrix(fp, "A", x->s.A, x->s.nx, x->s.nx);
+	export_m_matrix(fp, "B", x->s.B, x->s.nx, x->s.nu);
+	export_m_matrix(fp, "C", x->s.C, x->s.ny, x->s.nx);
+	export_m_matrix(fp, "D", x->s.D, x->s.ny, x->s.nu);
 	fprintf(fp, "Blocks = struct('name', {}, 'kind', {}, 'nominal', {}, 'lo', {}, 'hi', {}, 'mid', {}, 'half', {}, "
 	            "'rep', {}, 'offset', {});\n");
 	for (int b = 0; b < l->n_blocks; b++) {
@@ -106,8 +82,8 @@ static void write_m(FILE *fp, const char *file, const Export *x)
 		fprintf(fp, "Blocks(%d).mid = %.17g; Blocks(%d).half = %.17g; Blocks(%d).rep = %d; Blocks(%d).offset = %d;\n",
 		        b + 1, k->mid, b + 1, k->half, b + 1, k->rep, b + 1, k->offset);
 	}
-	m_names(fp, "InputName", l->model.input_names, x->in0, x->nin);
-	m_names(fp, "OutputName", l->model.output_names, x->out0, x->nout);
+	export_m_names(fp, "InputName", l->model.input_names, x->in0, x->nin);
+	export_m_names(fp, "OutputName", l->model.output_names, x->out0, x->nout);
 	fprintf(fp,
 	        "if exist('OCTAVE_VERSION', 'builtin')\n"
 	        "  pkg load control;\n"
@@ -139,28 +115,6 @@ static void write_m(FILE *fp, const char *file, const Export *x)
 	        "end\n");
 }
 
-static void json_matrix(FILE *fp, const char *name, const double *M, int rows, int cols)
-{
-	fprintf(fp, "  \"%s\": [", name);
-	for (int i = 0; i < rows; i++) {
-		fprintf(fp, "%s\n    [", i ? "," : "");
-		for (int j = 0; j < cols; j++)
-			fprintf(fp, "%s%.17g", j ? ", " : "", M[(size_t)j * rows + i]);
-		fprintf(fp, "]");
-	}
-	fprintf(fp, "%s],\n", rows ? "\n  " : "");
-}
-
-static void json_names(FILE *fp, const char *name, const char *const *names, int offset, int count)
-{
-	fprintf(fp, "  \"%s\": [", name);
-	for (int i = 0; i < count; i++) {
-		fprintf(fp, "%s", i ? ", " : "");
-		escape_json(fp, names[offset + i]);
-	}
-	fprintf(fp, "],\n");
-}
-
 static void write_json(FILE *fp, const char *file, const Export *x)
 {
 	const Lfr *l = x->l;
@@ -176,11 +130,11 @@ static void write_json(FILE *fp, const char *file, const Export *x)
 		        k->mid, k->half, k->rep, k->offset);
 	}
 	fprintf(fp, "\n  ]},\n  \"nx\": %d,\n  \"nu\": %d,\n  \"ny\": %d,\n", x->s.nx, x->s.nu, x->s.ny);
-	json_matrix(fp, "A", x->s.A, x->s.nx, x->s.nx);
-	json_matrix(fp, "B", x->s.B, x->s.nx, x->s.nu);
-	json_matrix(fp, "C", x->s.C, x->s.ny, x->s.nx);
-	json_matrix(fp, "D", x->s.D, x->s.ny, x->s.nu);
-	json_names(fp, "InputName", l->model.input_names, x->in0, x->nin);
+	export_json_matrix(fp, "A", x->s.A, x->s.nx, x->s.nx);
+	export_json_matrix(fp, "B", x->s.B, x->s.nx, x->s.nu);
+	export_json_matrix(fp, "C", x->s.C, x->s.ny, x->s.nx);
+	export_json_matrix(fp, "D", x->s.D, x->s.ny, x->s.nu);
+	export_json_names(fp, "InputName", l->model.input_names, x->in0, x->nin);
 	fprintf(fp, "  \"OutputName\": [");
 	for (int i = 0; i < x->nout; i++) {
 		fprintf(fp, "%s", i ? ", " : "");
