@@ -336,6 +336,7 @@ static int finish_pointing(Resolver *r, const BlockValues *bv, Analysis *a)
 	a->eps_max = scalar(bv, "eps_max", 0);
 	a->has_speed = fields_get(bv, "speed") != NULL;
 	a->speed = scalar(bv, "speed", 0);
+	a->speed_uncertain = a->has_speed && fields_get(bv, "speed")->value.dep != 0;
 	const LocalField *norm = fields_get(bv, "normalisation");
 	if (strcmp(norm->text, "fixed") && strcmp(norm->text, "envelope")) {
 		diag_error(r->diag, &norm->loc, "%s: normalisation is 'fixed' or 'envelope', not '%s'", bv->what, norm->text);

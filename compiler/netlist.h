@@ -232,6 +232,7 @@ typedef struct {
 	double t_delta, eps_max; /* pointing: s, rad */
 	int has_speed;
 	double speed;            /* pointing: rad/s */
+	int speed_uncertain;     /* pointing: speed depends on an uncertain param */
 	double Us, Ud, alpha_z;  /* harmonic: kg*m, kg*m^2, 1 */
 	/* portnet test (every kind): the golden file (NULL: the output's name), relative to the
 	 * golden folder; the tolerances (has_*: declared, else the test's defaults); the golden

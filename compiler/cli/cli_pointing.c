@@ -24,10 +24,12 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "cli_pointing_robust.h"
 #include "escape.h"
 #include "cli.h"
 #include "plot.h"
 #include "resolve.h"
+#include "units.h"
 
 #define TWO_PI 6.283185307179586
 
@@ -43,6 +45,7 @@ typedef struct {
 	double Us, Ud, alpha_z;
 	const char *output, *plot;
 	const AnalysisVary *vary; /* NULL: none */
+	const Analysis *analysis; /* as read */
 } Job;
 
 /* The block as the resolver read and checked it (declare_analysis.c). */
@@ -50,7 +53,7 @@ static void job_from(const Analysis *a, Job *job)
 {
 	*job = (Job){a->block, a->name, a->from, a->to, a->freq.start, a->freq.stop, a->freq.n, a->freq.log,
 	             {a->coef[0], a->coef[1], a->coef[2], a->coef[3], a->coef[4]}, a->envelope, a->t_delta, a->eps_max,
-	             a->speed, a->has_speed, a->Us, a->Ud, a->alpha_z, a->output, a->plot, a->has_vary ? &a->vary : NULL};
+	             a->speed, a->has_speed, a->Us, a->Ud, a->alpha_z, a->output, a->plot, a->has_vary ? &a->vary : NULL, a};
 }
 
 /* ---- numbers ------------------------------------------------------------------------------ */
@@ -325,6 +328,52 @@ static int vary_of(Run *run, const Job *job, const Netlist *net, Vary *vary)
 	return analysis_vary_of(run->arena, run->diag, net, job->vary, vary) ? -1 : 1;
 }
 
+/* ---- the worst-case budget (cli_pointing_robust.c) ------------------------------------------- */
+/* "NAME = VALUE UNIT" of every uncertain param at axis a's attained point, 7 digits, in the
+ * param's declared unit (net: the step's netlist), into the long-lived arena. */
+static const char *attained_text(Arena *arena, const Netlist *net, const CliRobustBudget *rb, int a)
+{
+	const char *s = "";
+	for (int q = 0; q < rb->n_blocks; q++) {
+		const Param *p = &net->params[rb->param[q]];
+		char buf[64];
+		const char *unit = p->unit ? p->unit : units_si_text(p->value.dim[0], buf, sizeof buf);
+		s = arena_printf(arena, "%s%s%s = %.7g%s%s", s, q ? ", " : "", p->name, rb->attained_at[a * rb->n_blocks + q] / p->unit_scale,
+		                 unit && *unit ? " " : "", unit ? unit : "");
+	}
+	return s;
+}
+
+static void print_robust(const CliRobustBudget *rb, const char *const at[3])
+{
+	static const char axes[3] = {'x', 'y', 'z'};
+	static const char *const verdicts[3] = {"PASS", "FAIL", "UNDECIDED"};
+	printf("  worst case over %d uncertain param%s (docs/ROBUST.md): certified at %d frequencies (the grid and the "
+	       "refined peaks), attained at %d", rb->n_blocks, rb->n_blocks == 1 ? "" : "s", rb->n_evaluated, rb->n_attained);
+	if (rb->split)
+		printf("; %ld upper bound%s by splitting the box", rb->split, rb->split == 1 ? "" : "s");
+	if (rb->uncertified)   /* an axis at a frequency without a certificate: its certified margin is 0 */
+		printf("; %ld of %ld without a certificate (inf)", rb->uncertified, rb->n_upper);
+	printf("\n");
+	for (int a = 0; a < 3; a++) {
+		printf("  axis %c: worst margin in [%.7g, %.7g]  %s  certified >= %.7g (least at %.6g Hz), attained %.7g at %.6g Hz\n",
+		       axes[a], rb->certified[a], rb->attained[a], verdicts[rb->verdict[a]], rb->certified[a], rb->certified_hz[a],
+		       rb->attained[a], rb->attained_hz[a]);
+		printf("          attained at %s\n", at[a]);
+	}
+}
+
+static void write_robust_row(FILE *fp, const CliRobustBudget *rb, int i)
+{
+	for (int a = 0; a < 3; a++) {
+		fprintf(fp, ",%.12e,", rb->lower[3 * i + a]);
+		if (isfinite(rb->upper[3 * i + a]))
+			fprintf(fp, "%.12e", rb->upper[3 * i + a]);
+		else
+			fputs("inf", fp);
+	}
+}
+
 static int run_pointing(Run *run, const Job *job, const Netlist *first)
 {
 	Vary vary;
@@ -338,29 +387,54 @@ static int run_pointing(Run *run, const Job *job, const Netlist *first)
 		Netlist net;
 		Model m;
 		Budget b;
+		CliRobustBudget rb;
+		const char *at[3];
 		double speed = varied ? vary.si[k] : job->speed;
-		int status = compile_step(run, &scratch, varied ? &vary : NULL, k, &net, &m);
+		int status = compile_step(run, &scratch, varied ? &vary : NULL, k, &net, &m), robust = 0;
 		if (!status) {
 			status = budget(run->arena, &scratch, run->diag, job, &m, speed, &b);
 			model_free(&m);
 		}
+		if (!status && net.n_uncertain) {   /* params left in their ranges: the worst case too */
+			robust = 1;
+			status = cli_pointing_robust(run->arena, run->diag, run->opt, job->analysis, varied ? &vary : NULL, k, speed,
+			                             b.hz, job->n_freq, &rb);
+			for (int a = 0; a < 3 && !status; a++)
+				at[a] = attained_text(run->arena, &net, &rb, a);
+		}
 		arena_free(&scratch);
-		if (status || (k == 0 && open_csv(run, job, varied ? vary.name : NULL, "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n")))
+		if (status || (k == 0 && open_csv(run, job, varied ? vary.name : NULL, robust ?
+		               "freq_hz,sigma_x,sigma_y,sigma_z,requirement,lower_x,upper_x,lower_y,upper_y,lower_z,upper_z\n" :
+		               "freq_hz,sigma_x,sigma_y,sigma_z,requirement\n")))
 			return EXIT_MODEL;
 		const char *step = varied ? arena_printf(run->arena, "%s = %.6g %s", vary.name, vary.declared[k], vary.unit ? vary.unit : "(SI)") : "";
-		if (!run->opt->quiet)   /* portnet test compares the CSV and prints its own line */
+		if (!run->opt->quiet) {   /* portnet test compares the CSV and prints its own line */
 			print_budget(job, &b, step);
+			if (robust)
+				print_robust(&rb, at);
+		}
 		for (int i = 0; i < job->n_freq; i++) {
 			if (varied)
 				fprintf(run->csv.fp, "%.12e,", vary.declared[k]);
-			fprintf(run->csv.fp, "%.12e,%.12e,%.12e,%.12e,%.12e\n", b.hz[i], b.sigma[3 * i], b.sigma[3 * i + 1],
+			fprintf(run->csv.fp, "%.12e,%.12e,%.12e,%.12e,%.12e", b.hz[i], b.sigma[3 * i], b.sigma[3 * i + 1],
 			        b.sigma[3 * i + 2], b.req[i]);
+			if (robust)
+				write_robust_row(run->csv.fp, &rb, i);
+			fputc('\n', run->csv.fp);
 		}
 		static const char *const names[3] = {"x", "y", "z"};
 		for (int a = 0; a < 3; a++)
 			plot_add_curve(run->arena, &run->fig.panels[0],
 			               &(PlotCurve){arena_printf(run->arena, "sigma %s%s%s", names[a], step[0] ? ", " : "", step),
 			                            job->n_freq, b.hz, b.sigma + a, 3, k * 3 + a, 0, 0});
+		for (int a = 0; a < 3 && robust; a++) {   /* the worst-case envelopes, in the axis's colour */
+			plot_add_curve(run->arena, &run->fig.panels[0],
+			               &(PlotCurve){arena_printf(run->arena, "sigma %s certified upper bound%s%s", names[a], step[0] ? ", " : "", step),
+			                            job->n_freq, b.hz, rb.upper + a, 3, k * 3 + a, 0, 1});
+			plot_add_curve(run->arena, &run->fig.panels[0],
+			               &(PlotCurve){arena_printf(run->arena, "sigma %s attained lower bound%s%s", names[a], step[0] ? ", " : "", step),
+			                            job->n_freq, b.hz, rb.lower + a, 3, k * 3 + a, 1, 1});
+		}
 		if (k == n - 1)
 			plot_add_curve(run->arena, &run->fig.panels[0],
 			               &(PlotCurve){"requirement eps_max / |W_RPE|", job->n_freq, b.hz, b.req, 1, 3 * n, 0, 1});
@@ -620,6 +694,9 @@ static int run_harmonic(Run *run, const Job *job, const Netlist *first)
 {
 	Vary vary;
 	Worst w;
+	if (first->n_uncertain)   /* the ranges are the pointing blocks' (cli_pointing_robust.c) */
+		diag_warning(run->diag, &job->block->name_loc, "analysis '%s': the harmonic response analyses the nominal "
+		             "model (its %d uncertain params at their nominal values)", job->name, first->n_uncertain);
 	if (vary_of(run, job, first, &vary) < 0 || open_csv(run, job, job->vary->param->name, "theta_x,theta_y,theta_z\n")
 	    || harmonic_worst(run, job, &vary, &w))
 		return EXIT_MODEL;
@@ -699,6 +776,7 @@ int cli_pointing_harmonic_worst(const Options *opt, Arena *arena, Diag *diag, co
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag)
 {
 	Netlist net;
+	diag->uses_ranges = 1;   /* uncertain params are analysed over their ranges: no nominal warning */
 	if (resolve_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &net))
 		return EXIT_MODEL;
 	if (analysis_name_outputs(arena, opt, &net))
