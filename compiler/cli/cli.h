@@ -79,7 +79,7 @@ int cli_pointing_margins(Arena *arena, Diag *diag, const Analysis *a, const Mode
  * resolved): the amplitude (rad), the speed (SI) and PN_EXTREMUM_*. 0, or -1. */
 int cli_pointing_harmonic_worst(const Options *opt, Arena *arena, Diag *diag, const Netlist *net, const Analysis *a,
                                 double worst[3], double at[3], int where[3]);
-/* |W_RPE(j w)| of MODEL eq. 21 (cli_pointing.c). */
+/* |W_RPE(j w)| of MODEL eq. 21 (cli_rpe.c). */
 double cli_pointing_rpe_gain(double t_delta, double w);
 
 #endif

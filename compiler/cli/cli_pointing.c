@@ -57,14 +57,7 @@ static void job_from(const Analysis *a, Job *job)
 }
 
 /* ---- numbers ------------------------------------------------------------------------------ */
-/* |W_RPE(j w)| of eq. 21: t s (t s + sqrt 12) / ((t s)^2 + 6 t s + 12). */
-double cli_pointing_rpe_gain(double t_delta, double w)
-{
-	double x = t_delta * w;   /* t s = j x */
-	double num = x * sqrt(x * x + 12);
-	double re = 12 - x * x, im = 6 * x;
-	return num / sqrt(re * re + im * im);
-}
+/* |W_RPE(j w)| of eq. 21: cli_rpe.c (shared with the worst-case budget). */
 
 typedef struct {
 	const SignalGroup *in, *out;

@@ -131,12 +131,20 @@ int worst_split_upper(int n_blocks, const pn_mu_block *blocks, int n_out, int n_
 			status = recentre(n_blocks, blocks, n_out, n_in, M, kid[s]->c, kid[s]->h, Mp, A, X, ipiv, c, h);
 			if (status)
 				break;
-			pn_mu_opts o = {0};
-			int pn = pn_worst_gain_upper(n_blocks, blocks, n_out, n_in, (const double *)Mp, &o, &kid[s]->bound, &cert, work);
-			if (pn == PN_ECERT)
-				kid[s]->bound = INFINITY;
-			else
-				status = pn;
+			/* diagonal scalings first (a quarter of the cost); the full ones, from there, only
+			 * where those do not reach the target */
+			for (int full = 0; full < 2 && !status; full++) {
+				pn_mu_opts o = {0};
+				o.diagonal = !full;
+				o.warm = full && isfinite(kid[s]->bound);
+				int pn = pn_worst_gain_upper(n_blocks, blocks, n_out, n_in, (const double *)Mp, &o, &kid[s]->bound, &cert, work);
+				if (pn == PN_ECERT)
+					kid[s]->bound = INFINITY;
+				else
+					status = pn;
+				if (kid[s]->bound <= target)
+					break;
+			}
 		}
 	}
 	double g = 0;
