@@ -55,6 +55,9 @@ typedef struct {
 
 int cli_check(const Options *opt, Arena *arena, Diag *diag);
 int cli_info(const Options *opt, Arena *arena, Diag *diag);
+/* check --dump=resolved: net written back as a netlist that compiles to the same model, at its
+ * params' values (cli_dump.c); file names the source in the heading. */
+void cli_dump_resolved(FILE *fp, Arena *arena, const Netlist *net, const char *file);
 int cli_modes(const Options *opt, Arena *arena, Diag *diag);
 int cli_sweep(const Options *opt, Arena *arena, Diag *diag);
 int cli_campbell(const Options *opt, Arena *arena, Diag *diag);

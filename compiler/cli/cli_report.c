@@ -132,51 +132,6 @@ static void print_inventory(FILE *fp, Arena *arena, const Netlist *net, const ch
 	print_totals(fp, net);
 }
 
-/* The expanded netlist in the global frame, in the language itself (SI units). */
-static void print_resolved(FILE *fp, Arena *arena, const Netlist *net)
-{
-	fprintf(fp, "# resolved netlist: global frame, SI units\n");
-	for (int i = 0; i < net->n_elements; i++) {
-		const Element *e = &net->elements[i];
-		fprintf(fp, "%s %s {\n", e->kind_name, e->path);
-		if (element_is_rigid(e)) {
-			fprintf(fp, "  mass = %.17g kg;\n  %s = (%.17g, %.17g, %.17g) m;\n", e->mass,
-			        e->kind == EL_FLYWHEEL ? "centre" : "com", e->com[0], e->com[1], e->com[2]);
-			const double *J = e->inertia;
-			fprintf(fp, "  # inertia at the CoM, global axes\n  inertia = [%.17g, %.17g, %.17g; %.17g, %.17g, %.17g; %.17g, %.17g, %.17g] kg*m^2;\n",
-			        J[0], J[1], J[2], J[3], J[4], J[5], J[6], J[7], J[8]);
-		}
-		if (e->kind == EL_FLYWHEEL)
-			fprintf(fp, "  Jr = %.17g kg*m^2; Jz = %.17g kg*m^2; speed = %.17g rad/s; axis = (%.17g, %.17g, %.17g);\n",
-			        e->Jr, e->Jz, e->speed, e->axis[0], e->axis[1], e->axis[2]);
-		if (e->kind == EL_SPRING) {
-			fprintf(fp, "  at = (%.17g, %.17g, %.17g) m;\n  axes = [", e->at[0], e->at[1], e->at[2]);
-			for (int k = 0; k < 9; k++)
-				fprintf(fp, "%.17g%s", e->R[k], k == 8 ? "];\n" : k % 3 == 2 ? "; " : ", ");
-			fprintf(fp, "  stiffness_diagonal_SI = (");
-			for (int k = 0; k < 6; k++)
-				fprintf(fp, "%.17g%s", e->stiffness[k * 7], k == 5 ? ");\n" : ", ");
-		}
-		for (int m = 0; m < e->n_modes; m++) {
-			const double *l = e->modes[m].participation;
-			fprintf(fp, "  mode { freq = %.17g rad/s; damping = %.17g; participation = (%.17g, %.17g, %.17g, %.17g, %.17g, %.17g); }\n",
-			        e->modes[m].omega, e->modes[m].zeta, l[0], l[1], l[2], l[3], l[4], l[5]);
-		}
-		for (int k = 0; k < e->n_ports; k++)
-			fprintf(fp, "  port %s = (%.17g, %.17g, %.17g) m;\n", e->ports[k].name, e->ports[k].pos[0],
-			        e->ports[k].pos[1], e->ports[k].pos[2]);
-		fprintf(fp, "}\n");
-	}
-	for (int i = 0; i < net->n_connections; i++)
-		fprintf(fp, "connect %s -- %s;\n", port_text(arena, net, net->connections[i].a),
-		        port_text(arena, net, net->connections[i].b));
-	for (int i = 0; i < net->n_clamps; i++)
-		fprintf(fp, "clamp %s;\n", port_text(arena, net, net->clamps[i].at));
-	for (int i = 0; i < net->n_free; i++)   /* read again, the netlist must still be accepted */
-		fprintf(fp, "free %s;\n", net->free_parts[i].element >= 0 ? net->elements[net->free_parts[i].element].path
-		                                                          : net->free_parts[i].path);
-}
-
 int cli_check(const Options *opt, Arena *arena, Diag *diag)
 {
 	if (opt->dump && strcmp(opt->dump, "resolved")) {
@@ -194,7 +149,7 @@ int cli_check(const Options *opt, Arena *arena, Diag *diag)
 	if (outfile_open(&out, opt->output))
 		return EXIT_MODEL;
 	if (opt->dump)
-		print_resolved(out.fp, arena, &net);
+		cli_dump_resolved(out.fp, arena, &net, opt->file);
 	else
 		print_inventory(out.fp, arena, &net, opt->file);
 	return outfile_commit(&out) ? EXIT_MODEL : 0;
