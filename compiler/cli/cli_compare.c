@@ -36,8 +36,8 @@ static void put_lines(FILE *fp, const char *text)
 static void report(FILE *fp, Arena *arena, const char *pa, const char *pb, const CsvDiffSpec *spec, const CsvDiff *d)
 {
 	if (d->text_a)
-		diag_line(fp, "%s:%d: error: column %d: '%s' here, '%s' in '%s'", pa, d->text_line, d->text_col, d->text_a,
-		        d->text_b, pb);
+		diag_line(fp, "%s:%d: error: column %d%s%s: '%s' here, '%s' in '%s'", pa, d->text_line, d->text_col,
+		        d->text_row ? " (shape), " : "", d->text_row ? d->text_row : "", d->text_a, d->text_b, pb);
 	if (d->unpaired_text)
 		put_lines(fp, d->unpaired_text);
 	if (d->unpaired > 3)

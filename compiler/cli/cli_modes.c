@@ -1,8 +1,10 @@
 /* cli_modes.c — `portnet modes`: eigenvalues of the assembled model as modes (frequency,
- * damping, dominant states), optionally for each value of a --vary sweep, optionally only
+ * damping, dominant states; in CSV also the shape, the mode's participation by coordinate),
+ * optionally for each value of a --vary sweep, optionally only
  * those in a --band (pn_modes_band: dgeevx below PN_MODES_ARNOLDI_MIN states, the same rows
  * as without --band minus those outside it; shift-invert Arnoldi on the sparse A above). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "analysis.h"
@@ -17,6 +19,113 @@ static const char *dominant_text(Arena *arena, const Model *m, const pn_mode *md
 	for (int i = 0; i < 3 && md->dominant[i] >= 0; i++)
 		text = arena_printf(arena, "%s%s%s", text, i ? " " : "", m->state_names[md->dominant[i]]);
 	return text;
+}
+
+/* ---- shapes -------------------------------------------------------------------------------- */
+/* A mode's shape, as portnet compare and portnet test pair modes by it (csvdiff.c): the share
+ * of each coordinate of each element (or block) in the mode, |sum_i conj(l_i) r_i| over its
+ * states i (a spring DOF's dq and dqdot, an appendage mode's eta and etadot, a wheel's x1, a
+ * block's x1), normalised to sum 1 (l, r the left and right eigenvectors, l^H r = 1). The
+ * coordinates are the elements' own (a spring's DOFs are in its axes): a rotation of the whole
+ * model leaves the shares as they are, and so does the number of rigid-body lines. Shares of
+ * at least 0.0005, the largest first: "rw.bearing.rx:0.455 rw.bearing.ry:0.455 rw.wheel.x1:0.045".
+ * Above SHAPE_MAX_STATES (the eigenvectors take 32 nx^2 bytes) and under --band (Arnoldi finds
+ * no left vectors) the cell is empty. */
+enum { SHAPE_MAX_STATES = 1000 };
+
+/* The coordinate a state belongs to: its element or block (the longest path that prefixes its
+ * name), then the state's own name without dq./dqdot. and .eta/.etadot. */
+static const char *coordinate(Arena *arena, const Netlist *net, const char *state)
+{
+	size_t best = 0;
+	for (int p = 0; p < net->n_elements + net->n_blocks; p++) {
+		const char *path = p < net->n_elements ? net->elements[p].path : net->blocks[p - net->n_elements].path;
+		size_t len = strlen(path);
+		if (len > best && !strncmp(state, path, len) && state[len] == '.')
+			best = len;
+	}
+	if (!best)
+		return state;
+	const char *own = state + best + 1;
+	if (!strncmp(own, "dq.", 3) || !strncmp(own, "dqdot.", 6))
+		own = strchr(own, '.') + 1;
+	size_t n = strlen(own);
+	if (n > 7 && !strcmp(own + n - 7, ".etadot"))
+		n -= 7;
+	else if (n > 4 && !strcmp(own + n - 4, ".eta"))
+		n -= 4;
+	return arena_printf(arena, "%.*s.%.*s", (int)best, state, (int)n, own);
+}
+
+/* part[i]: the coordinate of state i, an index into *names (n_parts of them). */
+static int *state_parts(Arena *arena, const Netlist *net, const Model *m, const char ***names, int *n_parts)
+{
+	int nx = m->sys.nx, *part = arena_alloc(arena, sizeof(int) * (size_t)(nx + 1));
+	*names = arena_alloc(arena, sizeof(char *) * (size_t)(nx + 1));
+	*n_parts = 0;
+	for (int i = 0; i < nx; i++) {
+		const char *c = coordinate(arena, net, m->state_names[i]);
+		int p = 0;
+		while (p < *n_parts && strcmp((*names)[p], c))
+			p++;
+		if (p == *n_parts)
+			(*names)[(*n_parts)++] = c;
+		part[i] = p;
+	}
+	return part;
+}
+
+typedef struct {
+	int part;
+	double share;
+} Share;
+
+/* Largest first, as printed (to 3 decimals: shares equal by symmetry stay in path order). */
+static int share_order(const void *x, const void *y)
+{
+	const Share *a = x, *b = y;
+	double u = round(a->share * 1000), v = round(b->share * 1000);
+	return u > v ? -1 : u < v ? 1 : a->part - b->part;
+}
+
+static const char *shape_text(Arena *arena, const char *const *names, Share *shares, int n)
+{
+	double total = 0;
+	for (int p = 0; p < n; p++)
+		total += shares[p].share;
+	for (int p = 0; p < n; p++)
+		shares[p].share = total > 0 ? shares[p].share / total : 0;
+	qsort(shares, (size_t)n, sizeof *shares, share_order);
+	const char *text = "";
+	for (int p = 0; p < n; p++)
+		if (shares[p].share >= 0.0005)
+			text = arena_printf(arena, "%s%s%s:%.3f", text, *text ? " " : "", names[shares[p].part], shares[p].share);
+	return text;
+}
+
+/* shapes[k] for each of the count modes, from their vectors (interleaved complex, nx each). */
+static const char **mode_shapes(Arena *arena, const Netlist *net, const Model *m, const double *right,
+                                const double *left, int count)
+{
+	const char **names;
+	int nx = m->sys.nx, n, *part = state_parts(arena, net, m, &names, &n);
+	const char **shapes = arena_alloc(arena, sizeof(char *) * (size_t)(count + 1));
+	double *re = arena_alloc(arena, sizeof(double) * (size_t)(n + 1)), *im = arena_alloc(arena, sizeof(double) * (size_t)(n + 1));
+	Share *shares = arena_alloc(arena, sizeof *shares * (size_t)(n + 1));
+	for (int k = 0; k < count; k++) {
+		const double *r = right + 2 * (size_t)nx * (size_t)k, *l = left + 2 * (size_t)nx * (size_t)k;
+		memset(re, 0, sizeof(double) * (size_t)n);
+		memset(im, 0, sizeof(double) * (size_t)n);
+		for (int i = 0; i < nx; i++)
+			{   /* conj(l_i) r_i */
+				re[part[i]] += l[2 * i] * r[2 * i] + l[2 * i + 1] * r[2 * i + 1];
+				im[part[i]] += l[2 * i] * r[2 * i + 1] - l[2 * i + 1] * r[2 * i];
+			}
+		for (int p = 0; p < n; p++)
+			shares[p] = (Share){p, hypot(re[p], im[p])};
+		shapes[k] = shape_text(arena, names, shares, n);
+	}
+	return shapes;
 }
 
 /* Relative error bound |error| / |lambda| above which a mode is flagged: its frequency and
@@ -40,7 +149,7 @@ static const char *condition_note(Arena *arena, const pn_mode *md)
 }
 
 static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model *m,
-                        const pn_mode *modes, int count, const Vary *vary, int k)
+                        const pn_mode *modes, const char *const *shapes, int count, const Vary *vary, int k)
 {
 	int csv = opt->format && !strcmp(opt->format, "csv");
 	for (int i = 0; i < count; i++) {
@@ -50,7 +159,9 @@ static void print_modes(FILE *fp, Arena *arena, const Options *opt, const Model 
 				fprintf(fp, "%.12e,", vary->declared[k]);
 			fprintf(fp, "%d,%.12e,%.12e,", i + 1, modes[i].freq_hz, modes[i].damping);
 			escape_csv(fp, dom);
-			fprintf(fp, ",%.3e\n", modes[i].cond);
+			fprintf(fp, ",%.3e,", modes[i].cond);
+			escape_csv(fp, shapes ? shapes[i] : "");
+			fputc('\n', fp);
 		} else {
 			if (vary)
 				fprintf(fp, "%12.6g  ", vary->declared[k]);
@@ -68,7 +179,7 @@ static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary 
 			escape_csv(fp, vary->name);
 			fputc(',', fp);
 		}
-		fprintf(fp, "mode,freq_hz,damping,dominant,cond\n");
+		fprintf(fp, "mode,freq_hz,damping,dominant,cond,shape\n");
 		return;
 	}
 	if (vary)
@@ -76,24 +187,31 @@ static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary 
 	fprintf(fp, "%5s  %14s  %12s  %s\n", "mode", "freq_hz", "damping", "dominant states");
 }
 
-/* Modes of one compiled model (names and modes in arena); returns 0 or EXIT_MODEL with a
- * message. */
+/* Modes of one compiled model (names, modes and their shapes in arena; shapes NULL when
+ * they are not computed); returns 0 or EXIT_MODEL with a message. */
 static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *vary, int k,
-                    Model *model, pn_mode **modes, int *count)
+                    Model *model, pn_mode **modes, const char ***shapes, int *count)
 {
 	Netlist net;
 	if (analysis_compile_step(arena, diag, opt->file, opt, vary, k, &net, model))
 		return EXIT_MODEL;
-	*modes = arena_alloc(arena, sizeof **modes * (size_t)(model->sys.nx + 1));
+	int nx = model->sys.nx;
+	*modes = arena_alloc(arena, sizeof **modes * (size_t)(nx + 1));
+	*shapes = NULL;
+	int with_shapes = !opt->band && nx <= SHAPE_MAX_STATES;
+	double *right = with_shapes ? arena_alloc(arena, sizeof(double) * 2 * (size_t)nx * (size_t)nx + 1) : NULL;
+	double *left = with_shapes ? arena_alloc(arena, sizeof(double) * 2 * (size_t)nx * (size_t)nx + 1) : NULL;
 	double lo, hi;
 	int status = opt->band && !analysis_parse_band(opt->band, &lo, &hi)
 	                 ? pn_modes_band(&model->sys, model->n_structural_zeros, lo, hi, PN_MODES_AUTO, *modes, count)
-	                 : pn_modes_structural(&model->sys, model->n_structural_zeros, *modes, NULL, NULL, NULL, count);
+	                 : pn_modes_structural(&model->sys, model->n_structural_zeros, *modes, right, left, NULL, count);
 	if (status) {
 		diag_error(diag, NULL, "eigenvalues of the model: %s", pn_strerror(status));
 		model_free(model);
 		return EXIT_MODEL;
 	}
+	if (with_shapes)
+		*shapes = mode_shapes(arena, &net, model, right, left, *count);
 	return 0;
 }
 
@@ -119,14 +237,15 @@ static int modes_step(const Options *opt, Arena *arena, Arena *scratch, Diag *di
 {
 	Model model;
 	pn_mode *modes;
+	const char **shapes;
 	int count;
-	if (modes_of(scratch, diag, opt, vary, k, &model, &modes, &count))
+	if (modes_of(scratch, diag, opt, vary, k, &model, &modes, &shapes, &count))
 		return EXIT_MODEL;
 	int status = 0;
 	if (k == first)   /* nothing is written before the first model compiles */
 		status = open_output(opt, arena, vary, out);
 	if (!status)
-		print_modes(out->fp, scratch, opt, &model, modes, count, vary, k);
+		print_modes(out->fp, scratch, opt, &model, modes, shapes, count, vary, k);
 	model_free(&model);
 	return status;
 }

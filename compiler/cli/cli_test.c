@@ -178,8 +178,9 @@ static void describe(Test *t, Result *r, const CsvDiff *d, const CsvDiffSpec *sp
 		                          d->bad ? arena_printf(arena, " [%s]", csvdiff_columns_text(arena, d)) : "", how,
 		                          d->unpaired ? arena_printf(arena, ", %ld rows without a partner", d->unpaired) : "",
 		                          tolerances(arena, spec), worst ? "; worst " : "", worst ? worst : "", zeros);
-	const char *text = d->text_a ? arena_printf(arena, "line %d, column %d: '%s' now, '%s' in the golden", d->text_line,
-	                                            d->text_col, d->text_a, d->text_b) : NULL;
+	const char *text = d->text_a ? arena_printf(arena, "line %d, column %d%s%s: '%s' now, '%s' in the golden", d->text_line,
+	                                            d->text_col, d->text_row ? " (shape), " : "", d->text_row ? d->text_row : "",
+	                                            d->text_a, d->text_b) : NULL;
 	if (text && d->unpaired_text)
 		r->detail = arena_printf(arena, "%s\n  %s", text, d->unpaired_text);
 	else

@@ -447,6 +447,8 @@ typedef struct {          /* one group of modes of a table: the data rows of one
 typedef struct {
 	const CsvTable *t;
 	int freq, damping;    /* column indices */
+	int shape;            /* its shape column, when both tables have one; else -1 */
+	int check_shape;      /* the shapes are compared (else only used to pair) */
 	int n_group_cols;     /* the columns before `mode` */
 } ModeTable;
 
@@ -487,12 +489,71 @@ static int moving_rows(Arena *arena, const ModeTable *m, Group g, double atol, i
 	return n;
 }
 
-/* The worst ratio of a pairing of mode rows r (of a) and s (of b): frequency and damping. */
+/* ---- shapes: "rw.bearing:0.909 rw.wheel:0.091", each part's share of the mode (cli_modes.c) */
+
+/* The share of part (name, len) in a shape cell, 0 when it is not listed. */
+static double share_of(const char *shape, const char *name, size_t len)
+{
+	for (const char *p = shape; *p;) {
+		const char *colon = strchr(p, ':'), *end = strchr(p, ' ');
+		if (!colon)
+			return 0;
+		if ((size_t)(colon - p) == len && !strncmp(p, name, len))
+			return strtod(colon + 1, NULL);
+		if (!end)
+			return 0;
+		p = end + 1;
+	}
+	return 0;
+}
+
+/* How much of two shapes is the same: sum over parts of the smaller share, from 0 (no part
+ * in common) to 1 (the same shares); each shape weighted by w (a run of n modes: 1/n each). */
+static double overlap(const char *const *a, const char *const *b, int n)
+{
+	double sum = 0;
+	for (int k = 0; k < n; k++)
+		for (const char *p = a[k]; *p;) {
+			const char *colon = strchr(p, ':'), *end = strchr(p, ' ');
+			if (!colon)
+				break;
+			size_t len = (size_t)(colon - p);
+			double in_a = 0, in_b = 0;
+			int first = 1;
+			for (int j = 0; j < k && first; j++)   /* each part once: at its first mode */
+				first = share_of(a[j], p, len) == 0;
+			for (int j = 0; j < n && first; j++) {
+				in_a += share_of(a[j], p, len);
+				in_b += share_of(b[j], p, len);
+			}
+			sum += fmin(in_a, in_b) / n;
+			if (!end)
+				break;
+			p = end + 1;
+		}
+	return sum;
+}
+
+/* Below this overlap two modes are not the same mode: less than half of each is where the
+ * other is. */
+#define SHAPE_SAME 0.5
+
+static const char *shape_cell(const ModeTable *m, int r)
+{
+	return m->shape >= 0 ? m->t->cells[r][m->shape] : "";
+}
+
+/* The worst ratio of a pairing of mode rows r (of a) and s (of b): frequency and damping;
+ * a pairing of two different shapes comes after every pairing of alike ones. */
 static double pair_ratio(const CsvDiffSpec *spec, const ModeTable *ma, int r, const ModeTable *mb, int s)
 {
 	double rf = ratio_of(spec->rtol, spec->atol, cell_value(ma->t, r, ma->freq), cell_value(mb->t, s, mb->freq));
 	double rd = ratio_of(spec->rtol, spec->atol, cell_value(ma->t, r, ma->damping), cell_value(mb->t, s, mb->damping));
-	return fmax(rf, rd);
+	const char *x = shape_cell(ma, r), *y = shape_cell(mb, s);
+	double worst = fmax(rf, rd);
+	if (*x && *y && overlap(&x, &y, 1) < SHAPE_SAME)
+		worst = 1e300 + fmin(worst, 1e300);
+	return worst;
 }
 
 enum { MAX_CLUSTER = 8 };   /* exhaustive pairing up to 8! = 40320 orders */
@@ -546,14 +607,51 @@ static int near(const CsvDiffSpec *spec, const ModeTable *m, int r, int s)
 	return ratio_of(spec->rtol, spec->atol, cell_value(m->t, r, m->freq), cell_value(m->t, s, m->freq)) <= 2.0;
 }
 
+/* Modes close enough that a change of the model may have moved one past the other: paired
+ * by shape where the tables have shapes (within SHAPE_WINDOW relative), else when near. */
+#define SHAPE_WINDOW 1e-3
+static int may_cross(const CsvDiffSpec *spec, const ModeTable *m, int r, int s)
+{
+	if (near(spec, m, r, s))
+		return 1;
+	return m->shape >= 0 && ratio_of(SHAPE_WINDOW, 0, cell_value(m->t, r, m->freq), cell_value(m->t, s, m->freq)) <= 1.0;
+}
+
+/* A pair of modes (or a run of near-degenerate ones, whose vectors are any basis of their
+ * space: their shapes are compared together) whose shapes differ is a differing cell of
+ * the shape column. */
+static void compare_shapes(Arena *arena, CsvDiff *d, const ModeTable *ma, const int *ra, const ModeTable *mb,
+                           const int *rb, int n)
+{
+	const char **x = arena_alloc(arena, sizeof(char *) * (size_t)n), **y = arena_alloc(arena, sizeof(char *) * (size_t)n);
+	for (int k = 0; k < n; k++) {
+		x[k] = shape_cell(ma, ra[k]);
+		y[k] = shape_cell(mb, rb[k]);
+		if (!*x[k] || !*y[k])
+			return;   /* a shape not computed (modes --band, a large model): nothing to compare */
+	}
+	if (overlap(x, y, n) >= SHAPE_SAME)
+		return;
+	d->bad++;
+	d->bad_in_col[ma->shape]++;
+	if (!d->text_a) {
+		d->text_a = x[0];
+		d->text_b = y[0];
+		d->text_line = ma->t->line_of[ra[0]];
+		d->text_col = ma->shape + 1;
+		d->text_row = arena_printf(arena, "mode %s%s", ma->t->cells[ra[0]][ma->n_group_cols], n > 1 ? " and the modes degenerate with it" : "");
+	}
+}
+
 /* Pairs the moving modes of one group (sorted by frequency in both): by position, each run
- * of near-degenerate modes (in either table) by its best pairing. */
+ * of modes that may have crossed (in either table) by its best pairing; then compares the
+ * pairs' cells and their shapes (a near-degenerate run's together). */
 static void pair_group(Arena *arena, const CsvDiffSpec *spec, const ModeTable *ma, const int *ra, const ModeTable *mb,
                        int *rb, int n, const Columns *cols, CsvDiff *d)
 {
 	for (int i = 0; i < n;) {
 		int e = i + 1;
-		while (e < n && e - i < MAX_CLUSTER && (near(spec, ma, ra[e - 1], ra[e]) || near(spec, mb, rb[e - 1], rb[e])))
+		while (e < n && e - i < MAX_CLUSTER && (may_cross(spec, ma, ra[e - 1], ra[e]) || may_cross(spec, mb, rb[e - 1], rb[e])))
 			e++;
 		if (e - i > 1)
 			best_pairing(spec, ma, ra + i, mb, rb + i, e - i);
@@ -562,6 +660,15 @@ static void pair_group(Arena *arena, const CsvDiffSpec *spec, const ModeTable *m
 	for (int i = 0; i < n; i++) {
 		const char *row = arena_printf(arena, "mode %s", ma->t->cells[ra[i]][ma->n_group_cols]);
 		compare_rows(spec, d, ma->t, ra[i], mb->t, rb[i], cols, row);
+	}
+	if (ma->shape < 0 || !ma->check_shape)
+		return;
+	for (int i = 0; i < n;) {
+		int e = i + 1;
+		while (e < n && (near(spec, ma, ra[e - 1], ra[e]) || near(spec, mb, rb[e - 1], rb[e])))
+			e++;
+		compare_shapes(arena, d, ma, ra + i, mb, rb + i, e - i);
+		i = e;
 	}
 }
 
@@ -636,8 +743,9 @@ static int mode_tables(const CsvTable *a, const CsvTable *b, ModeTable *ma, Mode
 	for (int c = 0; c < mode; c++)
 		if (strcmp(a->header[c], b->header[c]))
 			return 0;
-	*ma = (ModeTable){a, column_index(a, "freq_hz"), column_index(a, "damping"), mode};
-	*mb = (ModeTable){b, column_index(b, "freq_hz"), column_index(b, "damping"), mode};
+	int shape = column_index(a, "shape") >= 0 && column_index(b, "shape") >= 0;
+	*ma = (ModeTable){a, column_index(a, "freq_hz"), column_index(a, "damping"), shape ? column_index(a, "shape") : -1, 1, mode};
+	*mb = (ModeTable){b, column_index(b, "freq_hz"), column_index(b, "damping"), shape ? column_index(b, "shape") : -1, 1, mode};
 	return 1;
 }
 
@@ -667,8 +775,9 @@ static int header_differs(Arena *arena, const CsvTable *a, const CsvTable *b, Cs
 	return 1;
 }
 
-/* The mode columns compared: freq_hz and damping, or those of them that columns names. */
-static int mode_columns(Arena *arena, const CsvTable *a, const CsvTable *b, const ModeTable *ma, const ModeTable *mb,
+/* The mode columns compared: freq_hz and damping (and the shapes, when both tables have
+ * them), or those of them that columns names (the shapes pair the modes in any case). */
+static int mode_columns(Arena *arena, const CsvTable *a, const CsvTable *b, ModeTable *ma, ModeTable *mb,
                         const char *list, Columns *cols)
 {
 	if (!list) {
@@ -677,14 +786,22 @@ static int mode_columns(Arena *arena, const CsvTable *a, const CsvTable *b, cons
 		add_column(cols, ma->damping, mb->damping, "damping");
 		return 0;
 	}
-	if (named_columns(arena, a, b, list, "--columns", cols))
+	Columns named;
+	if (named_columns(arena, a, b, list, "--columns", &named))
 		return -1;
-	for (int k = 0; k < cols->n; k++)
-		if (strcmp(cols->name[k], "freq_hz") && strcmp(cols->name[k], "damping")) {
-			diag_line(stderr, "portnet: error: --columns %s: mode tables are compared on freq_hz and damping, not '%s'",
-			        list, cols->name[k]);
+	int shape = 0;
+	columns_alloc(arena, cols, named.n);
+	for (int k = 0; k < named.n; k++)
+		if (!strcmp(named.name[k], "shape"))
+			shape = 1;
+		else if (!strcmp(named.name[k], "freq_hz") || !strcmp(named.name[k], "damping"))
+			add_column(cols, named.ia[k], named.ib[k], named.name[k]);
+		else {
+			diag_line(stderr, "portnet: error: --columns %s: mode tables are compared on freq_hz, damping and shape, not '%s'",
+			        list, named.name[k]);
 			return -1;
 		}
+	ma->check_shape = mb->check_shape = shape;
 	return 0;
 }
 

@@ -13,11 +13,16 @@
  *     the columns before `mode` are the values of a --vary, one group of modes per value) is
  *     compared as modes: lines at zero frequency (within atol) are rigid-body lines, counted
  *     but not compared (their number changes with the orientation of the model); the others
- *     are paired by frequency, and within a run of near-degenerate frequencies (within twice
- *     the tolerance of each other) by the pairing with the smallest worst cell, so their order
- *     does not matter. Only freq_hz and damping are compared: the table has no mode shape,
- *     its dominant states name coordinates (they change with a rotation), cond is a property
- *     of the algorithm.
+ *     are paired by frequency and shape: within a run of modes that may have crossed (near-
+ *     degenerate, within twice the tolerance of each other; or, where both tables have a
+ *     shape column, within 1e-3 relative) by the pairing with the smallest worst cell among
+ *     those that pair alike shapes, so their order does not matter. freq_hz and damping are
+ *     compared as numbers; the shapes (each element's share of the mode, cli_modes.c) must
+ *     overlap by at least half (sum over elements of the smaller share >= 0.5), those of a
+ *     near-degenerate run together (its vectors are any basis of its space); the dominant
+ *     states name coordinates (they change with a rotation), cond is a property of the
+ *     algorithm: neither is compared. A table without the shape column (an older golden) is
+ *     paired by frequency alone.
  * Without columns every column is compared and the headers must be equal; with columns
  * ("a,b") only those, found by name in each table. Everything lives in the caller's arena. */
 #ifndef PORTNET_CSVDIFF_H
@@ -69,6 +74,7 @@ typedef struct {
 	const char *row;          /* keyed: the key's values; modes: "mode N"; else NULL */
 	const char *text_a, *text_b;   /* the first text cell that differs */
 	int text_line, text_col;
+	const char *text_row;     /* modes: "mode N" for a shape; else NULL */
 	int n_cols;               /* the columns of a, and how many cells of each differ */
 	long *bad_in_col;
 	const char *const *col_name;

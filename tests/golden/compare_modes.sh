@@ -1,4 +1,9 @@
 # Mode tables compared as modes, and rows by key (portnet compare and portnet test, csvdiff.c).
+# Shapes: the shape column of the rotated model is that of the unrotated one, cell for cell
+# (moving modes), and the wheel's axial mode, at its closed form sqrt(k/m)/2pi, is the
+# bearing's z alone; modes that crossed in frequency pair by shape and the moved one is named;
+# a mode whose shape moved to other coordinates fails in the shape column; a degenerate pair
+# in another basis of its space passes; --columns freq_hz,damping pairs by shape but compares none.
 # rwa.pn and rwa_rotated.pn (the same model turned as a whole) have the same modes, but their
 # tables differ in the number of zero-frequency lines (2 and 1) and in the dominant states, so a
 # line-by-line comparison fails; as modes (zero lines left out, frequency and damping compared at
@@ -19,6 +24,46 @@ grep -q "0 cells of 10 numbers differ: none (rtol 1e-09, atol 0); compared as mo
 	grep -q "rigid-body lines (frequency within atol of 0) left out: 2 here, 1 in" "$dir/out" ||
 	fail "as modes, 10 numbers and the zero lines counted: $(cat "$dir/out")"
 $P compare "$dir/a.csv" "$dir/b.csv" --key mode > /dev/null 2>&1 && fail "line by line (--key mode) the tables must differ"
+head -1 "$dir/a.csv" | grep -q '^mode,freq_hz,damping,dominant,cond,shape$' || fail "the modes CSV has no shape column: $(head -1 "$dir/a.csv")"
+# shape: the 6th column (CSV-quoted only when it holds a comma, which it cannot)
+[ "$(awk -F, 'NR > 1 && $2 > 0 { print $2, $6 }' "$dir/a.csv")" = "$(awk -F, 'NR > 1 && $2 > 0 { print $2, $6 }' "$dir/b.csv")" ] ||
+	fail "the rotated model's shapes differ: $(cut -d, -f2,6 "$dir/a.csv" "$dir/b.csv")"
+awk -F, 'BEGIN { f = sqrt(7.861e6 / 5.9) / (2 * atan2(0, -1)) }
+	NR > 1 && (($2 - f) / f) ^ 2 < 1e-6 { found = 1; if ($6 != "rw.bearing.z:1.000") { print "axial mode " $2 ": " $6; exit 1 } }
+	END { exit !found }' "$dir/a.csv" || fail "the axial mode (closed form) is not the bearing's z alone"
+# Two modes 1e-6 apart of different shapes: the panel's moved past the bearing's; paired by
+# shape, the panel's is named with its own numbers (1e2 against 1.000002e2).
+cat > "$dir/x_a.csv" <<'CSV'
+mode,freq_hz,damping,dominant,cond,shape
+1,1.000000000000e+02,1.000000000000e-03,a,1,sc.panel.mode1:0.900 rw.bearing.x:0.100
+2,1.000001000000e+02,2.000000000000e-03,b,1,rw.bearing.x:1.000
+3,2.000000000000e+02,3.000000000000e-03,c,1,rw.bearing.z:1.000
+CSV
+cat > "$dir/x_b.csv" <<'CSV'
+mode,freq_hz,damping,dominant,cond,shape
+1,1.000001000000e+02,2.000000000000e-03,b,1,rw.bearing.x:1.000
+2,1.000002000000e+02,1.000000000000e-03,a,1,sc.panel.mode1:0.880 rw.bearing.x:0.120
+3,2.000000000000e+02,3.000000000000e-03,c,1,rw.bearing.z:0.300 rw.bearing.rx:0.700
+CSV
+$P compare "$dir/x_a.csv" "$dir/x_b.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "x_a.csv:2: error: worst cell, column 2 (freq_hz), mode 1: 1.000000000000e+02 here, 1.000002000000e+02 in '.*x_b.csv' (line 3)" "$dir/err" ||
+	fail "crossed modes must pair by shape: $(cat "$dir/err")"
+grep -q "x_a.csv:4: error: column 6 (shape), mode 3: 'rw.bearing.z:1.000' here, 'rw.bearing.z:0.300 rw.bearing.rx:0.700' in" "$dir/err" &&
+	grep -q "2 cells of 6 numbers differ (rtol 1e-09, atol 0) \[freq_hz 1, shape 1\]" "$dir/err" ||
+	fail "a mode whose shape moved must fail in the shape column: $(cat "$dir/err")"
+sed '4s/.*/3,2.000000000000e+02,3.000000000000e-03,c,1,rw.bearing.z:1.000/' "$dir/x_b.csv" > "$dir/x_c.csv"
+$P compare "$dir/x_a.csv" "$dir/x_c.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "1 cell of 6 numbers differ (rtol 1e-09, atol 0) \[freq_hz 1\]" "$dir/err" || fail "crossed modes, shapes alike: $(cat "$dir/err")"
+$P compare "$dir/x_a.csv" "$dir/x_b.csv" --columns freq_hz,damping 2> "$dir/err"
+grep -q "1 cell of 6 numbers differ (rtol 1e-09, atol 0) \[freq_hz 1\]" "$dir/err" ||
+	fail "--columns freq_hz,damping pairs by shape and compares no shape: $(cat "$dir/err")"
+# A degenerate pair (equal frequencies) in another basis of its space: rx and ry, or their mixes.
+printf 'mode,freq_hz,damping,dominant,cond,shape\n1,5.0e+01,1.0e-03,a,1,b.rx:1.000\n2,5.0e+01,1.0e-03,b,1,b.ry:1.000\n' > "$dir/deg_a.csv"
+printf 'mode,freq_hz,damping,dominant,cond,shape\n1,5.0e+01,1.0e-03,a,1,b.rx:0.500 b.ry:0.500\n2,5.0e+01,1.0e-03,b,1,b.ry:0.500 b.rx:0.500\n' > "$dir/deg_b.csv"
+$P compare "$dir/deg_a.csv" "$dir/deg_b.csv" > "$dir/out" 2>&1 || fail "a degenerate pair in another basis must pass: $(cat "$dir/out")"
+printf 'mode,freq_hz,damping,dominant,cond,shape\n1,5.0e+01,1.0e-03,a,1,b.z:1.000\n2,5.0e+01,1.0e-03,b,1,b.rz:1.000\n' > "$dir/deg_c.csv"
+$P compare "$dir/deg_a.csv" "$dir/deg_c.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "column 6 (shape), mode 1 and the modes degenerate with it" "$dir/err" || fail "a degenerate pair that moved must fail: $(cat "$dir/err")"
 # the same under a --vary, one group of modes per value
 $P modes netlists/rwa.pn --vary Omega=0Hz:25Hz:50Hz --format csv > "$dir/va.csv" &&
 	$P modes tests/golden/data/rwa_rotated.pn --vary Omega=0Hz:25Hz:50Hz --format csv > "$dir/vb.csv" || fail "modes --vary failed"

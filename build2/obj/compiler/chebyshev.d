@@ -1,0 +1,3 @@
+build2/obj/compiler/chebyshev.o: compiler/chebyshev.c \
+ compiler/chebyshev.h
+compiler/chebyshev.h:

@@ -1,0 +1,30 @@
+build2/obj/compiler/cli/analysis.o: compiler/cli/analysis.c \
+ compiler/cli/analysis.h compiler/cli/cli.h compiler/compile.h \
+ compiler/arena.h compiler/causality.h compiler/netlist.h compiler/ast.h \
+ compiler/diag.h compiler/eval.h compiler/units.h compiler/model.h \
+ runtime/portnet.h compiler/resolve.h compiler/netlist.h \
+ compiler/cli/outfile.h compiler/diag.h compiler/cli/plot.h \
+ compiler/arena.h compiler/cli/vary.h compiler/budget.h \
+ compiler/resolve.h compiler/units.h
+compiler/cli/analysis.h:
+compiler/cli/cli.h:
+compiler/compile.h:
+compiler/arena.h:
+compiler/causality.h:
+compiler/netlist.h:
+compiler/ast.h:
+compiler/diag.h:
+compiler/eval.h:
+compiler/units.h:
+compiler/model.h:
+runtime/portnet.h:
+compiler/resolve.h:
+compiler/netlist.h:
+compiler/cli/outfile.h:
+compiler/diag.h:
+compiler/cli/plot.h:
+compiler/arena.h:
+compiler/cli/vary.h:
+compiler/budget.h:
+compiler/resolve.h:
+compiler/units.h:

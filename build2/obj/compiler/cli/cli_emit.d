@@ -1,0 +1,34 @@
+build2/obj/compiler/cli/cli_emit.o: compiler/cli/cli_emit.c \
+ compiler/cli/analysis.h compiler/cli/cli.h compiler/compile.h \
+ compiler/arena.h compiler/causality.h compiler/netlist.h compiler/ast.h \
+ compiler/diag.h compiler/eval.h compiler/units.h compiler/model.h \
+ runtime/portnet.h compiler/resolve.h compiler/netlist.h \
+ compiler/cli/outfile.h compiler/diag.h compiler/cli/plot.h \
+ compiler/arena.h compiler/cli/vary.h compiler/emit_c.h \
+ compiler/chebyshev.h compiler/discrete.h compiler/resolve.h \
+ compiler/sha256.h compiler/units.h
+compiler/cli/analysis.h:
+compiler/cli/cli.h:
+compiler/compile.h:
+compiler/arena.h:
+compiler/causality.h:
+compiler/netlist.h:
+compiler/ast.h:
+compiler/diag.h:
+compiler/eval.h:
+compiler/units.h:
+compiler/model.h:
+runtime/portnet.h:
+compiler/resolve.h:
+compiler/netlist.h:
+compiler/cli/outfile.h:
+compiler/diag.h:
+compiler/cli/plot.h:
+compiler/arena.h:
+compiler/cli/vary.h:
+compiler/emit_c.h:
+compiler/chebyshev.h:
+compiler/discrete.h:
+compiler/resolve.h:
+compiler/sha256.h:
+compiler/units.h:

@@ -1,0 +1,30 @@
+build2/obj/compiler/cli/cli_modes.o: compiler/cli/cli_modes.c \
+ compiler/cli/analysis.h compiler/cli/cli.h compiler/compile.h \
+ compiler/arena.h compiler/causality.h compiler/netlist.h compiler/ast.h \
+ compiler/diag.h compiler/eval.h compiler/units.h compiler/model.h \
+ runtime/portnet.h compiler/resolve.h compiler/netlist.h \
+ compiler/cli/outfile.h compiler/diag.h compiler/cli/plot.h \
+ compiler/arena.h compiler/cli/vary.h compiler/escape.h \
+ compiler/cli/mpi_split.h compiler/resolve.h
+compiler/cli/analysis.h:
+compiler/cli/cli.h:
+compiler/compile.h:
+compiler/arena.h:
+compiler/causality.h:
+compiler/netlist.h:
+compiler/ast.h:
+compiler/diag.h:
+compiler/eval.h:
+compiler/units.h:
+compiler/model.h:
+runtime/portnet.h:
+compiler/resolve.h:
+compiler/netlist.h:
+compiler/cli/outfile.h:
+compiler/diag.h:
+compiler/cli/plot.h:
+compiler/arena.h:
+compiler/cli/vary.h:
+compiler/escape.h:
+compiler/cli/mpi_split.h:
+compiler/resolve.h:

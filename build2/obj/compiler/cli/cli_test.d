@@ -1,0 +1,26 @@
+build2/obj/compiler/cli/cli_test.o: compiler/cli/cli_test.c \
+ compiler/cli/cli.h compiler/compile.h compiler/arena.h \
+ compiler/causality.h compiler/netlist.h compiler/ast.h compiler/diag.h \
+ compiler/eval.h compiler/units.h compiler/model.h runtime/portnet.h \
+ compiler/resolve.h compiler/netlist.h compiler/cli/outfile.h \
+ compiler/diag.h compiler/cli/csvdiff.h compiler/arena.h \
+ compiler/escape.h compiler/resolve.h
+compiler/cli/cli.h:
+compiler/compile.h:
+compiler/arena.h:
+compiler/causality.h:
+compiler/netlist.h:
+compiler/ast.h:
+compiler/diag.h:
+compiler/eval.h:
+compiler/units.h:
+compiler/model.h:
+runtime/portnet.h:
+compiler/resolve.h:
+compiler/netlist.h:
+compiler/cli/outfile.h:
+compiler/diag.h:
+compiler/cli/csvdiff.h:
+compiler/arena.h:
+compiler/escape.h:
+compiler/resolve.h:

@@ -1,0 +1,15 @@
+build2/obj/compiler/declare.o: compiler/declare.c compiler/declare.h \
+ compiler/scope.h compiler/geom.h compiler/netlist.h compiler/ast.h \
+ compiler/arena.h compiler/diag.h compiler/eval.h compiler/units.h \
+ compiler/resolve.h compiler/fields.h
+compiler/declare.h:
+compiler/scope.h:
+compiler/geom.h:
+compiler/netlist.h:
+compiler/ast.h:
+compiler/arena.h:
+compiler/diag.h:
+compiler/eval.h:
+compiler/units.h:
+compiler/resolve.h:
+compiler/fields.h:

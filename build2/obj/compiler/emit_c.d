@@ -1,0 +1,19 @@
+build2/obj/compiler/emit_c.o: compiler/emit_c.c compiler/emit_c.h \
+ compiler/chebyshev.h compiler/discrete.h runtime/portnet.h \
+ compiler/model.h compiler/netlist.h compiler/ast.h compiler/arena.h \
+ compiler/diag.h compiler/eval.h compiler/units.h compiler/escape.h \
+ build2/gen/template_evaluation.h build2/gen/template_step.h
+compiler/emit_c.h:
+compiler/chebyshev.h:
+compiler/discrete.h:
+runtime/portnet.h:
+compiler/model.h:
+compiler/netlist.h:
+compiler/ast.h:
+compiler/arena.h:
+compiler/diag.h:
+compiler/eval.h:
+compiler/units.h:
+compiler/escape.h:
+build2/gen/template_evaluation.h:
+build2/gen/template_step.h:

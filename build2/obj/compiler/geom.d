@@ -1,0 +1,2 @@
+build2/obj/compiler/geom.o: compiler/geom.c compiler/geom.h
+compiler/geom.h:

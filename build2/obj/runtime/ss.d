@@ -1,0 +1,3 @@
+build2/obj/runtime/ss.o: runtime/ss.c runtime/portnet.h runtime/storage.h
+runtime/portnet.h:
+runtime/storage.h:

@@ -1,0 +1,2 @@
+build2/obj/runtime/status.o: runtime/status.c runtime/portnet.h
+runtime/portnet.h:
