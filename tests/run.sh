@@ -38,8 +38,8 @@ for pn in tests/errors/*.pn; do
 	fi
 done
 
-# Golden cases: tests/golden/NAME.sh prints a result; NAME.csv (compared with tolerance by
-# tests/golden/compare.sh) or NAME.out (exact) holds the expectation.
+# Golden cases: tests/golden/NAME.sh exits 0 when its expectations hold (numbers with
+# portnet compare or portnet test under stated tolerances, text in NAME.out exactly).
 for sh in tests/golden/*.sh; do
 	[ -f "$sh" ] || continue
 	case $sh in */compare.sh) continue;; esac

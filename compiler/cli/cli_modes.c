@@ -29,8 +29,8 @@ static const char *dominant_text(Arena *arena, const Model *m, const pn_mode *md
  * coordinates are the elements' own (a spring's DOFs are in its axes): a rotation of the whole
  * model leaves the shares as they are, and so does the number of rigid-body lines. Shares of
  * at least 0.0005, the largest first: "rw.bearing.rx:0.455 rw.bearing.ry:0.455 rw.wheel.x1:0.045".
- * Above SHAPE_MAX_STATES (the eigenvectors take 32 nx^2 bytes) and under --band (Arnoldi finds
- * no left vectors) the cell is empty. */
+ * Above SHAPE_MAX_STATES (the eigenvectors take 32 nx^2 bytes) and under --band from
+ * PN_MODES_ARNOLDI_MIN states (Arnoldi finds no left vectors) the cell is empty. */
 enum { SHAPE_MAX_STATES = 1000 };
 
 /* The coordinate a state belongs to: its element or block (the longest path that prefixes its
@@ -187,6 +187,21 @@ static void print_header(FILE *fp, Arena *arena, const Options *opt, const Vary 
 	fprintf(fp, "%5s  %14s  %12s  %s\n", "mode", "freq_hz", "damping", "dominant states");
 }
 
+/* The modes (and their vectors) with a frequency in [lo, hi] Hz, moved to the front; how many. */
+static int keep_band(pn_mode *modes, double *right, double *left, int nx, int count, double lo, double hi)
+{
+	int kept = 0;
+	size_t len = 2 * (size_t)nx;
+	for (int k = 0; k < count; k++)
+		if (modes[k].freq_hz >= lo && modes[k].freq_hz <= hi) {
+			modes[kept] = modes[k];
+			memmove(right + len * (size_t)kept, right + len * (size_t)k, sizeof(double) * len);
+			memmove(left + len * (size_t)kept, left + len * (size_t)k, sizeof(double) * len);
+			kept++;
+		}
+	return kept;
+}
+
 /* Modes of one compiled model (names, modes and their shapes in arena; shapes NULL when
  * they are not computed); returns 0 or EXIT_MODEL with a message. */
 static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *vary, int k,
@@ -198,11 +213,14 @@ static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *va
 	int nx = model->sys.nx;
 	*modes = arena_alloc(arena, sizeof **modes * (size_t)(nx + 1));
 	*shapes = NULL;
-	int with_shapes = !opt->band && nx <= SHAPE_MAX_STATES;
+	double lo = 0, hi = 0;
+	int band = opt->band && !analysis_parse_band(opt->band, &lo, &hi);
+	/* a band of a dense model is its modes in the band (pn_modes_band below the Arnoldi size):
+	 * taken from all of them here, with their vectors */
+	int with_shapes = nx <= SHAPE_MAX_STATES && (!band || nx < PN_MODES_ARNOLDI_MIN);
 	double *right = with_shapes ? arena_alloc(arena, sizeof(double) * 2 * (size_t)nx * (size_t)nx + 1) : NULL;
 	double *left = with_shapes ? arena_alloc(arena, sizeof(double) * 2 * (size_t)nx * (size_t)nx + 1) : NULL;
-	double lo, hi;
-	int status = opt->band && !analysis_parse_band(opt->band, &lo, &hi)
+	int status = band && !with_shapes
 	                 ? pn_modes_band(&model->sys, model->n_structural_zeros, lo, hi, PN_MODES_AUTO, *modes, count)
 	                 : pn_modes_structural(&model->sys, model->n_structural_zeros, *modes, right, left, NULL, count);
 	if (status) {
@@ -210,6 +228,8 @@ static int modes_of(Arena *arena, Diag *diag, const Options *opt, const Vary *va
 		model_free(model);
 		return EXIT_MODEL;
 	}
+	if (band && with_shapes)
+		*count = keep_band(*modes, right, left, nx, *count, lo, hi);
 	if (with_shapes)
 		*shapes = mode_shapes(arena, &net, model, right, left, *count);
 	return 0;

@@ -113,7 +113,7 @@ typedef struct {
 
 static const Command commands[] = {
 	{"check", cli_check, 1, "FILE", "parse and resolve: element inventory, rigid totals, analysis blocks read",
-	 {{OPT_DUMP, 0, "resolved", "print the resolved netlist instead of the inventory"},
+	 {{OPT_DUMP, 0, "resolved", "print the resolved netlist (a netlist of the same model) instead"},
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},
 	{"info", cli_info, 1, "FILE", "states, inputs, outputs, each element's form and inversions",
 	 {{OPT_JSON, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}, {OPT_OUTPUT, 0, NULL, "write the report to FILE"}}},

@@ -106,6 +106,17 @@ head -4 "$dir/pair_a.csv" > "$dir/pair_short.csv"
 $P compare "$dir/pair_a.csv" "$dir/pair_short.csv" 2> "$dir/err"
 [ $? -eq 1 ] && grep -q "pair_a.csv:5: error: mode 4 (2.000000000000e+02 Hz) has no partner" "$dir/err" ||
 	fail "a missing mode must fail, named: $(cat "$dir/err")"
+# Campbell lines by their tracked identity (Omega, mode_id): the example's diagram with its rows
+# in another order agrees (line by line it does not); two lines whose identities are exchanged
+# at one speed fail there, named by the key.
+cb=examples/regression/golden/bearing_modes.csv
+{ head -1 "$cb"; tail -n +2 "$cb" | sort -t, -k2,2n -k1,1g; } > "$dir/cb_sorted.csv"
+cmp -s "$cb" "$dir/cb_sorted.csv" && fail "the reordered Campbell table is the same file"
+$P compare "$cb" "$dir/cb_sorted.csv" > "$dir/out" 2>&1 && grep -q "rows paired by key" "$dir/out" ||
+	fail "a Campbell table in another row order must agree by identity: $(cat "$dir/out")"
+awk -F, -v OFS=, 'NR > 1 && $1 == "5.000000000000e+01" && ($2 == 3 || $2 == 4) { $2 = 7 - $2 } { print }' "$cb" > "$dir/cb_swapped.csv"
+$P compare "$cb" "$dir/cb_swapped.csv" 2> "$dir/err"
+[ $? -eq 1 ] && grep -q "Omega=5.000000000000e+01, mode_id=3" "$dir/err" || fail "exchanged identities must fail at that key: $(cat "$dir/err")"
 # Keyed rows.
 cat > "$dir/s.csv" <<'CSV'
 Omega,freq_hz,sigma_1,sigma_2

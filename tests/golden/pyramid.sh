@@ -3,7 +3,11 @@
 #
 # 1. At rest, each assembly's lowest mode is the clamped RWA's (netlists/rwa.pn at Omega = 0,
 #    the bearing's rocking pair at 100.25 Hz), and the eight lowest non-zero modes are the four
-#    rocking pairs. Tolerance: a resonator of mass m on a base of apparent mass M rings at
+#    rocking pairs. The clamped RWA's is checked first against its closed form: the wheel (m =
+#    5.9 kg, Jr = 0.063 kg*m^2 about its centre) rocks on the bearing (k = 7.861e6 N/m, k_theta
+#    = 3.7e4 N*m/rad at B, d = 6 cm below the centre) with the plate clamped, two DOFs x, theta:
+#    m Jr w^4 - (k Jr + m (k d^2 + k_theta)) w^2 + k k_theta = 0, f = 100.253823904 Hz (the
+#    damping, zeta 1.6e-3, moves |lambda| by less than 1e-9 of it: rtol 1e-9). Tolerance: a resonator of mass m on a base of apparent mass M rings at
 #    w0 sqrt(1 + m / M), never lower than clamped. Here m is a wheel, 5.9 kg (its plate is
 #    rigid on the hub), the four wheels together 23.6 kg in a collective mode; M, the hub's
 #    apparent mass at a mount 1.118 m from its CoM, is at least 1 / (1/5160 + 1.118^2/11997)
@@ -18,8 +22,12 @@ trap 'rm -rf "$dir"' EXIT
 fail() { echo "pyramid: $*"; exit 1; }
 "$PORTNET" modes netlists/rwa.pn --param Omega=0 --format csv -o "$dir/clamped.csv" || fail "modes of rwa.pn"
 "$PORTNET" modes netlists/pyramid.pn --format csv -o "$dir/pyramid.csv" || fail "modes of pyramid.pn"
-f0=$(awk -F, 'NR > 1 && $2 > 1 { print $2; exit }' "$dir/clamped.csv")
-[ -n "$f0" ] || fail "the clamped RWA has no mode above 1 Hz"
+f0=$(awk 'BEGIN { k = 7.861e6; kt = 3.7e4; d = 0.06; m = 5.9; J = 0.063
+	b = k * J + m * (k * d * d + kt); w2 = (b - sqrt(b * b - 4 * m * J * k * kt)) / (2 * m * J)
+	printf "%.15g", sqrt(w2) / (2 * atan2(0, -1)) }')
+awk -F, -v f0="$f0" 'NR > 1 && $2 > 1 { n++; if (n <= 2 && (($2 - f0) / f0) ^ 2 > 1e-18) bad = 1 }
+	END { exit bad || n < 2 }' "$dir/clamped.csv" ||
+	fail "the clamped RWA's rocking pair is not at its closed form $f0 Hz: $(cut -d, -f1-2 "$dir/clamped.csv")"
 awk -F, -v f0="$f0" -v tol=3.5e-3 '
 	NR == 1 || $2 <= 1 { next }
 	{ n++; rel = $2 / f0 - 1

@@ -12,7 +12,8 @@ fail() { echo "test_command: $*"; exit 1; }
 cp -r examples/regression "$dir/project"
 mkdir "$dir/bin" && ln -s "$PORTNET" "$dir/bin/portnet"
 cd "$dir/project" || exit 1
-# The CI snippet's script line, as the CI server would run it.
+# The CI snippet is three lines, and its script line runs as the CI server would run it.
+[ "$(grep -vc '^#' gitlab-ci.yml)" = 3 ] || fail "the CI snippet is not three lines: $(cat gitlab-ci.yml)"
 script=$(sed -n 's/^ *script: //p' gitlab-ci.yml)
 [ -n "$script" ] || fail "gitlab-ci.yml has no script line"
 PATH="$dir/bin:$PATH" sh -c "$script" > "$dir/out" 2>&1 || fail "the CI snippet fails on the example: $(cat "$dir/out")"
