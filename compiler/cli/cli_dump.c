@@ -542,9 +542,14 @@ static void analysis_fields(FILE *fp, const Analysis *a)
 	}
 }
 
-static void analysis(FILE *fp, const Analysis *a)
+static void analysis(FILE *fp, const Netlist *net, const Analysis *a)
 {
 	static const char *const kinds[] = {"sweep", "campbell", "pointing", "harmonic"};
+	if (a->kind == AN_POINTING && net->n_uncertain) {   /* a robust budget (cli_pointing.c) */
+		fprintf(fp, "# analysis pointing %s runs over the ranges of the uncertain params, which the numbers above hold at "
+		        "their nominal values; run it on the source netlist\n", a->name);
+		return;
+	}
 	if (a->has_vary || a->n_sets) {
 		fprintf(fp, "# analysis %s %s %s '%s': the numbers above hold one value of it; run it on the source netlist\n",
 		        kinds[a->kind], a->name, a->has_vary ? "varies" : "sets", a->has_vary ? a->vary.param->name : a->sets[0].param->name);
@@ -638,5 +643,5 @@ void cli_dump_resolved(FILE *fp, Arena *arena, const Netlist *net, const char *f
 	declarations(&d, &d.scopes[0]);
 	top_wiring(&d);
 	for (int i = 0; i < net->n_analyses; i++)
-		analysis(fp, &net->analyses[i]);
+		analysis(fp, net, &net->analyses[i]);
 }

@@ -8,7 +8,8 @@
 # the dump (comments aside). A file of modules and params only dumps as empty, saying so.
 # Analysis blocks that the dump keeps give the same CSV, byte for byte; those that vary or set
 # a param are named in a comment. A param of the source is not one of the dump: --param on it
-# is refused, not ignored. tests/golden/data/dump_everything.pn holds every construct at once.
+# is refused, not ignored. A pointing block of a netlist with uncertain params is left out too
+# (it runs over their ranges). tests/golden/data/dump_everything.pn holds every construct at once.
 . tests/golden/lib_model.sh
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
