@@ -58,7 +58,16 @@ $(BUILD)/gen/template_%.h: compiler/templates/%.c scripts/embed.sh
 	@mkdir -p $(BUILD)/gen
 	$(CC) -std=c99 $(WARN) -fsyntax-only $<
 	sh scripts/embed.sh $< template_$* > $@.tmp && mv $@.tmp $@
+$(BUILD)/gen/template_fmi2.h: compiler/templates/fmi2.h scripts/embed.sh
+	@mkdir -p $(BUILD)/gen
+	$(CC) -std=c99 $(WARN) -fsyntax-only $<
+	sh scripts/embed.sh $< template_fmi2 > $@.tmp && mv $@.tmp $@
+$(BUILD)/gen/template_fmu.h: compiler/templates/fmu.c compiler/templates/fmi2.h scripts/embed.sh
+	@mkdir -p $(BUILD)/gen
+	$(CC) -std=c99 $(WARN) -Icompiler/templates -fsyntax-only $<
+	sh scripts/embed.sh $< template_fmu > $@.tmp && mv $@.tmp $@
 $(BUILD)/obj/compiler/emit_c.o: $(BUILD)/gen/template_evaluation.h $(BUILD)/gen/template_step.h
+$(BUILD)/obj/compiler/emit_fmu.o: $(BUILD)/gen/template_fmu.h $(BUILD)/gen/template_fmi2.h
 
 # Generated code is not held to -Wshadow and friends, only to correctness.
 $(BUILD)/obj/gen/%.o: $(BUILD)/gen/%.c | $(GEN_HDR)

@@ -430,6 +430,16 @@ static int is_wheel_state(const EmitC *e, int i)
 	return 0;
 }
 
+const char *emit_c_state_unit(const EmitC *e, int i)
+{
+	return is_wheel_state(e, i) ? "N*m" : state_unit(e->model->state_names[i]);
+}
+
+const char *emit_c_param_unit(const EmitParam *ep, char *buf, size_t size)
+{
+	return si_unit(ep->param->value.dim[0], buf, size);
+}
+
 /* A channel's name as an identifier part: "acc.rx" -> "acc_rx". */
 static void channel_identifier(const char *name, char *out, size_t size)
 {
@@ -536,7 +546,7 @@ static void header_channels(FILE *fp, const EmitC *e, const char *up)
 	header_channel_list(fp, e, up, 0);
 	fprintf(fp, " * States x, by index (unit, name):\n");
 	for (int i = 0; i < e->model->sys.nx; i++) {
-		const char *unit = is_wheel_state(e, i) ? "N*m" : state_unit(e->model->state_names[i]);
+		const char *unit = emit_c_state_unit(e, i);
 		fprintf(fp, " *     x[%d]  %-14s ", i, unit[0] ? unit : "(SI)");
 		escape_c_comment(fp, e->model->state_names[i]);
 		fprintf(fp, "\n");

@@ -146,6 +146,10 @@ int emit_c_discrete_build(const Model *m, const EmitParam *eps, int k, int param
                           double dt, DiscreteMethod method, EmitDiscrete *d, const char **why);
 void emit_c_discrete_free(EmitDiscrete *d);
 
+/* The SI unit of state i ("rad", "N*m"; "" when unknown) and of a runtime parameter. */
+const char *emit_c_state_unit(const EmitC *e, int i);
+const char *emit_c_param_unit(const EmitParam *ep, char *buf, size_t size);
+
 /* Write the two files; errors on the stream are found by the caller (outfile_commit). */
 void emit_c_header(FILE *fp, const EmitC *e);
 void emit_c_source(FILE *fp, const EmitC *e);

@@ -3,6 +3,7 @@
 #define PORTNET_CLI_H
 
 #include "compile.h"
+#include "emit_c.h"
 #include "netlist.h"
 #include "outfile.h"
 
@@ -70,6 +71,9 @@ int cli_test(const Options *opt, Arena *arena, Diag *diag);     /* cli_test.c */
 int cli_tolerance(const char *text, const char *what, double fallback, double *out);
 int cli_run(const Options *opt, Arena *arena, Diag *diag);
 int cli_emit_c(const Options *opt, Arena *arena, Diag *diag);   /* cli_emit.c */
+int cli_emit_fmu(const Options *opt, Arena *arena, Diag *diag); /* cli_emit.c */
+/* The FMU of e (emit-c --dt, zero-order hold) at path, whole or not at all (cli_fmu.c). */
+int cli_fmu_package(Arena *arena, const char *path, const EmitC *e);
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
 int cli_worst(const Options *opt, Arena *arena, Diag *diag);    /* cli_worst.c */
 /* The smallest RPE margin per axis of the pointing block a on model m (speed: the wheel

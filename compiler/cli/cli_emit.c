@@ -423,14 +423,24 @@ static const char *command_text(Arena *arena, const Options *opt, const char *na
 }
 
 /* NAME from -o DIR/NAME, or NULL after a usage message. */
-static const char *output_name(const Options *opt)
+static const char *output_name(Arena *arena, const Options *opt, int fmu)
 {
 	if (!opt->output || !strcmp(opt->output, "-")) {
-		diag_line(stderr, "portnet: error: emit-c needs -o DIR/NAME (it writes DIR/NAME.h and DIR/NAME.c)");
+		if (fmu)
+			diag_line(stderr, "portnet: error: emit-fmu needs -o DIR/NAME.fmu");
+		else
+			diag_line(stderr, "portnet: error: emit-c needs -o DIR/NAME (it writes DIR/NAME.h and DIR/NAME.c)");
 		return NULL;
 	}
 	const char *slash = strrchr(opt->output, '/');
 	const char *name = slash ? slash + 1 : opt->output;
+	size_t len = strlen(name);
+	if (fmu && (len < 5 || strcmp(name + len - 4, ".fmu"))) {
+		diag_line(stderr, "portnet: error: emit-fmu -o %s: the file must be NAME.fmu", opt->output);
+		return NULL;
+	}
+	if (fmu)
+		name = arena_strndup(arena, name, len - 4);
 	if (emit_c_valid_identifier(name) || strlen(name) > 100) {
 		diag_line(stderr, "portnet: error: emit-c -o %s: NAME must be a C identifier of letters, digits and '_' "
 		        "that starts with a letter and is not a keyword: it prefixes every generated symbol", opt->output);
@@ -617,11 +627,15 @@ static void channel_docs(Arena *arena, const Netlist *net, const Model *m, EmitC
 }
 
 static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, const Netlist *net,
-                Model *model, EmitParam *eps, int k)
+                Model *model, EmitParam *eps, int k, int fmu)
 {
 	Generation g;
 	if (generation_options(opt, &g))
 		return EXIT_USAGE;
+	if (fmu && (g.dt <= 0 || g.method != DISCRETE_ZOH)) {
+		diag_line(stderr, "portnet: error: emit-fmu needs --dt T (its co-simulation steps the exact zero-order hold)");
+		return EXIT_USAGE;
+	}
 	for (int j = 0; j < k; j++)
 		if (check_affine(arena, diag, opt, model, &eps[j]))
 			return EXIT_MODEL;
@@ -639,7 +653,7 @@ static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, 
 	EmitC e = {name, opt->file, command_text(arena, opt, name), net, model, k, eps, g.dt > 0 ? &discrete : NULL,
 	           PN_VERSION, src.n, src.files, src.digests, NULL, NULL, NULL, NULL};
 	channel_docs(arena, net, model, &e);
-	int status = write_pair(arena, opt->output, &e) ? EXIT_MODEL : 0;
+	int status = (fmu ? cli_fmu_package(arena, opt->output, &e) : write_pair(arena, opt->output, &e)) ? EXIT_MODEL : 0;
 	if (g.dt > 0)
 		emit_c_discrete_free(&discrete);
 	if (status)
@@ -652,9 +666,9 @@ static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, 
 	return 0;
 }
 
-int cli_emit_c(const Options *opt, Arena *arena, Diag *diag)
+static int run(const Options *opt, Arena *arena, Diag *diag, int fmu)
 {
-	const char *name = output_name(opt);
+	const char *name = output_name(arena, opt, fmu);
 	if (!name)
 		return EXIT_USAGE;
 	Netlist net;
@@ -667,9 +681,19 @@ int cli_emit_c(const Options *opt, Arena *arena, Diag *diag)
 	Model model;
 	if (compile_file(arena, diag, opt->file, opt->overrides, opt->n_overrides, &model))
 		return EXIT_MODEL;
-	int status = emit(arena, diag, opt, name, &net, &model, eps, k);
+	int status = emit(arena, diag, opt, name, &net, &model, eps, k, fmu);
 	for (int j = 0; j < k; j++)
 		pn_ss_destroy(&eps[j].slope);
 	model_free(&model);
 	return status;
+}
+
+int cli_emit_c(const Options *opt, Arena *arena, Diag *diag)
+{
+	return run(opt, arena, diag, 0);
+}
+
+int cli_emit_fmu(const Options *opt, Arena *arena, Diag *diag)
+{
+	return run(opt, arena, diag, 1);
 }

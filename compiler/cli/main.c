@@ -161,6 +161,11 @@ static const Command commands[] = {
 	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
 	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_DT, 0, NULL, NULL}, {OPT_DISCRETE, 0, NULL, NULL},
 	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
+	{"emit-fmu", cli_emit_fmu, 1, "FILE", "DIR/NAME.fmu: an FMI 2.0 FMU (model exchange, co-simulation at --dt)",
+	 {{OPT_OUTPUT, 1, "DIR/NAME.fmu", "the FMU to write; NAME is its model identifier"},
+	  {OPT_DT, 1, NULL, "the co-simulation step T (a time: 1ms); a communication step is a whole number of T"},
+	  {OPT_RUNTIME_PARAM, 0, NULL, "keep param P a tunable parameter of the FMU"}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL},
+	  {OPT_INCLUDE, 0, NULL, NULL}}},
 };
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
 

@@ -252,6 +252,38 @@ example() {
 	fi
 }
 
+# ---- the FMU --------------------------------------------------------------------------------
+# emit-fmu of the paper's 42-state model: the zip tested by unzip (its CRCs), modelDescription.xml
+# well-formed (xmllint) with every variable and a unit on every output, and tests/codegen/
+# fmu_host.c, an FMI 2.0 importer written from the standard, driving it against emit-c --dt.
+fmu() {
+	dir=$OUT/fmu
+	rm -rf "$dir" && mkdir -p "$dir/unpacked"
+	"$PORTNET" emit-fmu netlists/rwa_isolator_on_spacecraft.pn -o "$dir/rwa_sc.fmu" --dt 1ms --runtime-param Omega=0:100 \
+		> /dev/null || { fail "emit-fmu"; return; }
+	unzip -tq "$dir/rwa_sc.fmu" > "$dir/unzip.log" 2>&1 && (cd "$dir/unpacked" && unzip -q ../rwa_sc.fmu) ||
+		{ fail "unzip -t rwa_sc.fmu: $(cat "$dir/unzip.log")"; return; }
+	xml=$dir/unpacked/modelDescription.xml
+	vars=$(xmllint --xpath 'count(//ModelVariables/ScalarVariable)' "$xml") &&
+		outs=$(xmllint --xpath 'count(//ScalarVariable[@causality="output"]/Real[@unit])' "$xml") &&
+		tunable=$(xmllint --xpath 'count(//ScalarVariable[@name="Omega"][@causality="parameter"][@variability="tunable"]/Real[@unit="rad/s"])' "$xml") ||
+		{ fail "xmllint: modelDescription.xml is not well-formed"; return; }
+	# 42 states, 42 derivatives, 6 inputs, 6 outputs, Omega
+	if [ "$vars" = 97 ] && [ "$outs" = 6 ] && [ "$tunable" = 1 ]; then pass; else
+		fail "modelDescription.xml: $vars variables (want 97), $outs outputs with a unit (6), Omega tunable in rad/s: $tunable"
+	fi
+	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$dir/ref" --dt 1ms --runtime-param Omega=0:100 > /dev/null &&
+		gcc $STRICT -D_POSIX_C_SOURCE=200809L -I"$dir" -I"$dir/unpacked/sources" tests/codegen/fmu_host.c "$dir/ref.c" -ldl -lm \
+			-o "$dir/fmu_host" || { fail "building tests/codegen/fmu_host.c"; return; }
+	"$dir/fmu_host" "$dir/unpacked" > "$dir/host.log" 2>&1
+	status=$?
+	sed -n "s/^ok .*/ok/p; s/^FAIL /FAIL codegen: /p" "$dir/host.log" >> "$TALLY"
+	[ $status -eq 0 ] || grep -q '^FAIL' "$dir/host.log" || fail "fmu_host exited $status: $(cat "$dir/host.log")"
+	# refusals: no --dt; a name that is not NAME.fmu
+	refuse 2 - emit-fmu netlists/rwa.pn -o "$dir/x.fmu"
+	refuse 2 - emit-fmu netlists/rwa.pn -o "$dir/x.zip" --dt 1ms
+}
+
 # ---- 5. the template ------------------------------------------------------------------------
 TEMPLATE=compiler/templates/evaluation.c STEP_TEMPLATE=compiler/templates/step.c
 template() {
@@ -316,6 +348,8 @@ job example example
 wait
 job template template
 job small_fixed model tests/codegen/small.pn small_fixed - d T zoh
+wait
+job fmu fmu
 wait
 cat "$OUT"/tally.* >> "$TALLY" 2>/dev/null
 checks=$(grep -c '^ok$\|^FAIL codegen' "$TALLY")
