@@ -7,6 +7,8 @@
 
 #include <string.h>
 
+#include "sha256.h"
+
 /* The wrapper and the interface's declarations, embedded by scripts/embed.sh. */
 #include "template_fmi2.h"
 #include "template_fmu.h"
@@ -31,9 +33,21 @@ static void put_xml(FILE *fp, const char *s)
 	}
 }
 
+/* The digest of everything the FMU's contents follow from: portnet's version, the command line
+ * (options, --param values, the step) and each netlist file's SHA-256; so two FMUs of one
+ * netlist made with other options have other GUIDs (FMI 2.0 section 2.2.1: the GUID ties
+ * modelDescription.xml to the binary). */
 void emit_fmu_guid(const EmitC *e, char out[39])
 {
-	const char *h = e->n_files ? e->digests[0] : "00000000000000000000000000000000";
+	Sha256 sha;
+	char h[65];
+	sha256_init(&sha);
+	const char *parts[] = {"portnet ", e->version, "\n", e->command ? e->command : "", "\n"};
+	for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
+		sha256_update(&sha, parts[i], strlen(parts[i]));
+	for (int i = 0; i < e->n_files; i++)
+		sha256_update(&sha, e->digests[i], strlen(e->digests[i]));
+	sha256_hex(&sha, h);
 	snprintf(out, 39, "{%.8s-%.4s-%.4s-%.4s-%.12s}", h, h + 8, h + 12, h + 16, h + 20);
 }
 
@@ -145,11 +159,12 @@ void emit_fmu_description(FILE *fp, const EmitC *e)
 	fprintf(fp, "    </Outputs>\n    <Derivatives>\n");
 	for (int i = 0; i < s->nx; i++)
 		fprintf(fp, "      <Unknown index=\"%d\"/>\n", s->nx + i + 1);
+	/* in ascending index (FMI 2.0 section 2.2.8): the derivatives come before the outputs */
 	fprintf(fp, "    </Derivatives>\n    <InitialUnknowns>\n");
-	for (int k = 0; k < s->ny; k++)
-		fprintf(fp, "      <Unknown index=\"%d\"/>\n", 2 * s->nx + s->nu + k + 1);
 	for (int i = 0; i < s->nx; i++)
 		fprintf(fp, "      <Unknown index=\"%d\"/>\n", s->nx + i + 1);
+	for (int k = 0; k < s->ny; k++)
+		fprintf(fp, "      <Unknown index=\"%d\"/>\n", 2 * s->nx + s->nu + k + 1);
 	fprintf(fp, "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
 }
 

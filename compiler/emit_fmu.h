@@ -8,7 +8,8 @@
 
 #include "emit_c.h"
 
-/* The FMU's GUID, "{8-4-4-4-12 hex digits}" taken from the netlist's SHA-256. */
+/* The FMU's GUID, "{8-4-4-4-12 hex digits}" from the SHA-256 of portnet's version, e->command
+ * and the netlist files' digests. */
 void emit_fmu_guid(const EmitC *e, char out[39]);
 /* modelDescription.xml; e->discrete must be set. */
 void emit_fmu_description(FILE *fp, const EmitC *e);

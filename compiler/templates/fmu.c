@@ -55,7 +55,7 @@ enum {
 
 typedef struct {
 	fmi2CallbackFunctions cb;
-	fmi2String name;          /* the importer's, alive until fmi2FreeInstance (2.1.5) */
+	fmi2String name;          /* a copy of the importer's, after the instance */
 	fmi2Type type;
 	pnmodel_params p;
 	pnmodel_state s;          /* Co-Simulation: its x is the state */
@@ -85,27 +85,43 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
 	return c ? fmi2OK : fmi2Error;
 }
 
+/* 1 when a and b are the same string: stops at the first difference or at the end of the
+ * shorter one, so it never reads past either (a GUID of another length is refused, not read
+ * beyond its end). */
+static int same_text(const char *a, const char *b)
+{
+	size_t i = 0;
+	while (a[i] != '\0' && a[i] == b[i])
+		i++;
+	return a[i] == b[i];
+}
+
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
                               fmi2Boolean visible, fmi2Boolean loggingOn)
 {
 	(void)fmuResourceLocation, (void)visible, (void)loggingOn;
-	if (!functions || !functions->allocateMemory || !functions->freeMemory || !fmuGUID)
+	if (!functions || !functions->allocateMemory || !functions->freeMemory || !fmuGUID || !instanceName ||
+	    (fmuType != fmi2ModelExchange && fmuType != fmi2CoSimulation))
 		return 0;
-	int same = 1;
-	for (int i = 0; guid[i] || fmuGUID[i]; i++)
-		same &= guid[i] == fmuGUID[i];
-	if (!same) {
+	if (!same_text(guid, fmuGUID)) {
 		if (functions->logger)
 			functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
 			                  "the GUID is not this FMU's: modelDescription.xml and the binary differ");
 		return 0;
 	}
-	instance *m = (instance *)functions->allocateMemory(1, sizeof(instance));
+	size_t length = 0;
+	while (instanceName[length] != '\0')
+		length++;
+	/* the instance and, after it, a copy of its name (the importer's may not outlive this call) */
+	instance *m = (instance *)functions->allocateMemory(1, sizeof(instance) + length + 1);
 	if (!m)
 		return 0;
+	char *name = (char *)(m + 1);
+	for (size_t i = 0; i <= length; i++)
+		name[i] = instanceName[i];
 	m->cb = *functions;
-	m->name = instanceName;
+	m->name = name;
 	m->type = fmuType;
 	fmi2Reset(m);
 	return m;
@@ -378,8 +394,11 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
 	if (!m || m->type != fmi2CoSimulation)
 		return fmi2Error;
 	double steps = communicationStepSize / PNMODEL_DT;
+	/* the range first: converting a NaN, an infinity or a huge quotient to long is undefined */
+	if (!(steps >= 0.5 && steps < 1e9))
+		return fail(m, "fmi2DoStep: the communication step must be a whole number of the model's step");
 	long n = (long)(steps + 0.5);
-	if (!(n >= 1) || !(steps - n < 1e-9 && n - steps < 1e-9))
+	if (!(steps - n < 1e-9 && n - steps < 1e-9))
 		return fail(m, "fmi2DoStep: the communication step must be a whole number of the model's step");
 	for (long k = 0; k < n; k++)
 		if (pnmodel_step(&m->p, &m->s, m->u, 0))

@@ -9,8 +9,9 @@
  *                  2000 fmi2DoStep of one step each, the outputs read, fmi2Terminate,
  *                  fmi2FreeInstance; against the same run of `emit-c --dt` (linked here as
  *                  ref_*): y = C x + D u after each step, limit 1e-12 of the largest |y|;
- *   refusals       a wrong GUID (no instance), a step of 1.5 model steps, a wheel speed
- *                  outside the declared range (fmi2Error, logged);
+ *   refusals       a wrong GUID (shorter, a prefix, longer, empty: no instance), a step of
+ *                  1.5 model steps, of NaN, a wheel speed outside the declared range
+ *                  (fmi2Error, logged);
  *   model exchange fmi2SetContinuousStates, inputs, fmi2GetDerivatives and the outputs
  *                  against ref_derivatives at random x and u, limit 1e-12.
  *
@@ -36,10 +37,12 @@ static void report(const char *check, double measured, double limit)
 }
 
 static int logged;
+static char logged_name[32];     /* the instance name of the last message */
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
                    fmi2String message, ...)
 {
-	(void)env, (void)name, (void)status, (void)category, (void)message;
+	(void)env, (void)status, (void)category, (void)message;
+	snprintf(logged_name, sizeof logged_name, "%s", name ? name : "(null)");
 	logged++;
 }
 
@@ -172,9 +175,11 @@ static void inputs_at(long k, double omega, double *u)
 
 static double co_simulation(const Api *api, const Description *d, const fmi2CallbackFunctions *cb, int *wrong)
 {
-	fmi2Component c = api->instantiate("cs", fmi2CoSimulation, d->guid, "", cb, fmi2False, fmi2False);
+	char name[] = "cs";
+	fmi2Component c = api->instantiate(name, fmi2CoSimulation, d->guid, "", cb, fmi2False, fmi2False);
 	ref_params p;
 	ref_state s;
+	memset(name, 'X', 2);   /* the FMU's messages must still say "cs" */
 	double u[REF_NU], y[REF_NY], yr[REF_NY], err = 0, size = 0;
 	if (!c)
 		return INFINITY;
@@ -198,8 +203,9 @@ static double co_simulation(const Api *api, const Description *d, const fmi2Call
 	int before = logged;
 	double too_fast = 2 * pi * 150;
 	*wrong |= api->do_step(c, 2, 1.5 * REF_DT, fmi2True) != fmi2Error;
+	*wrong |= api->do_step(c, 2, NAN, fmi2True) != fmi2Error || api->do_step(c, 2, 1e300, fmi2True) != fmi2Error;
 	*wrong |= api->set_real(c, &d->omega, 1, &too_fast) != fmi2OK || api->do_step(c, 2, REF_DT, fmi2True) != fmi2Error;
-	*wrong |= logged != before + 2;
+	*wrong |= logged != before + 4 || strcmp(logged_name, "cs") != 0;
 	*wrong |= api->terminate(c) != fmi2OK;
 	api->free_instance(c);
 	return size > 0 ? err / size : INFINITY;
@@ -252,7 +258,19 @@ int main(int argc, char **argv)
 	load(argv[1], &api);
 	fmi2CallbackFunctions cb = {logger, allocate, free, NULL, NULL};
 	int wrong = strcmp(api.version(), "2.0") != 0;
-	wrong |= api.instantiate("bad", fmi2CoSimulation, "{not-this-fmu}", "", &cb, fmi2False, fmi2False) != NULL;
+	/* GUIDs that are not this FMU's: shorter, its own less its last character, its own and one
+	 * more, empty; each refused and logged (the wrapper once read past the shorter string) */
+	char prefix[64], longer[80];
+	snprintf(prefix, sizeof prefix, "%.*s", (int)strlen(d.guid) - 1, d.guid);
+	snprintf(longer, sizeof longer, "%s0", d.guid);
+	const char *bad[] = {"{not-this-fmu}", prefix, longer, ""};
+	for (int i = 0; i < 4; i++) {
+		int before = logged;
+		wrong |= api.instantiate("bad", fmi2CoSimulation, bad[i], "", &cb, fmi2False, fmi2False) != NULL;
+		wrong |= logged != before + 1;
+	}
+	/* an unknown interface type; the name is the FMU's to copy: the host's is gone after the call */
+	wrong |= api.instantiate("bad", (fmi2Type)7, d.guid, "", &cb, fmi2False, fmi2False) != NULL;
 	report("guid-version", wrong, 0);
 	report("variables", d.n_vars != 2 * REF_NX + REF_NU + REF_NY + 1, 0);
 	wrong = 0;

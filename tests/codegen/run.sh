@@ -254,34 +254,91 @@ example() {
 
 # ---- the FMU --------------------------------------------------------------------------------
 # emit-fmu of the paper's 42-state model: the zip tested by unzip (its CRCs), modelDescription.xml
-# well-formed (xmllint) with every variable and a unit on every output, and tests/codegen/
-# fmu_host.c, an FMI 2.0 importer written from the standard, driving it against emit-c --dt.
-fmu() {
-	dir=$OUT/fmu
-	rm -rf "$dir" && mkdir -p "$dir/unpacked"
-	"$PORTNET" emit-fmu netlists/rwa_isolator_on_spacecraft.pn -o "$dir/rwa_sc.fmu" --dt 1ms --runtime-param Omega=0:100 \
-		> /dev/null || { fail "emit-fmu"; return; }
+# well-formed (xmllint) and checked against the rules of FMI 2.0 section 2.2 that its schema
+# cannot state (fmu_xml), and tests/codegen/fmu_host.c, an FMI 2.0 importer written from the
+# standard, driving it against emit-c --dt. The shared library is built by gcc and by clang
+# (clang once compiled the wrapper's old GUID loop, which read past a shorter GUID, into one
+# that ran off the end of memory); under make asan by clang with the sanitizers, the host too,
+# so an out-of-bounds read or undefined behaviour inside the FMU fails here.
+fmu_xml() {
+	xml=$1
+	q() { xmllint --xpath "$1" "$xml"; }
+	nvars=$(q 'count(//ModelVariables/ScalarVariable)') || { fail "xmllint: $xml is not well-formed"; return; }
+	# 42 states, 42 derivatives, 6 inputs, 6 outputs, Omega
+	[ "$nvars" = 97 ] || fail "modelDescription.xml: $nvars variables, want 97"
+	[ "$(q 'count(//ScalarVariable[@causality="output"]/Real[@unit])')" = 6 ] || fail "modelDescription.xml: an output without a unit"
+	[ "$(q 'count(//ScalarVariable[@name="Omega"][@causality="parameter"][@variability="tunable"]/Real[@unit="rad/s"])')" = 1 ] ||
+		fail "modelDescription.xml: Omega is not a tunable parameter in rad/s"
+	# every input has a start value (2.2.7); every unit used is defined (2.2.2)
+	[ "$(q 'count(//ScalarVariable[@causality="input"]/Real[not(@start)])')" = 0 ] || fail "modelDescription.xml: an input without start"
+	[ "$(q 'count(//Real[@unit][not(@unit = //UnitDefinitions/Unit/@name)])')" = 0 ] || fail "modelDescription.xml: an undefined unit"
+	# names and value references unique (2.2.7)
+	[ "$(q '//ScalarVariable/@name' | sort | uniq -d | wc -l)" = 0 ] || fail "modelDescription.xml: a name twice"
+	[ "$(q '//ScalarVariable/@valueReference' | sort | uniq -d | wc -l)" = 0 ] || fail "modelDescription.xml: a value reference twice"
+	# Outputs: exactly the outputs, by index, in order; Derivatives: every Real@derivative
+	# variable, each pointing at a state (1-based index); InitialUnknowns ascending (2.2.8)
+	awk -v xml="$xml" 'BEGIN { RS = "<"; n = 0 }
+		/^ScalarVariable / { n++; c = $0; sub(/.*causality="/, "", c); sub(/".*/, "", c); causality[n] = c
+			nm = $0; sub(/.*name="/, "", nm); sub(/".*/, "", nm); name[n] = nm }
+		/^Real .*derivative="/ { d = $0; sub(/.*derivative="/, "", d); sub(/".*/, "", d); derivative[n] = d + 0 }
+		/^Outputs/ { list = "out" } /^Derivatives/ { list = "der" } /^InitialUnknowns/ { list = "init" }
+		/^Unknown / { i = $0; sub(/.*index="/, "", i); sub(/".*/, "", i); i += 0
+			if (list == "out") outs[++no] = i; else if (list == "der") ders[++nd] = i
+			else { if (i <= last) { print "InitialUnknowns not ascending at " i; bad = 1 } last = i } }
+		END { k = 0
+			for (v = 1; v <= n; v++) if (causality[v] == "output") { k++; if (outs[k] != v) { print "Outputs lists " outs[k] " where output " v; bad = 1 } }
+			if (k != no) { print "Outputs has " no " entries, there are " k " outputs"; bad = 1 }
+			k = 0
+			for (v = 1; v <= n; v++) if (v in derivative) { k++; s = derivative[v]
+				if (ders[k] != v) { print "Derivatives lists " ders[k] " where derivative " v; bad = 1 }
+				if (s < 1 || s > n || causality[s] != "local" || name[v] != "der(" name[s] ")") { print "variable " v " is the derivative of " s ", not a state of its name"; bad = 1 } }
+			if (k != nd || k != 42) { print "Derivatives has " nd " entries for " k " derivatives (want 42)"; bad = 1 }
+			exit bad }' "$xml" > "$OUT/fmu/structure.log" ||
+		{ fail "modelDescription.xml breaks FMI 2.0 section 2.2:"; cat "$OUT/fmu/structure.log"; return; }
+	pass
+}
+
+# fmu_run TAG COMPILER HOST-COMPILER: the FMU built by COMPILER, driven by a host HOST-COMPILER builds
+fmu_run() {
+	tag=$1 fmucc=$2 hostcc=$3
+	dir=$OUT/fmu/$tag
+	mkdir -p "$dir/unpacked"
+	CC=$fmucc "$PORTNET" emit-fmu netlists/rwa_isolator_on_spacecraft.pn -o "$dir/rwa_sc.fmu" --dt 1ms \
+		--runtime-param Omega=0:100 > /dev/null || { fail "emit-fmu (CC=$fmucc)"; return; }
 	unzip -tq "$dir/rwa_sc.fmu" > "$dir/unzip.log" 2>&1 && (cd "$dir/unpacked" && unzip -q ../rwa_sc.fmu) ||
 		{ fail "unzip -t rwa_sc.fmu: $(cat "$dir/unzip.log")"; return; }
-	xml=$dir/unpacked/modelDescription.xml
-	vars=$(xmllint --xpath 'count(//ModelVariables/ScalarVariable)' "$xml") &&
-		outs=$(xmllint --xpath 'count(//ScalarVariable[@causality="output"]/Real[@unit])' "$xml") &&
-		tunable=$(xmllint --xpath 'count(//ScalarVariable[@name="Omega"][@causality="parameter"][@variability="tunable"]/Real[@unit="rad/s"])' "$xml") ||
-		{ fail "xmllint: modelDescription.xml is not well-formed"; return; }
-	# 42 states, 42 derivatives, 6 inputs, 6 outputs, Omega
-	if [ "$vars" = 97 ] && [ "$outs" = 6 ] && [ "$tunable" = 1 ]; then pass; else
-		fail "modelDescription.xml: $vars variables (want 97), $outs outputs with a unit (6), Omega tunable in rad/s: $tunable"
-	fi
-	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$dir/ref" --dt 1ms --runtime-param Omega=0:100 > /dev/null &&
-		gcc $STRICT -D_POSIX_C_SOURCE=200809L -I"$dir" -I"$dir/unpacked/sources" tests/codegen/fmu_host.c "$dir/ref.c" -ldl -lm \
-			-o "$dir/fmu_host" || { fail "building tests/codegen/fmu_host.c"; return; }
+	[ "$tag" = gcc ] || [ "$tag" = asan ] && fmu_xml "$dir/unpacked/modelDescription.xml"
+	$hostcc $STRICT -D_POSIX_C_SOURCE=200809L -I"$OUT/fmu" -I"$dir/unpacked/sources" tests/codegen/fmu_host.c \
+		"$OUT/fmu/ref.c" -ldl -lm -o "$dir/fmu_host" || { fail "building tests/codegen/fmu_host.c ($tag)"; return; }
 	"$dir/fmu_host" "$dir/unpacked" > "$dir/host.log" 2>&1
 	status=$?
-	sed -n "s/^ok .*/ok/p; s/^FAIL /FAIL codegen: /p" "$dir/host.log" >> "$TALLY"
-	[ $status -eq 0 ] || grep -q '^FAIL' "$dir/host.log" || fail "fmu_host exited $status: $(cat "$dir/host.log")"
-	# refusals: no --dt; a name that is not NAME.fmu
-	refuse 2 - emit-fmu netlists/rwa.pn -o "$dir/x.fmu"
-	refuse 2 - emit-fmu netlists/rwa.pn -o "$dir/x.zip" --dt 1ms
+	sed -n "s/^ok .*/ok/p; s/^FAIL /FAIL codegen: ($tag) /p" "$dir/host.log" >> "$TALLY"
+	[ $status -eq 0 ] || grep -q '^FAIL' "$dir/host.log" || fail "fmu_host ($tag) exited $status: $(cat "$dir/host.log")"
+}
+
+fmu() {
+	rm -rf "$OUT/fmu" && mkdir -p "$OUT/fmu"
+	"$PORTNET" emit-c netlists/rwa_isolator_on_spacecraft.pn -o "$OUT/fmu/ref" --dt 1ms --runtime-param Omega=0:100 > /dev/null ||
+		{ fail "emit-c for the FMU's reference"; return; }
+	if [ -n "$SANITIZE" ]; then
+		fmu_run asan "clang $SANITIZE" "clang $SANITIZE"
+	else
+		fmu_run gcc gcc gcc
+		fmu_run clang clang gcc
+	fi
+	# the GUID follows the options: another step, another GUID
+	CC=gcc "$PORTNET" emit-fmu netlists/rwa_isolator_on_spacecraft.pn -o "$OUT/fmu/dt2.fmu" --dt 2ms \
+		--runtime-param Omega=0:100 > /dev/null && unzip -p "$OUT/fmu/dt2.fmu" modelDescription.xml > "$OUT/fmu/dt2.xml" ||
+		{ fail "emit-fmu --dt 2ms"; return; }
+	tag=gcc; [ -n "$SANITIZE" ] && tag=asan
+	g1=$(xmllint --xpath 'string(/fmiModelDescription/@guid)' "$OUT/fmu/$tag/unpacked/modelDescription.xml")
+	g2=$(xmllint --xpath 'string(/fmiModelDescription/@guid)' "$OUT/fmu/dt2.xml")
+	if [ -n "$g1" ] && [ "$g1" != "$g2" ]; then pass; else fail "emit-fmu --dt 1ms and --dt 2ms: one GUID $g1"; fi
+	# refusals: no --dt; a name that is not NAME.fmu; Tustin
+	refuse 2 - emit-fmu netlists/rwa.pn -o "$OUT/fmu/x.fmu"
+	refuse 2 - emit-fmu netlists/rwa.pn -o "$OUT/fmu/x.zip" --dt 1ms
+	refuse 2 - emit-fmu netlists/rwa.pn -o "$OUT/fmu/x.fmu" --dt 1ms --discrete tustin
+	[ -e "$OUT/fmu/x.fmu" ] && fail "a refused emit-fmu wrote x.fmu"
 }
 
 # ---- 5. the template ------------------------------------------------------------------------
