@@ -11,8 +11,10 @@ command -v mpicc > /dev/null 2>&1 && command -v mpirun > /dev/null 2>&1 ||
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "mpi: $*"; exit 1; }
-# the build of the make that runs us (asan's compiler and flags) must not leak into this one
-env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -j2 MPI=1 BUILD=build/mpi build/mpi/portnet > "$dir/build" 2>&1 ||
+# the build of the make that runs us (asan's compiler and flags) must not leak into this one:
+# make asan's CC and CFLAGS reach us in the environment, and CFLAGS with -fsanitize=address
+# would build an MPI tool whose leak check fails on Open MPI's own allocations
+env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL -u CC -u CFLAGS make -s -j2 MPI=1 BUILD=build/mpi build/mpi/portnet > "$dir/build" 2>&1 ||
 	{ cat "$dir/build"; fail "make MPI=1 BUILD=build/mpi failed"; }
 export OMPI_MCA_btl_vader_single_copy_mechanism=none   # containers: no cross-memory attach
 mpi() { mpirun --allow-run-as-root --oversubscribe -n 3 build/mpi/portnet "$@"; }
