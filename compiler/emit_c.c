@@ -13,6 +13,7 @@
 #include <ctype.h>
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "escape.h"
@@ -212,10 +213,16 @@ static void put_template(FILE *fp, const char *text, const Words *w)
 	}
 }
 
+/* Bytes of one real of the generated code: double, or float with --type float. */
+static long real_size(const EmitC *e)
+{
+	return e->single ? (long)sizeof(float) : (long)sizeof(double);
+}
+
 static Words words_of(const EmitC *e, char *up, size_t size)
 {
 	const pn_ss *s = &e->model->sys;
-	return (Words){e->name, upper(up, size, e->name), 7L * s->nx * (s->nx + s->nu) * (long)sizeof(double)};
+	return (Words){e->name, upper(up, size, e->name), 7L * s->nx * (s->nx + s->nu) * real_size(e)};
 }
 
 /* A param's value in its declared unit, for comments: "30 Hz". */
@@ -565,7 +572,7 @@ typedef struct {
 static StackUse stack_use(const EmitC *e)
 {
 	const pn_ss *s = &e->model->sys;
-	long d = (long)sizeof(double);
+	long d = real_size(e);
 	StackUse u;
 	u.derivatives = d * (e->n_params + 1 + s->nx + 1 + s->ny + 1);
 	u.rk4 = d * 5 * (s->nx + 1) + u.derivatives;
@@ -651,10 +658,49 @@ static void header_discrete(FILE *fp, const EmitC *e, const Words *w)
 	            " * nothing.\n", e->name, e->name);
 }
 
+/* emit-c --type float: what changes and its error against the double model. */
+static void header_single(FILE *fp, const EmitC *e, const Words *w)
+{
+	fprintf(fp, " * Single precision (emit-c --type float): every real of this interface and all of its\n"
+	            " * arithmetic is float (no double anywhere); the tables hold portnet's double values\n"
+	            " * rounded to the nearest float, each within 2^-24 = 6.0e-8 relative (0 below 1.2e-38).\n"
+	            " * The accuracies stated above are the double model's; against the double model\n"
+	            " * (docs/CODEGEN.md, \"Single precision\"):\n"
+	            " * - %s_derivatives: each component of dx and y within (NX + NU + 4) 2^-24 times\n"
+	            " *   sum over j of |M_ij v_j| (v = [x; u], M = [A B; C D], the same float x and u), a\n"
+	            " *   bound derived from a dot product's forward error and the tables' rounding, at the\n"
+	            " *   netlist's values; a runtime parameter p elsewhere adds the same bound for its\n"
+	            " *   term, |p - p0| sum |M_p,ij v_j|, and 2^-24 |p0| sum |M_p,ij v_j| (p - p0 is formed\n"
+	            " *   in float).\n"
+	            " * - %s_discretize: the same algorithm in float; measured on the paper's netlists at\n"
+	            " *   dt = 1 ms (tests/codegen): Ad and Bd within %s_FLOAT_DISCRETIZE_ERROR = %.0e of\n"
+	            " *   each one's largest entry.\n",
+	        e->name, e->name, w->upper, EMIT_C_FLOAT_DISCRETIZE);
+	const EmitFloatError *f = e->float_error;
+	if (!e->discrete || !f)
+		return;
+	fprintf(fp, " * - %s_step, measured by portnet when it wrote this file: from x = 0 with inputs\n"
+	            " *   u_j[k] = sin(0.37 k + j) for %d steps at the netlist's values, computed in float\n"
+	            " *   as %s_step computes it (its S, its order of products and sums), against the same\n"
+	            " *   run in double: the largest error of an output over the run, relative to that\n"
+	            " *   output's largest magnitude, is at most %s_FLOAT_ERROR = %.1e",
+	        e->name, f->steps, e->name, w->upper, f->stated);
+	if (f->channel >= 0) {
+		fprintf(fp, " (");
+		escape_c_comment(fp, e->model->output_names[f->channel]);
+		fprintf(fp, ")");
+	}
+	fprintf(fp, ".\n *   Lightly damped modes carry the rounding of S from step to step, so it grows with\n"
+	            " *   the length of a run.\n");
+}
+
 static void header_discrete_api(FILE *fp, const EmitC *e, const char *up)
 {
 	const EmitDiscrete *d = e->discrete;
 	fprintf(fp, "/* The discrete model's step, s (SI). */\n#define %s_DT %.17g\n\n", up, d->dt);
+	if (e->single && e->float_error)
+		fprintf(fp, "/* The float model's measured error against the double one (above). */\n"
+		            "#define %s_FLOAT_ERROR %.1e\n\n", up, e->float_error->stated);
 	fprintf(fp, "/* The state of the discrete model: x, and with a runtime parameter live the matrices at\n"
 	            " * the value it last stepped at. One per simulated model (and per thread); set it with\n"
 	            " * %s_init before the first step. */\ntypedef struct {\n"
@@ -722,6 +768,10 @@ static void header_comment(FILE *fp, const EmitC *e, const Words *w)
 		fprintf(fp, " *\n");
 		header_discrete(fp, e, w);
 	}
+	if (e->single) {
+		fprintf(fp, " *\n");
+		header_single(fp, e, w);
+	}
 	fprintf(fp, " *\n");
 	header_contracts(fp, e, w);
 	fprintf(fp, " */\n");
@@ -733,6 +783,10 @@ static void header_enums(FILE *fp, const EmitC *e, const char *up)
 	fprintf(fp, "/* Sizes: states, inputs, outputs, runtime parameters. */\n"
 	            "#define %s_NX %d\n#define %s_NU %d\n#define %s_NY %d\n#define %s_NP %d\n\n",
 	        up, s->nx, up, s->nu, up, s->ny, up, e->n_params);
+	if (e->single)
+		fprintf(fp, "/* The float model's error against the double one, discretize's as measured on the\n"
+		            " * paper's netlists (above). */\n#define %s_FLOAT_DISCRETIZE_ERROR %.0e\n\n", up,
+		        EMIT_C_FLOAT_DISCRETIZE);
 	fprintf(fp, "/* Doubles of work NAME_discretize needs (its argument work). */\n"
 	            "#define %s_DISCRETIZE_WORK (7 * (%s_NX * (%s_NX + %s_NU) + 1) + %s_NX + 1)\n\n",
 	        up, up, up, up, up);
@@ -801,7 +855,7 @@ static const char header_api[] =
 	"extern const char *const $p_input_names[$P_NU + 1];\n"
 	"extern const char *const $p_output_names[$P_NY + 1];\n";
 
-void emit_c_header(FILE *fp, const EmitC *e)
+static void header_text(FILE *fp, const EmitC *e)
 {
 	char up[256];
 	Words w = words_of(e, up, sizeof up);
@@ -967,13 +1021,19 @@ static void put_defaults_and_weights(FILE *fp, const EmitC *e)
  * products vectorise, no index is loaded); below it by rows (docs/CODEGEN.md, "Speed"). */
 #define DENSE_SHARE 0.5
 
+int emit_c_step_sparse(const EmitDiscrete *d)
+{
+	int n = d->rows * d->cols;
+	return d->param < 0 && count_nonzeros(d->S, n) < DENSE_SHARE * n;
+}
+
 /* The discrete model's tables (compiler/templates/step.c's opening comment says what they
  * are): S at the netlist's values, dense or by rows, or its interpolation. */
 static void put_discrete_tables(FILE *fp, const EmitC *e)
 {
 	const EmitDiscrete *d = e->discrete;
 	int n = d->rows * d->cols, nonzeros = count_nonzeros(d->S, n);
-	int fit = d->param >= 0, sparse = !fit && nonzeros < DENSE_SHARE * n;
+	int fit = d->param >= 0, sparse = emit_c_step_sparse(d);
 	fprintf(fp, "/* The discrete model S = [Ad Bd; Cd Dd] at step %.17g s, column-major: %d of %d entries\n"
 	            " * nonzero at the netlist's values. */\n#define STEP_FIT %d\n#define STEP_SPARSE %d\n",
 	        d->dt, nonzeros, n, fit, sparse);
@@ -1043,7 +1103,7 @@ static const char source_preamble[] =
 	"} term;\n"
 	"\n";
 
-void emit_c_source(FILE *fp, const EmitC *e)
+static void source_text(FILE *fp, const EmitC *e)
 {
 	char up[256];
 	Words w = words_of(e, up, sizeof up);
@@ -1065,4 +1125,33 @@ void emit_c_source(FILE *fp, const EmitC *e)
 	if (e->discrete)
 		for (size_t i = 0; i < sizeof template_step / sizeof template_step[0]; i++)
 			put_template(fp, template_step[i], &w);
+}
+
+/* With --type float the double text is written to memory and rewritten (emit_c_float.c). A
+ * failure of the memory stream or a constant that is no float (emit_c_float_fits refuses that
+ * first) leaves an #error in the file, so a broken pair cannot compile. */
+static void put_text(FILE *fp, const EmitC *e, void (*text)(FILE *, const EmitC *))
+{
+	if (!e->single) {
+		text(fp, e);
+		return;
+	}
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *mem = open_memstream(&buf, &len);
+	if (mem)
+		text(mem, e);
+	if (!mem || fclose(mem) || emit_c_float_rewrite(fp, buf, len))
+		fprintf(fp, "\n#error \"portnet emit-c --type float could not write this file\"\n");
+	free(buf);
+}
+
+void emit_c_header(FILE *fp, const EmitC *e)
+{
+	put_text(fp, e, header_text);
+}
+
+void emit_c_source(FILE *fp, const EmitC *e)
+{
+	put_text(fp, e, source_text);
 }

@@ -81,6 +81,9 @@ typedef struct {
 	double fit_at;            /* where it was largest, SI */
 } EmitDiscrete;
 
+/* 1 when NAME_step keeps the fixed S by rows (few nonzeros), 0 dense or interpolated. */
+int emit_c_step_sparse(const EmitDiscrete *d);
+
 /* The fit's target: every checked entry within this fraction of its block's largest entry. */
 #define EMIT_C_FIT_TOL 1e-12
 
@@ -100,7 +103,42 @@ typedef struct {
 	const char *const *input_units, *const *output_units;   /* per channel, SI ("" unknown) */
 	const char *const *input_what, *const *output_what;     /* per group: what it is, its
 	                                                           point and frame */
+	int single;               /* emit-c --type float: the pair in single precision */
+	const struct EmitFloatError *float_error;   /* with single and discrete: the measured
+	                                               error (emit_c_float_measure) */
 } EmitC;
+
+/* ---- emit-c --type float (emit_c_float.c) ---- */
+
+/* The run the float model's error is measured over: from x = 0, u_j[k] = sin(0.37 k + j),
+ * this many steps at the netlist's values. */
+enum { EMIT_C_FLOAT_STEPS = 2000 };
+
+/* The float discrete model against the double one over that run, the float one computed as
+ * the generated NAME_step computes it (S the rounded table or the interpolation evaluated in
+ * float, the products and sums in float in its order): the largest error of an
+ * output, relative to that output's largest magnitude over the run (outputs that stay 0 left
+ * out), and which output it was (-1: none moved). */
+typedef struct EmitFloatError {
+	int steps;
+	double error;
+	double stated;            /* error rounded up to two significant digits */
+	int channel;
+} EmitFloatError;
+
+/* 0 when every number the pair would hold (matrices, slopes, the params' values and ranges,
+ * S, the fit, dt) is finite and at most FLT_MAX in magnitude (below FLT_MIN it is written as
+ * 0); else -1, *what naming the table and *bad the value. */
+int emit_c_float_fits(const EmitC *e, const char **what, double *bad);
+/* Copies the n bytes of C text s to out in single precision (the top of emit_c_float.c).
+ * Returns -1 when a floating constant is not a normal float (emit_c_float_fits first). */
+int emit_c_float_rewrite(FILE *out, const char *s, size_t n);
+/* NAME_discretize in float against double, measured on the paper's netlists at dt = 1 ms
+ * (tests/codegen checks the figures the header states): relative to each matrix's largest
+ * entry. */
+#define EMIT_C_FLOAT_DISCRETIZE 1e-5
+/* The error above; e->discrete must be set. */
+void emit_c_float_measure(const EmitC *e, EmitFloatError *out);
 
 /* 0 when name is usable as a C symbol prefix or struct field: [A-Za-z][A-Za-z0-9_]*, not a
  * C or C++ keyword. */

@@ -52,6 +52,7 @@ typedef struct {
 	const char *runtime_params[16];
 	const char *dt;              /* emit-c --dt T: a time, with its unit */
 	const char *discrete;        /* emit-c --discrete zoh|tustin */
+	const char *type;            /* emit-c --type double|float */
 } Options;
 
 int cli_check(const Options *opt, Arena *arena, Diag *diag);

@@ -419,6 +419,8 @@ static const char *command_text(Arena *arena, const Options *opt, const char *na
 		text = arena_printf(arena, "%s --dt %s", text, opt->dt);
 	if (opt->discrete)
 		text = arena_printf(arena, "%s --discrete %s", text, opt->discrete);
+	if (opt->type)
+		text = arena_printf(arena, "%s --type %s", text, opt->type);
 	return text;
 }
 
@@ -454,6 +456,7 @@ static const char *output_name(Arena *arena, const Options *opt, int fmu)
 typedef struct {
 	double dt;                /* s; 0 without --dt */
 	DiscreteMethod method;
+	int single;               /* --type float */
 } Generation;
 
 /* A time as typed: a number and a time unit ("1ms", "1e-3 s"), > 0 and finite. */
@@ -490,6 +493,11 @@ static int generation_options(const Options *opt, Generation *g)
 		return -1;
 	}
 	g->method = opt->discrete && !strcmp(opt->discrete, "tustin") ? DISCRETE_TUSTIN : DISCRETE_ZOH;
+	if (opt->type && strcmp(opt->type, "double") && strcmp(opt->type, "float")) {
+		diag_line(stderr, "portnet: error: --type %s: double or float", opt->type);
+		return -1;
+	}
+	g->single = opt->type && !strcmp(opt->type, "float");
 	return 0;
 }
 
@@ -626,6 +634,24 @@ static void channel_docs(Arena *arena, const Netlist *net, const Model *m, EmitC
 	e->output_what = ow;
 }
 
+/* --type float: every number must fit a float; with --dt the error is measured. */
+static int single_precision(EmitC *e, EmitFloatError *error)
+{
+	const char *what;
+	double bad;
+	if (emit_c_float_fits(e, &what, &bad)) {
+		diag_line(stderr, "portnet: error: --type float: %s hold %.17g, beyond a float's range "
+		          "(3.4e38 in magnitude)", what, bad);
+		return -1;
+	}
+	e->single = 1;
+	if (e->discrete) {
+		emit_c_float_measure(e, error);
+		e->float_error = error;
+	}
+	return 0;
+}
+
 static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, const Netlist *net,
                 Model *model, EmitParam *eps, int k, int fmu)
 {
@@ -651,8 +677,14 @@ static int emit(Arena *arena, Diag *diag, const Options *opt, const char *name, 
 		return EXIT_MODEL;
 	}
 	EmitC e = {name, opt->file, command_text(arena, opt, name), net, model, k, eps, g.dt > 0 ? &discrete : NULL,
-	           PN_VERSION, src.n, src.files, src.digests, NULL, NULL, NULL, NULL};
+	           PN_VERSION, src.n, src.files, src.digests, NULL, NULL, NULL, NULL, 0, NULL};
 	channel_docs(arena, net, model, &e);
+	EmitFloatError float_error;
+	if (g.single && single_precision(&e, &float_error)) {
+		if (g.dt > 0)
+			emit_c_discrete_free(&discrete);
+		return EXIT_MODEL;
+	}
 	int status = (fmu ? cli_fmu_package(arena, opt->output, &e) : write_pair(arena, opt->output, &e)) ? EXIT_MODEL : 0;
 	if (g.dt > 0)
 		emit_c_discrete_free(&discrete);

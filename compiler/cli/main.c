@@ -25,7 +25,7 @@ enum {
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
 	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, OPT_DT, OPT_DISCRETE,
-	OPT_NOMINAL, OPT_LFR, N_OPTIONS
+	OPT_NOMINAL, OPT_LFR, OPT_TYPE, N_OPTIONS
 };
 
 typedef struct {
@@ -87,6 +87,8 @@ static const OptionDef options[N_OPTIONS] = {
 	                  NULL, FIELD(discrete)},
 	[OPT_NOMINAL] = {"--nominal", NULL, "take every uncertain or varying param at its nominal value, "
 	                 "without the warning", NULL, FIELD(nominal)},
+	[OPT_TYPE] = {"--type", "double|float", "the generated code's real: double (the default), or float with "
+	              "its error against double in the header", NULL, FIELD(type)},
 	[OPT_LFR] = {"--lfr", NULL, "the linear-fractional representation of the uncertain params (docs/ROBUST.md)",
 	             NULL, FIELD(lfr)},
 };
@@ -160,7 +162,7 @@ static const Command commands[] = {
 	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",
 	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
 	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_DT, 0, NULL, NULL}, {OPT_DISCRETE, 0, NULL, NULL},
-	  {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
+	  {OPT_TYPE, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, NULL}, {OPT_NOMINAL, 0, NULL, NULL}, {OPT_INCLUDE, 0, NULL, NULL}}},
 	{"emit-fmu", cli_emit_fmu, 1, "FILE", "DIR/NAME.fmu: an FMI 2.0 FMU (model exchange, co-simulation at --dt)",
 	 {{OPT_OUTPUT, 1, "DIR/NAME.fmu", "the FMU to write; NAME is its model identifier"},
 	  {OPT_DT, 1, NULL, "the co-simulation step T (a time: 1ms); a communication step is a whole number of T"},

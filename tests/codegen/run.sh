@@ -18,7 +18,8 @@
 #  4. examples/harmonic.c against tests/codegen/harmonic.expected (numbers to rtol 1e-9);
 #  5. the template of the evaluation code, compiler/templates/evaluation.c, on its own: as it
 #     is and with its placeholder name replaced, with gcc, clang and g++ as in 2; and
-#     scripts/embed.sh refusing a template it would embed wrongly.
+#     scripts/embed.sh refusing a template it would embed wrongly;
+#  6. the FMU (emit-fmu) and single precision (emit-c --type float), in their sections below.
 # Prints one line per failure, "codegen: N checks, M failed" at the end; exit 1 on failure.
 BUILD=${1:-build}
 UPDATE=${2:-}
@@ -341,6 +342,55 @@ fmu() {
 	[ -e "$OUT/fmu/x.fmu" ] && fail "a refused emit-fmu wrote x.fmu"
 }
 
+# ---- single precision -------------------------------------------------------------------------
+# float_model NETLIST PARAM|-: emit-c --type float and the same in double, --dt 1ms (PARAM live
+# over 0 to 100 Hz); the float pair compiled with gcc and clang under the strict flags and
+# -Wdouble-promotion -Wfloat-conversion (no arithmetic may be promoted to double), as C++20;
+# tests/codegen/float_check.c checks it against the double one (docs/CODEGEN.md).
+FLOAT_STRICT="$STRICT -Wdouble-promotion -Wfloat-conversion"
+float_model() {
+	netlist=$1 param=$2 compilers=$3
+	dir=$OUT/float/$(basename "$netlist" .pn)
+	mkdir -p "$dir"
+	runtime= define=
+	[ "$param" != - ] && runtime="--runtime-param $param=0:100" define="-DCG_PARAM=$param -DCG_OTHER=314.0"
+	"$PORTNET" emit-c "$netlist" -o "$dir/fd" $runtime --dt 1ms > /dev/null &&
+		"$PORTNET" emit-c "$netlist" -o "$dir/ff" $runtime --dt 1ms --type float > /dev/null ||
+		{ fail "emit-c --type float $netlist"; return; }
+	grep -q '^#define FF_FLOAT_ERROR ' "$dir/ff.h" && grep -q '^ \* Single precision (emit-c --type float)' "$dir/ff.h" ||
+		{ fail "ff.h of $netlist states no float error"; return; }
+	for cc in $compilers; do
+		$cc $FLOAT_STRICT $SANITIZE -c "$dir/ff.c" -o "$dir/ff.$cc.o" || { fail "$cc --type float $netlist"; return; }
+	done
+	g++ -x c++ -std=c++20 -Wall -Wextra -Werror -pedantic -Wdouble-promotion -fsyntax-only "$dir/ff.c" ||
+		{ fail "g++ -std=c++20 --type float $netlist"; return; }
+	for cc in $compilers; do
+		$cc $STRICT $SANITIZE -I"$dir" $define tests/codegen/float_check.c "$dir/fd.c" "$dir/ff.c" -lm -o "$dir/check.$cc" ||
+			{ fail "building float_check for $netlist ($cc)"; return; }
+		"$dir/check.$cc" > "$dir/check.$cc.log"
+		status=$?
+		sed -n "s/^ok .*/ok/p; s/^FAIL /FAIL codegen: $(basename "$netlist" .pn) ($cc) /p" "$dir/check.$cc.log" >> "$TALLY"
+		[ $status -eq 0 ] || grep -q '^FAIL' "$dir/check.$cc.log" || fail "float_check for $netlist ($cc) exited $status"
+	done
+	pass
+}
+
+single_precision() {
+	float_model netlists/rwa_isolator_on_spacecraft.pn Omega "gcc clang"
+	for n in rwa rwa_isolator rwa_on_spacecraft; do
+		float_model netlists/$n.pn Omega gcc
+	done
+	float_model netlists/spacecraft.pn - gcc
+	# without --dt, Tustin, and a float that cannot hold a value: refused
+	"$PORTNET" emit-c tests/codegen/small.pn -o "$OUT/float/small" --type float > /dev/null &&
+		gcc $FLOAT_STRICT -c "$OUT/float/small.c" -o "$OUT/float/small.o" || fail "emit-c small.pn --type float without --dt"
+	grep -q 'FLOAT_ERROR ' "$OUT/float/small.h" && fail "small.h without --dt states a step error"
+	"$PORTNET" emit-c netlists/rwa.pn -o "$OUT/float/tustin" --dt 1ms --discrete tustin --type float > /dev/null &&
+		gcc $FLOAT_STRICT -c "$OUT/float/tustin.c" -o "$OUT/float/tustin.o" || fail "emit-c rwa.pn --type float --discrete tustin"
+	refuse 2 - emit-c tests/codegen/small.pn -o "$OUT/x" --type single
+	refuse 1 - emit-c tests/codegen/small.pn -o "$OUT/x" --type float --param k_rock=1e40
+}
+
 # ---- 5. the template ------------------------------------------------------------------------
 TEMPLATE=compiler/templates/evaluation.c STEP_TEMPLATE=compiler/templates/step.c
 template() {
@@ -407,6 +457,7 @@ job template template
 job small_fixed model tests/codegen/small.pn small_fixed - d T zoh
 wait
 job fmu fmu
+job single single_precision
 wait
 cat "$OUT"/tally.* >> "$TALLY" 2>/dev/null
 checks=$(grep -c '^ok$\|^FAIL codegen' "$TALLY")
