@@ -1017,16 +1017,6 @@ static void put_defaults_and_weights(FILE *fp, const EmitC *e)
 #include "template_evaluation.h"
 #include "template_step.h"
 
-/* Above this share of nonzeros the fixed S of the discrete model is stored dense (the
- * products vectorise, no index is loaded); below it by rows (docs/CODEGEN.md, "Speed"). */
-#define DENSE_SHARE 0.5
-
-int emit_c_step_sparse(const EmitDiscrete *d)
-{
-	int n = d->rows * d->cols;
-	return d->param < 0 && count_nonzeros(d->S, n) < DENSE_SHARE * n;
-}
-
 /* The discrete model's tables (compiler/templates/step.c's opening comment says what they
  * are): S at the netlist's values, dense or by rows, or its interpolation. */
 static void put_discrete_tables(FILE *fp, const EmitC *e)

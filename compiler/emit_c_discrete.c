@@ -213,3 +213,15 @@ void emit_c_discrete_free(EmitDiscrete *d)
 	d->entries = NULL;
 	d->fit.coef = NULL;
 }
+
+/* Above this share of nonzeros the fixed S of the discrete model is stored dense (the
+ * products vectorise, no index is loaded); below it by rows (docs/CODEGEN.md, "Speed"). */
+#define DENSE_SHARE 0.5
+
+int emit_c_step_sparse(const EmitDiscrete *d)
+{
+	long n = (long)d->rows * d->cols, nonzeros = 0;
+	for (long i = 0; i < n; i++)
+		nonzeros += d->S[i] != 0;
+	return d->param < 0 && nonzeros < DENSE_SHARE * n;
+}
