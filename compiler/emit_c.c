@@ -288,6 +288,16 @@ static Counts counts_of(const pn_ss *s)
 	return c;
 }
 
+/* v as %.17g reads it back, and always as a floating constant ("1.0", not "1"): MISRA C:2012
+ * rule 10.3 wants a double initialised from a double (docs/CODEGEN.md, "MISRA"). */
+static const char *real_text(char buf[40], double v)
+{
+	snprintf(buf, 40, "%.17g", v);
+	if (!strpbrk(buf, ".eni"))
+		strcat(buf, ".0");
+	return buf;
+}
+
 /* ---- the header -------------------------------------------------------------------------- */
 
 static const char *const matrix_names[4] = {"A", "B", "C", "D"};
@@ -586,7 +596,7 @@ static StackUse stack_use(const EmitC *e)
 /* The frames, saved registers and scalars beyond the arrays, the calls included: measured up
  * to 170 bytes with gcc 12 and clang 14 at -O0 and -O2 on x86-64 (tests/codegen checks the
  * statement); discretize, without arrays, 4 times that: at -O0 each of its helpers keeps
- * a frame (808 bytes in all, measured). */
+ * a frame (912 bytes in all with gcc -O0, measured). */
 enum { STACK_MARGIN = 256 };
 
 static void header_contracts(FILE *fp, const EmitC *e, const Words *w)
@@ -697,7 +707,8 @@ static void header_single(FILE *fp, const EmitC *e, const Words *w)
 static void header_discrete_api(FILE *fp, const EmitC *e, const char *up)
 {
 	const EmitDiscrete *d = e->discrete;
-	fprintf(fp, "/* The discrete model's step, s (SI). */\n#define %s_DT %.17g\n\n", up, d->dt);
+	char dt[40];
+	fprintf(fp, "/* The discrete model's step, s (SI). */\n#define %s_DT %s\n\n", up, real_text(dt, d->dt));
 	if (e->single && e->float_error)
 		fprintf(fp, "/* The float model's measured error against the double one (above). */\n"
 		            "#define %s_FLOAT_ERROR %.1e\n\n", up, e->float_error->stated);
@@ -811,8 +822,9 @@ static void header_params_struct(FILE *fp, const EmitC *e, const char *up)
 		fprintf(fp, "/* The range of each runtime parameter, SI: the model is affine there (above). */\n");
 	for (int j = 0; j < e->n_params; j++) {
 		const EmitParam *ep = &e->params[j];
-		fprintf(fp, "#define %s_MIN_%s %.17g\n#define %s_MAX_%s %.17g\n", up, ep->param->name, ep->range[0],
-		        up, ep->param->name, ep->range[1]);
+		char lo[40], hi[40];
+		fprintf(fp, "#define %s_MIN_%s %s\n#define %s_MAX_%s %s\n", up, ep->param->name, real_text(lo, ep->range[0]),
+		        up, ep->param->name, real_text(hi, ep->range[1]));
 	}
 	fprintf(fp, "%s/* Runtime parameters, SI units. */\ntypedef struct {\n", e->n_params ? "\n" : "");
 	for (int j = 0; j < e->n_params; j++) {
@@ -901,7 +913,8 @@ static void put_entries(FILE *fp, const char *table, const char *what, const Den
 			double v = d->v[i + d->rows * j];
 			if (v == 0)
 				continue;
-			int width = fprintf(fp, "\t{%d, %d, %.17g},", i, j, v);
+			char text[40];
+			int width = fprintf(fp, "\t{%d, %d, %s},", i, j, real_text(text, v));
 			fprintf(fp, "%*s/* ", width < 36 ? 36 - width : 1, "");
 			escape_c_comment(fp, d->row_names[i]);
 			fprintf(fp, "%s <- ", derivative ? "'" : "");
@@ -980,8 +993,9 @@ static void put_tables(FILE *fp, const EmitC *e)
 		put_term_tables(fp, m, &e->params[j].slope, suffix, e->params[j].param->name);
 	}
 	fprintf(fp, "/* The terms of M(p) = sum over t of w_t M_t: the model, then each slope. */\n");
-	char up[256];
-	fprintf(fp, "static const term terms[%s_NP + 1] = {\n", upper(up, sizeof up, e->name));
+	/* the count as a number: NAME_NP + 1 with no runtime parameter reads to MISRA's checker as
+	 * an operation without effect (rule 2.2) */
+	fprintf(fp, "#define TERMS %d\nstatic const term terms[TERMS] = {\n", e->n_params + 1);
 	put_term(fp, &m->sys, "0", e->n_params == 0);
 	for (int j = 0; j < e->n_params; j++) {
 		char suffix[160];
@@ -993,21 +1007,20 @@ static void put_tables(FILE *fp, const EmitC *e)
 
 static void put_defaults_and_weights(FILE *fp, const EmitC *e)
 {
+	char text[40];
 	fprintf(fp, "static const %s_params defaults = {", e->name);
 	for (int j = 0; j < e->n_params; j++)
-		fprintf(fp, "%s%.17g", j ? ", " : "", e->params[j].nominal);
+		fprintf(fp, "%s%s", j ? ", " : "", real_text(text, e->params[j].nominal));
 	fprintf(fp, "%s};\n\n", e->n_params ? "" : "0");
 	fprintf(fp, "/* The weight of each term for parameters p (NULL: the netlist's values). */\n");
-	char up[256];
-	fprintf(fp, "static void weights(const %s_params *p, double w[%s_NP + 1])\n{\n", e->name,
-	        upper(up, sizeof up, e->name));
+	fprintf(fp, "static void weights(const %s_params *p, double w[TERMS])\n{\n", e->name);
 	if (e->n_params)
-		fprintf(fp, "\tif (!p)\n\t\tp = &defaults;\n");
+		fprintf(fp, "\tconst %s_params *q = (p != NULL) ? p : &defaults;\n", e->name);
 	else
 		fprintf(fp, "\t(void)p;\n");
-	fprintf(fp, "\tw[0] = 1;\n");
+	fprintf(fp, "\tw[0] = 1.0;\n");
 	for (int j = 0; j < e->n_params; j++)
-		fprintf(fp, "\tw[%d] = p->%s - defaults.%s;\n", j + 1, e->params[j].param->name,
+		fprintf(fp, "\tw[%d] = q->%s - defaults.%s;\n", j + 1, e->params[j].param->name,
 		        e->params[j].param->name);
 	fprintf(fp, "}\n\n");
 }
@@ -1024,6 +1037,7 @@ static void put_discrete_tables(FILE *fp, const EmitC *e)
 	const EmitDiscrete *d = e->discrete;
 	int n = d->rows * d->cols, nonzeros = count_nonzeros(d->S, n);
 	int fit = d->param >= 0, sparse = emit_c_step_sparse(d);
+	char text[40];
 	fprintf(fp, "/* The discrete model S = [Ad Bd; Cd Dd] at step %.17g s, column-major: %d of %d entries\n"
 	            " * nonzero at the netlist's values. */\n#define STEP_FIT %d\n#define STEP_SPARSE %d\n",
 	        d->dt, nonzeros, n, fit, sparse);
@@ -1031,19 +1045,23 @@ static void put_discrete_tables(FILE *fp, const EmitC *e)
 		const EmitParam *ep = &e->params[d->param];
 		fprintf(fp, "#define FIT_PIECES %d\n#define FIT_DEGREE %d\n#define FIT_ENTRIES %d\n",
 		        d->fit.pieces, d->fit.degree, d->n_entries);
-		fprintf(fp, "static const double fit_lo = %.17g, fit_hi = %.17g;\n", d->fit.lo, d->fit.hi);
+		char lo[40], hi[40];
+		fprintf(fp, "static const double fit_lo = %s;\nstatic const double fit_hi = %s;\n", real_text(lo, d->fit.lo),
+		        real_text(hi, d->fit.hi));
 		fprintf(fp, "static const int fit_entry[FIT_ENTRIES] = {");
 		for (int k = 0; k < d->n_entries; k++)
 			fprintf(fp, "%s%s%d", k ? "," : "", k % 16 ? " " : "\n\t", d->entries[k]);
 		fprintf(fp, "\n};\n/* fit_coef[(piece * FIT_ENTRIES + entry) * (FIT_DEGREE + 1) + k]: the coefficient of T_k. */\n");
-		fprintf(fp, "static const double fit_coef[FIT_PIECES * FIT_ENTRIES * (FIT_DEGREE + 1)] = {\n");
+		/* the size as a number: 1 * FIT_ENTRIES with one piece reads to MISRA's checker as an
+		 * operation without effect (rule 2.2) */
+		fprintf(fp, "static const double fit_coef[%ld] = {\n", (long)d->fit.pieces * d->n_entries * (d->fit.degree + 1));
 		int m = d->fit.degree + 1;
 		for (long k = 0; k < (long)d->fit.pieces * d->n_entries; k++) {
 			fprintf(fp, "\t");
 			for (int j = 0; j < m; j++)
-				fprintf(fp, "%.17g,%s", d->fit.coef[k * m + j], j + 1 < m ? " " : "\n");
+				fprintf(fp, "%s,%s", real_text(text, d->fit.coef[k * m + j]), j + 1 < m ? " " : "\n");
 		}
-		fprintf(fp, "};\n\nstatic double fit_value(const %s_params *p)\n{\n\treturn p ? p->%s : defaults.%s;\n}\n\n",
+		fprintf(fp, "};\n\nstatic double fit_value(const %s_params *p)\n{\n\treturn (p != NULL) ? p->%s : defaults.%s;\n}\n\n",
 		        e->name, ep->param->name, ep->param->name);
 		return;
 	}
@@ -1052,9 +1070,9 @@ static void put_discrete_tables(FILE *fp, const EmitC *e)
 		for (int i = 0; i < d->rows; i++)
 			for (int j = 0; j < d->cols; j++)
 				if (d->S[i + d->rows * j] != 0)
-					fprintf(fp, "\t{%d, %.17g},\n", j, d->S[i + d->rows * j]);
+					fprintf(fp, "\t{%d, %s},\n", j, real_text(text, d->S[i + d->rows * j]));
 		if (!nonzeros)
-			fprintf(fp, "\t{0, 0}\n");
+			fprintf(fp, "\t{0, 0.0}\n");
 		fprintf(fp, "};\nstatic const int S_start[%d] = {", d->rows + 1);
 		for (int i = 0, at = 0; i <= d->rows; i++) {
 			fprintf(fp, "%s%d", i ? ", " : "", at);
@@ -1068,17 +1086,20 @@ static void put_discrete_tables(FILE *fp, const EmitC *e)
 	for (int j = 0; j < d->cols; j++) {   /* one column per line */
 		fprintf(fp, "\t");
 		for (int i = 0; i < d->rows; i++)
-			fprintf(fp, "%.17g,%s", d->S[i + d->rows * j], i + 1 < d->rows ? " " : "\n");
+			fprintf(fp, "%s,%s", real_text(text, d->S[i + d->rows * j]), i + 1 < d->rows ? " " : "\n");
 	}
-	fprintf(fp, "%s};\n\n", n ? "" : "\t0\n");
+	fprintf(fp, "%s};\n\n", n ? "" : "\t0.0\n");
 }
 
 static const char source_preamble[] =
+	"#include <stddef.h>\n"
+	"\n"
 	"#include \"$p.h\"\n"
 	"\n"
 	"/* One nonzero matrix entry. */\n"
 	"typedef struct {\n"
-	"\tint row, col;\n"
+	"\tint row;\n"
+	"\tint col;\n"
 	"\tdouble value;\n"
 	"} entry;\n"
 	"\n"
@@ -1087,9 +1108,18 @@ static const char source_preamble[] =
 	" * (weight p_k - p0_k). Each table lists a matrix's nonzeros by rows; its _start array\n"
 	" * says where each row starts (compressed sparse rows). */\n"
 	"typedef struct {\n"
-	"\tconst entry *A, *B, *C, *D;\n"
-	"\tconst int *sA, *sB, *sC, *sD;\n"
-	"\tint nA, nB, nC, nD;\n"
+	"\tconst entry *A;\n"
+	"\tconst entry *B;\n"
+	"\tconst entry *C;\n"
+	"\tconst entry *D;\n"
+	"\tconst int *sA;\n"
+	"\tconst int *sB;\n"
+	"\tconst int *sC;\n"
+	"\tconst int *sD;\n"
+	"\tint nA;\n"
+	"\tint nB;\n"
+	"\tint nC;\n"
+	"\tint nD;\n"
 	"} term;\n"
 	"\n";
 

@@ -2,7 +2,7 @@
 # Installs the Debian packages portnet needs, only those that are missing.
 # Called by `make deps` (and so by `make demo`) and by .ci/run; needs root for apt-get.
 set -e
-packages="make gcc g++ clang flex bison liblapacke-dev libopenblas0-serial libcmocka-dev libslicot-dev gnuplot-nox pkg-config valgrind time libsuitesparse-dev openmpi-bin libopenmpi-dev libarpack2-dev unzip libxml2-utils"
+packages="make gcc g++ clang flex bison liblapacke-dev libopenblas0-serial libcmocka-dev libslicot-dev gnuplot-nox pkg-config valgrind time libsuitesparse-dev openmpi-bin libopenmpi-dev libarpack2-dev unzip libxml2-utils cppcheck"
 missing=""
 for p in $packages; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

@@ -13,6 +13,7 @@
  *     fit_entry[] of S that are not zero, coefficients fit_coef[piece][entry][k]. */
 
 /* ---- stand-in: NAME.h and the tables of NAME.c ------------------------------------------------ */
+#include <stddef.h>
 #define PNMODEL_NX 2
 #define PNMODEL_NU 1
 #define PNMODEL_NY 1
@@ -50,7 +51,7 @@ static const double fit_coef[FIT_PIECES * FIT_ENTRIES * (FIT_DEGREE + 1)] = {1, 
 
 static double fit_value(const pnmodel_params *p)
 {
-	return p ? p->Omega : defaults.Omega;
+	return (p != NULL) ? p->Omega : defaults.Omega;
 }
 #elif STEP_SPARSE
 static const struct {
@@ -65,21 +66,25 @@ static const double S_dense[9] = {1, 0.5, 0, 0, 2, 0, 0, 0, 0};
 /* ==== emit-c copies every line below this one into NAME.c ==================================== */
 /* ---- the discrete model: [x[k+1]; y[k]] = S [x[k]; u[k]] --------------------------------- */
 
-enum { DROWS = PNMODEL_NX + PNMODEL_NY, DCOLS = PNMODEL_NX + PNMODEL_NU };
+#define DROWS (PNMODEL_NX + PNMODEL_NY)
+#define DCOLS (PNMODEL_NX + PNMODEL_NU)
 
 #if STEP_FIT
 /* The piece holding v (fit_lo <= v <= fit_hi) and the Chebyshev polynomials T_0 .. T_DEGREE
  * at v mapped to [-1, 1] on it (each at most 1 in magnitude: the recurrence is stable). */
 static int polynomials(double v, double *T)
 {
-	double width = (fit_hi - fit_lo) / FIT_PIECES;
-	int piece = (int)((v - fit_lo) / width);
-	if (piece > FIT_PIECES - 1)
+	double width = (fit_hi - fit_lo) / (double)FIT_PIECES;
+	double position = (v - fit_lo) / width;
+	int piece = (int)position;
+	if (piece > (FIT_PIECES - 1)) {
 		piece = FIT_PIECES - 1;
-	double t = 2 * (v - (fit_lo + piece * width)) / width - 1;
-	T[0] = 1;
-	for (int k = 1; k <= FIT_DEGREE; k++)
-		T[k] = k == 1 ? t : 2 * t * T[k - 1] - T[k - 2];
+	}
+	double t = ((2.0 * (v - (fit_lo + ((double)piece * width)))) / width) - 1.0;
+	T[0] = 1.0;
+	for (int k = 1; k <= FIT_DEGREE; k++) {
+		T[k] = (k == 1) ? t : (((2.0 * t) * T[k - 1]) - T[k - 2]);
+	}
 	return piece;
 }
 
@@ -87,10 +92,11 @@ static int polynomials(double v, double *T)
  * that they pipeline; Clenshaw's recurrence would chain each entry's steps). */
 static double fitted(int piece, int e, const double *T)
 {
-	const double *c = fit_coef + (piece * FIT_ENTRIES + e) * (FIT_DEGREE + 1);
-	double sum = 0;
-	for (int k = 0; k <= FIT_DEGREE; k++)
+	const double *c = &fit_coef[((piece * FIT_ENTRIES) + e) * (FIT_DEGREE + 1)];
+	double sum = 0.0;
+	for (int k = 0; k <= FIT_DEGREE; k++) {
 		sum += c[k] * T[k];
+	}
 	return sum;
 }
 
@@ -98,7 +104,7 @@ static double fitted(int piece, int e, const double *T)
 static int fit_checked(const pnmodel_params *p, double *v)
 {
 	*v = fit_value(p);
-	return *v >= fit_lo && *v <= fit_hi ? 0 : -1;
+	return ((*v >= fit_lo) && (*v <= fit_hi)) ? 0 : -1;
 }
 
 /* S at v into out (column-major), the entries that are zero everywhere in the range left 0. */
@@ -106,107 +112,153 @@ static void fit_all(double v, double *out)
 {
 	double T[FIT_DEGREE + 1];
 	int piece = polynomials(v, T);
-	for (int i = 0; i < DROWS * DCOLS; i++)
-		out[i] = 0;
-	for (int e = 0; e < FIT_ENTRIES; e++)
+	for (int i = 0; i < (DROWS * DCOLS); i++) {
+		out[i] = 0.0;
+	}
+	for (int e = 0; e < FIT_ENTRIES; e++) {
 		out[fit_entry[e]] = fitted(piece, e, T);
+	}
 }
 #endif
 
 void pnmodel_init(pnmodel_state *s, const double *x0)
 {
-	for (int i = 0; i < PNMODEL_NX; i++)
-		s->x[i] = x0 ? x0[i] : 0;
-	s->x[PNMODEL_NX] = 0;
+	for (int i = 0; i < PNMODEL_NX; i++) {
+		s->x[i] = (x0 != NULL) ? x0[i] : 0.0;
+	}
+	s->x[PNMODEL_NX] = 0.0;
 #if STEP_FIT
 	s->valid = 0;
-	s->at = 0;
+	s->at = 0.0;
+#endif
+}
+
+/* next = S v: by rows for the sparse table (the nonzeros summed in one accumulator), else by
+ * columns (each pass over a column vectorises). */
+static void product(const pnmodel_state *s, const double *v, double *next)
+{
+#if !STEP_FIT && STEP_SPARSE
+	(void)s;
+	for (int i = 0; i < DROWS; i++) {
+		double sum = 0.0;
+		for (int k = S_start[i]; k < S_start[i + 1]; k++) {
+			sum += S_cells[k].value * v[S_cells[k].col];
+		}
+		next[i] = sum;
+	}
+#else
+#if STEP_FIT
+	const double *S = s->S;
+#else
+	const double *S = S_dense;
+	(void)s;
+#endif
+	for (int i = 0; i < DROWS; i++) {
+		next[i] = 0.0;
+	}
+	for (int j = 0; j < DCOLS; j++) {
+		for (int i = 0; i < DROWS; i++) {
+			next[i] += S[i + (DROWS * j)] * v[j];
+		}
+	}
 #endif
 }
 
 int pnmodel_step(const pnmodel_params *p, pnmodel_state *s, const double *u, double *y)
 {
-	double v[DCOLS + 1], next[DROWS + 1];
+	int status;
 #if STEP_FIT
 	double value;
-	if (fit_checked(p, &value))
-		return -1;
-	if (!s->valid || value != s->at) {   /* a new speed: S afresh, FIT_ENTRIES evaluations */
+	status = fit_checked(p, &value);
+	if ((status == 0) && ((s->valid == 0) || (value != s->at))) {   /* a new speed: S afresh */
 		fit_all(value, s->S);
 		s->at = value;
 		s->valid = 1;
 	}
-	const double *S = s->S;
-#elif !STEP_SPARSE
-	const double *S = S_dense;
-	(void)p;
 #else
 	(void)p;
+	status = 0;
 #endif
-	for (int i = 0; i < PNMODEL_NX; i++)
-		v[i] = s->x[i];
-	for (int j = 0; j < PNMODEL_NU; j++)
-		v[PNMODEL_NX + j] = u[j];
-#if !STEP_FIT && STEP_SPARSE
-	for (int i = 0; i < DROWS; i++) {   /* by rows: the nonzeros summed in one accumulator */
-		double sum = 0;
-		for (int k = S_start[i]; k < S_start[i + 1]; k++)
-			sum += S_cells[k].value * v[S_cells[k].col];
-		next[i] = sum;
+	if (status == 0) {
+		double v[DCOLS + 1];
+		double next[DROWS + 1];
+		for (int i = 0; i < PNMODEL_NX; i++) {
+			v[i] = s->x[i];
+		}
+		for (int j = 0; j < PNMODEL_NU; j++) {
+			v[PNMODEL_NX + j] = u[j];
+		}
+		product(s, v, next);
+		for (int i = 0; i < PNMODEL_NX; i++) {
+			s->x[i] = next[i];
+		}
+		if (y != NULL) {
+			for (int i = 0; i < PNMODEL_NY; i++) {
+				y[i] = next[PNMODEL_NX + i];
+			}
+		}
 	}
-#else
-	for (int i = 0; i < DROWS; i++)     /* by columns: each pass over a column vectorises */
-		next[i] = 0;
-	for (int j = 0; j < DCOLS; j++)
-		for (int i = 0; i < DROWS; i++)
-			next[i] += S[i + DROWS * j] * v[j];
-#endif
-	for (int i = 0; i < PNMODEL_NX; i++)
-		s->x[i] = next[i];
-	for (int i = 0; i < PNMODEL_NY && y; i++)
-		y[i] = next[PNMODEL_NX + i];
-	return 0;
+	return status;
 }
 
 /* Entry index (column-major in S) of the value into the block it belongs to, column-major. */
 static void place(int index, double value, double *Ad, double *Bd, double *Cd, double *Dd)
 {
-	int i = index % DROWS, j = index / DROWS;
-	if (i < PNMODEL_NX && j < PNMODEL_NX)
-		Ad[i + PNMODEL_NX * j] = value;
-	else if (i < PNMODEL_NX)
-		Bd[i + PNMODEL_NX * (j - PNMODEL_NX)] = value;
-	else if (j < PNMODEL_NX)
-		Cd[i - PNMODEL_NX + PNMODEL_NY * j] = value;
-	else
-		Dd[i - PNMODEL_NX + PNMODEL_NY * (j - PNMODEL_NX)] = value;
+	int i = index % DROWS;
+	int j = index / DROWS;
+	if ((i < PNMODEL_NX) && (j < PNMODEL_NX)) {
+		Ad[i + (PNMODEL_NX * j)] = value;
+	} else if (i < PNMODEL_NX) {
+		Bd[i + (PNMODEL_NX * (j - PNMODEL_NX))] = value;
+	} else if (j < PNMODEL_NX) {
+		Cd[(i - PNMODEL_NX) + (PNMODEL_NY * j)] = value;
+	} else {
+		Dd[(i - PNMODEL_NX) + (PNMODEL_NY * (j - PNMODEL_NX))] = value;
+	}
+}
+
+/* S at p into Ad, Bd, Cd, Dd (p in range: fit_checked first). */
+static void place_all(const pnmodel_params *p, double *Ad, double *Bd, double *Cd, double *Dd)
+{
+	for (int i = 0; i < (DROWS * DCOLS); i++) {
+		place(i, 0.0, Ad, Bd, Cd, Dd);
+	}
+#if STEP_FIT
+	double T[FIT_DEGREE + 1];
+	int piece = polynomials(fit_value(p), T);
+	for (int e = 0; e < FIT_ENTRIES; e++) {
+		place(fit_entry[e], fitted(piece, e, T), Ad, Bd, Cd, Dd);
+	}
+#elif STEP_SPARSE
+	(void)p;
+	for (int i = 0; i < DROWS; i++) {
+		for (int k = S_start[i]; k < S_start[i + 1]; k++) {
+			place(i + (DROWS * S_cells[k].col), S_cells[k].value, Ad, Bd, Cd, Dd);
+		}
+	}
+#else
+	(void)p;
+	for (int i = 0; i < (DROWS * DCOLS); i++) {
+		place(i, S_dense[i], Ad, Bd, Cd, Dd);
+	}
+#endif
 }
 
 int pnmodel_discrete_matrices(const pnmodel_params *p, double *Ad, double *Bd, double *Cd, double *Dd)
 {
-	if ((!Ad && PNMODEL_NX > 0) || (!Bd && PNMODEL_NX * PNMODEL_NU > 0) || (!Cd && PNMODEL_NY * PNMODEL_NX > 0) ||
-	    (!Dd && PNMODEL_NY * PNMODEL_NU > 0))
-		return -1;
+	int status = 0;
+	if (((Ad == NULL) && (PNMODEL_NX > 0)) || ((Bd == NULL) && ((PNMODEL_NX * PNMODEL_NU) > 0)) ||
+	    ((Cd == NULL) && ((PNMODEL_NY * PNMODEL_NX) > 0)) || ((Dd == NULL) && ((PNMODEL_NY * PNMODEL_NU) > 0))) {
+		status = -1;
+	}
 #if STEP_FIT
-	double v, T[FIT_DEGREE + 1];
-	if (fit_checked(p, &v))   /* before anything is written: -1 changes nothing */
-		return -1;
+	if (status == 0) {
+		double v;
+		status = fit_checked(p, &v);   /* before anything is written: -1 changes nothing */
+	}
 #endif
-	for (int i = 0; i < DROWS * DCOLS; i++)
-		place(i, 0, Ad, Bd, Cd, Dd);
-#if STEP_FIT
-	int piece = polynomials(v, T);
-	for (int e = 0; e < FIT_ENTRIES; e++)
-		place(fit_entry[e], fitted(piece, e, T), Ad, Bd, Cd, Dd);
-#elif STEP_SPARSE
-	(void)p;
-	for (int i = 0; i < DROWS; i++)
-		for (int k = S_start[i]; k < S_start[i + 1]; k++)
-			place(i + DROWS * S_cells[k].col, S_cells[k].value, Ad, Bd, Cd, Dd);
-#else
-	(void)p;
-	for (int i = 0; i < DROWS * DCOLS; i++)
-		place(i, S_dense[i], Ad, Bd, Cd, Dd);
-#endif
-	return 0;
+	if (status == 0) {
+		place_all(p, Ad, Bd, Cd, Dd);
+	}
+	return status;
 }

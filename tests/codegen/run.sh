@@ -19,7 +19,8 @@
 #  5. the template of the evaluation code, compiler/templates/evaluation.c, on its own: as it
 #     is and with its placeholder name replaced, with gcc, clang and g++ as in 2; and
 #     scripts/embed.sh refusing a template it would embed wrongly;
-#  6. the FMU (emit-fmu) and single precision (emit-c --type float), in their sections below.
+#  6. the FMU (emit-fmu), single precision (emit-c --type float) and cppcheck's MISRA C:2012
+#     addon against the deviations docs/CODEGEN.md lists, in their sections below.
 # Prints one line per failure, "codegen: N checks, M failed" at the end; exit 1 on failure.
 BUILD=${1:-build}
 UPDATE=${2:-}
@@ -137,10 +138,10 @@ stack() {
 			END {
 				check("derivatives", "derivatives", "weights row_times")
 				check("step_rk4", "step_rk4", name "_derivatives weights row_times")
-				check("discretize", "discretize", name "_matrices zero scatter weights balance norm1 pade13 multiply combine solve square magnitude is_finite")
-				check("step", "step", "fit_checked fit_value fit_all polynomials fitted")
+				check("discretize", "discretize", name "_matrices zero scatter weights balance balancing_factor norm1 exponential pade13 multiply combine solve pivot_row swap_rows square magnitude is_finite")
+				check("step", "step", "fit_checked fit_value fit_all polynomials fitted product")
 				check("matrices", "others", "weights zero scatter")
-				check("discrete_matrices", "discrete_matrices", "fit_checked fit_value polynomials fitted place")
+				check("discrete_matrices", "discrete_matrices", "fit_checked fit_value polynomials fitted place_all place")
 				if (!bad) print "ok"
 			}' "$OUT/$name.stack.su" >> "$TALLY"
 	done
@@ -391,6 +392,46 @@ single_precision() {
 	refuse 1 - emit-c tests/codegen/small.pn -o "$OUT/x" --type float --param k_rock=1e40
 }
 
+# ---- MISRA C:2012 ------------------------------------------------------------------------------
+# cppcheck's MISRA addon on emit-c's output for small.pn, in four forms (the runtime parameter
+# live with --dt: the fit; --dt without it: the fixed S; no --dt; --type float): every finding
+# must be a deviation that docs/CODEGEN.md lists ("MISRA", the table between its
+# misra-deviations markers: rule, and a regular expression the finding's "FILE: source line"
+# must match, NAME standing for the generated name). First a snippet that breaks rule 15.6
+# must be reported, so an addon that runs but finds nothing fails too. small.pn, not the
+# 42-state model: cppcheck takes about 2 s of CPU here and over 20 min there (docs/CODEGEN.md).
+misra() {
+	command -v cppcheck > /dev/null 2>&1 || { echo "codegen: cppcheck not installed: the MISRA check skipped"; return; }
+	dir=$OUT/misra
+	mkdir -p "$dir"
+	printf 'int f(int x);\nint f(int x)\n{\n\tint y = 0;\n\tif (x > 0)\n\t\ty = 1;\n\treturn y;\n}\n' > "$dir/bad.c"
+	cppcheck --addon=misra --std=c99 --quiet --template='{file}|{line}|{id}' "$dir/bad.c" 2> "$dir/bad.txt"
+	grep -q '|misra-c2012-15.6$' "$dir/bad.txt" || { fail "cppcheck --addon=misra does not report rule 15.6 in a snippet that breaks it: $(cat "$dir/bad.txt")"; return; }
+	sed -n '/<!-- misra-deviations -->/,/<!-- \/misra-deviations -->/p' docs/CODEGEN.md |
+		awk -F'|' '/^\| [0-9]/ { rule = $2; gsub(/ /, "", rule); re = $4; sub(/^ *`/, "", re); sub(/` *$/, "", re); print rule "\t" re }' \
+		> "$dir/deviations.tsv"
+	[ -s "$dir/deviations.tsv" ] || { fail "docs/CODEGEN.md has no misra-deviations table"; return; }
+	for form in "live --runtime-param Omega --dt 1ms" "fixed --dt 1ms" "continuous" "single --runtime-param Omega --dt 1ms --type float"; do
+		set -- $form
+		name=misra_$1
+		shift
+		"$PORTNET" emit-c tests/codegen/small.pn -o "$dir/$name" "$@" > /dev/null || { fail "emit-c small.pn $*"; continue; }
+		( cd "$dir" && cppcheck --addon=misra --std=c99 --quiet --template='{file}|{line}|{id}' "$name.c" 2> "$name.txt" )
+		grep -c '|misra-c2012-' "$dir/$name.txt" > "$dir/$name.count"
+		# each finding: its rule, and "FILE: source line" against the rule's patterns
+		awk -F'|' -v name="$name" -v dir="$dir" -v tsv="$dir/deviations.tsv" '
+			BEGIN { while ((getline line < tsv) > 0) { split(line, f, "\t"); n++; rule[n] = f[1]; gsub(/NAME/, name, f[2]); re[n] = f[2] } }
+			$3 ~ /^misra-c2012-/ { r = $3; sub(/^misra-c2012-/, "", r); file = $1; sub(/.*\//, "", file)
+				text = ""; k = 0; while ((getline l < (dir "/" file)) > 0) if (++k == $2) { text = l; break }
+				close(dir "/" file)
+				what = file ": " text; ok = 0
+				for (i = 1; i <= n; i++) if (rule[i] == r && what ~ re[i]) ok = 1
+				if (!ok) { printf "FAIL codegen: MISRA C:2012 rule %s in %s:%s, not a listed deviation: %s\n", r, file, $2, text; bad = 1 } }
+			$3 !~ /^misra-c2012-/ && $3 != "" { printf "FAIL codegen: cppcheck on %s: %s\n", name, $0; bad = 1 }
+			END { if (!bad) print "ok" }' "$dir/$name.txt" >> "$TALLY"
+	done
+}
+
 # ---- 5. the template ------------------------------------------------------------------------
 TEMPLATE=compiler/templates/evaluation.c STEP_TEMPLATE=compiler/templates/step.c
 template() {
@@ -458,6 +499,8 @@ job small_fixed model tests/codegen/small.pn small_fixed - d T zoh
 wait
 job fmu fmu
 job single single_precision
+wait
+job misra misra
 wait
 cat "$OUT"/tally.* >> "$TALLY" 2>/dev/null
 checks=$(grep -c '^ok$\|^FAIL codegen' "$TALLY")
