@@ -617,7 +617,7 @@ static void header_contracts(FILE *fp, const EmitC *e, const Words *w)
 	            " *   discretize %d (its work arrays are the caller's: %s_DISCRETIZE_WORK doubles)",
 	        u.derivatives + STACK_MARGIN, u.rk4 + 2 * STACK_MARGIN, 4 * STACK_MARGIN, w->upper);
 	if (e->discrete)
-		fprintf(fp, ", step %ld,\n *   discrete_matrices %ld", u.step + 2 * STACK_MARGIN, u.discrete_matrices + STACK_MARGIN);
+		fprintf(fp, ", step %ld,\n *   discrete_matrices %ld", u.step + 2 * STACK_MARGIN, u.discrete_matrices + 2 * STACK_MARGIN);
 	fprintf(fp, ";\n *   others %d (matrices, default_params%s).\n"
 	            " * - A NULL params pointer means the netlist's values.\n",
 	        STACK_MARGIN, e->discrete ? ", init" : "");
