@@ -1,3 +1,0 @@
-build2/obj/compiler/chebyshev.o: compiler/chebyshev.c \
- compiler/chebyshev.h
-compiler/chebyshev.h:

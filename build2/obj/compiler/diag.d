@@ -1,4 +1,0 @@
-build2/obj/compiler/diag.o: compiler/diag.c compiler/diag.h \
- compiler/arena.h
-compiler/diag.h:
-compiler/arena.h:
