@@ -262,6 +262,54 @@ static int lmi_excess(int n, const double complex *M, double beta, const double 
 	return status;
 }
 
+/* Exponents that equilibrate H itself (Jacobi: S H S with a unit-size diagonal), where H has
+ * been formed unscaled into Hs: the better congruence when G dominates D on a block (a real
+ * parameter whose worst value is inside its range drives d -> 0 at fixed g, and S from D then
+ * blows up the G terms, and the margin with them, by 1 / d). An index whose H_ii is 0 or not
+ * finite keeps D's exponent. */
+static void equilibrating_exponents(int n, const double complex *Hs, int *e)
+{
+	for (int i = 0; i < n; i++) {
+		double h = fabs(creal(Hs[i * ((size_t)n + 1)]));
+		if (h > 0 && isfinite(h)) {
+			int x;
+			frexp(h, &x);
+			e[i] = x / 2;
+		}
+	}
+}
+
+/* The test at one congruence S = diag(2^-e): (LMI) at beta, or at a beta raised by at most
+ * the slack (S H(b) S = S H(beta) S - (b^2 - beta^2) S D S: twice the step the eigenvalues
+ * ask for, since the margin grows with b too; then the whole test again). PN_OK with
+ * *beta_checked, PN_ECERT, or a LAPACK status. */
+static int check_scaled(const pni_mu_layout *L, const double complex *M, double beta,
+                        const double complex *D, const double complex *G, const int *e,
+                        double slack, double complex *H, double complex *P, double *B,
+                        double *w, pni_mu_eig *eig, double *beta_checked)
+{
+	int n = L->n, status;
+	double dmin, excess;
+	if ((status = smallest_eigenvalue(L, D, e, H, w, eig, &dmin)))
+		return status;
+	if (!(dmin > 0))
+		return PN_ECERT;
+	if ((status = lmi_excess(n, M, beta, D, G, e, H, P, B, w, eig, &excess)))
+		return status;
+	if (excess > 0) {
+		double raised = sqrt(beta * beta + 2.0 * excess / dmin);
+		if (!(raised <= beta * (1.0 + slack)))
+			return PN_ECERT;
+		beta = raised;
+		if ((status = lmi_excess(n, M, beta, D, G, e, H, P, B, w, eig, &excess)))
+			return status;
+	}
+	if (!(excess <= 0))
+		return PN_ECERT;
+	*beta_checked = beta;
+	return PN_OK;
+}
+
 int pni_mu_check(pni_mu_pool *pool, const pni_mu_layout *L, const double complex *M,
                  double beta, const double complex *D, const double complex *G, double slack,
                  double *beta_checked)
@@ -276,34 +324,29 @@ int pni_mu_check(pni_mu_pool *pool, const pni_mu_layout *L, const double complex
 	pni_mu_eig_carve(pool, n, &eig);
 	*beta_checked = INFINITY;
 	int status = PN_ECERT;
-	double dmin, excess;
 	if (!structure_ok(L, D, G))
 		goto done;
+	/* D > 0 is proven under D's own congruence (its blocks' diagonals near 1) */
 	scaling_exponents(n, D, e);
+	double dmin;
 	if ((status = smallest_eigenvalue(L, D, e, H, w, &eig, &dmin)))
 		goto done;
 	status = PN_ECERT;
 	if (!(dmin > 0))
 		goto done;
-	if ((status = lmi_excess(n, M, beta, D, G, e, H, P, B, w, &eig, &excess)))
+	/* Any exact power-of-two congruence gives H's inertia: D's first, then H's own. */
+	status = check_scaled(L, M, beta, D, G, e, slack, H, P, B, w, &eig, beta_checked);
+	if (status != PN_ECERT)
 		goto done;
-	status = PN_ECERT;
-	if (excess > 0) {
-		/* S H(b) S = S H(beta) S - (b^2 - beta^2) S D S: twice the step the eigenvalues ask
-		 * for, since the margin grows with b too; then the whole test again. */
-		double raised = sqrt(beta * beta + 2.0 * excess / dmin);
-		if (!(raised <= beta * (1.0 + slack)))
-			goto done;
-		beta = raised;
-		if ((status = lmi_excess(n, M, beta, D, G, e, H, P, B, w, &eig, &excess)))
-			goto done;
-		status = PN_ECERT;
-	}
-	if (excess <= 0) {
-		*beta_checked = beta;
-		status = PN_OK;
-	}
+	for (int i = 0; i < n; i++)
+		e[i] = 0;
+	form_lmi(n, M, beta, D, G, e, H, P, B);
+	scaling_exponents(n, D, e);
+	equilibrating_exponents(n, H, e);
+	status = check_scaled(L, M, beta, D, G, e, slack, H, P, B, w, &eig, beta_checked);
 done:
+	if (status != PN_OK)
+		*beta_checked = INFINITY;
 	pool->used = mark;
 	return status;
 }

@@ -43,6 +43,7 @@ typedef struct {
 	int force;                   /* --force: past the soft limits on sweep sizes */
 	int nominal;                 /* --nominal: every uncertain param at its nominal value */
 	int lfr;                     /* export --lfr: the linear-fractional representation */
+	int refine;                  /* worst --refine: rows added between the grid's frequencies */
 	int n_overrides;
 	ParamOverride overrides[CLI_MAX_OVERRIDES];
 	char override_names[CLI_MAX_OVERRIDES][CLI_MAX_NAME];

@@ -25,7 +25,7 @@ enum {
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
 	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, OPT_DT, OPT_DISCRETE,
-	OPT_NOMINAL, OPT_LFR, OPT_TYPE, N_OPTIONS
+	OPT_NOMINAL, OPT_LFR, OPT_TYPE, OPT_REFINE, N_OPTIONS
 };
 
 typedef struct {
@@ -91,6 +91,8 @@ static const OptionDef options[N_OPTIONS] = {
 	              "its error against double in the header", NULL, FIELD(type)},
 	[OPT_LFR] = {"--lfr", NULL, "the linear-fractional representation of the uncertain params (docs/ROBUST.md)",
 	             NULL, FIELD(lfr)},
+	[OPT_REFINE] = {"--refine", NULL, "rows added between the grid's frequencies: at the refined peaks and "
+	                "resonances, and where the bounds disagree most", NULL, FIELD(refine)},
 };
 #undef FIELD
 
@@ -157,6 +159,7 @@ static const Command commands[] = {
 	  {OPT_PLOT, 0, NULL, "with --analysis: draw its plot into FILE.svg instead"}}},
 	{"worst", cli_worst, 1, "FILE", "worst-case gain over the uncertain params' box: nominal, attained lower bound, upper bound",
 	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_CHANNEL, 0, NULL, NULL},
+	  {OPT_REFINE, 0, NULL, NULL},
 	  {OPT_FORCE, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, "fix an uncertain param (repeatable)"}, {OPT_NOMINAL, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}}},
 	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",

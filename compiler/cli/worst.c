@@ -1,0 +1,254 @@
+/* worst.c — the worst-case gain of one block of an LFR at one frequency (worst.h): an attained
+ * lower bound by search on the cheap LFR evaluation, and the certified upper bound of the
+ * runtime's mu kernel (docs/ROBUST.md, The worst case).
+ *
+ * The lower bound: M(jw) once (lfr_eval_m), then Fu(M, Delta) = M22 + M21 Delta (I - M11 Delta)^-1
+ * M12 at each candidate delta (an nd x nd solve): the nominal point, the caller's warm point, the
+ * vertices (all of them up to 2^6, else 64 drawn from a fixed sequence), 16 interior points, then
+ * a pattern search (coordinate steps halved from 0.5 to 1e-3, clamped to the box) from the two
+ * best, and from the better of them on down to 1e-7.
+ * The upper bound: pn_worst_gain_upper, warm-started from the last certificate; where that
+ * bound stays above the lower by more than WORST_RETRY, a cold start too (a warm start from a
+ * neighbour whose worst parameter sat inside its range keeps that parameter's d near 0, a poor
+ * start where the worst is at a vertex), and the smaller certified bound is kept. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analysis.h"
+#include "worst.h"
+
+enum { WORST_VERTICES_ALL = 6, WORST_VERTICES = 64, WORST_INTERIOR = 16, WORST_STARTS = 2 };
+
+static double uniform(Worst *w)   /* [0, 1), a fixed LCG: every run draws the same points */
+{
+	w->seed = w->seed * 6364136223846793005ull + 1442695040888963407ull;
+	return (double)(w->seed >> 11) / 9007199254740992.0;
+}
+
+double worst_gain(Worst *w, const double *delta)
+{
+	w->evals++;
+	lfr_expand_delta(w->l, delta, w->dc);
+	if (lfr_eval_fu(w->l, w->m, w->dc, w->row0, w->rows, w->col0, w->cols, w->g))
+		return -1;
+	if (w->rows == 1 && w->cols == 1)
+		return cabs(w->g[0]);
+	double s;
+	if (pn_sigma_max(w->rows, w->cols, (const double *)w->g, &s, w->work))
+		return -1;
+	return s;
+}
+
+/* Coordinate pattern search from x (gain gx), steps halved from `from` down to `to`. */
+static double pattern_search(Worst *w, double *x, double gx, double from, double to)
+{
+	double *t = malloc(sizeof *t * (size_t)w->k + 1);
+	if (!t)
+		die("out of memory");
+	for (double step = from; step >= to;) {
+		int improved = 0;
+		for (int i = 0; i < w->k; i++)
+			for (int s = -1; s <= 1; s += 2) {
+				memcpy(t, x, sizeof *t * (size_t)w->k);
+				t[i] = fmin(1, fmax(-1, x[i] + s * step));
+				if (t[i] == x[i])
+					continue;
+				double g = worst_gain(w, t);
+				if (g > gx) {
+					gx = g;
+					x[i] = t[i];
+					improved = 1;
+				}
+			}
+		if (!improved)
+			step /= 2;
+	}
+	free(t);
+	return gx;
+}
+
+/* Candidate c of the search (0 past the last, -1 for none at c): the nominal point, the warm
+ * one, vertices, interior points. */
+static int candidate(Worst *w, int c, const double *warm, double *x)
+{
+	int k = w->k, n_vertices = k <= WORST_VERTICES_ALL ? 1 << k : WORST_VERTICES;
+	if (c == 0)
+		memcpy(x, w->nominal_delta, sizeof *x * (size_t)k);
+	else if (c == 1) {
+		if (!warm)
+			return -1;
+		memcpy(x, warm, sizeof *x * (size_t)k);
+	}
+	else if (c - 2 < n_vertices)
+		for (int b = 0; b < k; b++)
+			x[b] = k <= WORST_VERTICES_ALL ? (((c - 2) >> b & 1) ? 1 : -1) : (uniform(w) < 0.5 ? -1 : 1);
+	else if (c - 2 - n_vertices < WORST_INTERIOR)
+		for (int b = 0; b < k; b++)
+			x[b] = 2 * uniform(w) - 1;
+	else
+		return 0;
+	return 1;
+}
+
+/* The worst gain found at the current M(jw) into *lower, attained at at[] (k). */
+static void search(Worst *w, const double *warm, double *lower, double *at)
+{
+	int k = w->k, n_starts = 0;
+	double start_gain[WORST_STARTS];
+	double *starts = malloc(sizeof *starts * (size_t)(k * WORST_STARTS) + 1), *x = malloc(sizeof *x * (size_t)k + 1);
+	if (!starts || !x)
+		die("out of memory");
+	*lower = -1;
+	for (int c = 0, more; (more = candidate(w, c, warm, x)); c++) {
+		if (more < 0)
+			continue;
+		double g = worst_gain(w, x);
+		int slot = n_starts < WORST_STARTS ? n_starts++ : -1;
+		if (slot < 0) {   /* replace the weakest start if this one is better */
+			int weakest = 0;
+			for (int s = 1; s < WORST_STARTS; s++)
+				weakest = start_gain[s] < start_gain[weakest] ? s : weakest;
+			if (g > start_gain[weakest])
+				slot = weakest;
+		}
+		if (slot >= 0) {
+			start_gain[slot] = g;
+			memcpy(starts + (size_t)slot * k, x, sizeof *x * (size_t)k);
+		}
+	}
+	for (int s = 0; s < n_starts; s++) {
+		double *p = starts + (size_t)s * k;
+		double g = k ? pattern_search(w, p, start_gain[s], 0.5, 1e-3) : start_gain[s];
+		if (g > *lower) {
+			*lower = g;
+			memcpy(at, p, sizeof *at * (size_t)k);
+		}
+	}
+	if (k)   /* the best one, finer */
+		*lower = pattern_search(w, at, *lower, 5e-4, 1e-7);
+	free(starts);
+	free(x);
+}
+
+/* M restricted to the delta channels and the block asked for, as pn_worst_gain_upper takes it
+ * (interleaved, column-major, leading dimension nd + rows). */
+static void select_m(Worst *w)
+{
+	int nd = w->l->nd, ld = w->l->sys.ny, rows = nd + w->rows, cols = nd + w->cols;
+	for (int j = 0; j < cols; j++) {
+		int jj = j < nd ? j : nd + w->col0 + (j - nd);
+		for (int i = 0; i < rows; i++) {
+			int ii = i < nd ? i : nd + w->row0 + (i - nd);
+			w->msel[(size_t)j * rows + i] = w->m[(size_t)jj * ld + ii];
+		}
+	}
+}
+
+/* One call of the kernel into cert: the certified bound, or INFINITY (none found). */
+static int kernel(Worst *w, pn_mu_cert *cert, int warm, double *gamma)
+{
+	pn_mu_opts o = {0};
+	o.warm = warm;
+	int status = pn_worst_gain_upper(w->n_mu, w->mu, w->rows, w->cols, (const double *)w->msel, &o, gamma, cert,
+	                                 w->mu_work);
+	if (status == PN_ECERT)
+		*gamma = INFINITY, status = 0;
+	return status;
+}
+
+int worst_upper(Worst *w, double lower, double *upper)
+{
+	select_m(w);
+	double a = INFINITY, b = INFINITY;
+	int status = kernel(w, &w->cert, w->warm, &a);
+	if (!status && w->warm && !(a <= lower * (1 + WORST_RETRY))) {
+		status = kernel(w, &w->spare, 0, &b);
+		if (!status && b < a) {   /* the cold one is kept, and is the next warm start */
+			pn_mu_cert t = w->cert;
+			w->cert = w->spare, w->spare = t;
+			a = b;
+			w->retried++;
+		}
+	}
+	if (status)
+		return -1;
+	w->warm = isfinite(a);
+	if (!isfinite(a))
+		w->uncertified++;
+	*upper = a;
+	return 0;
+}
+
+int worst_at(Worst *w, double hz, const double *warm, int upper, WorstRow *row)
+{
+	if (lfr_eval_m(w->l, 2 * PN_PI * hz, w->m))
+		return -1;
+	w->freqs++;
+	row->hz = hz;
+	row->nominal = worst_gain(w, w->nominal_delta);
+	search(w, warm, &row->lower, row->delta);
+	row->upper = row->lower;   /* no uncertain param: the gain is certain */
+	if (upper && w->n_mu && worst_upper(w, row->lower, &row->upper))
+		return -1;
+	if (!upper && w->n_mu)
+		row->upper = NAN;      /* not computed */
+	return row->nominal < 0 || row->lower < 0 ? -1 : 0;
+}
+
+/* The structure for the mu kernel: one repeated real block per param that kept a repetition. */
+static int mu_setup(Worst *w)
+{
+	const Lfr *l = w->l;
+	for (int b = 0; b < l->n_blocks; b++)
+		if (l->blocks[b].rep)
+			w->mu[w->n_mu++] = (pn_mu_block){PN_MU_REAL, l->blocks[b].rep};
+	if (!w->n_mu)
+		return 0;
+	size_t n = (size_t)(l->nd + (w->rows > w->cols ? w->rows : w->cols));
+	w->msel = malloc(sizeof *w->msel * (size_t)(l->nd + w->rows) * (size_t)(l->nd + w->cols) + 1);
+	w->cert.D = malloc(sizeof(double) * 2 * n * n + 1);
+	w->cert.G = malloc(sizeof(double) * 2 * n * n + 1);
+	w->spare.D = malloc(sizeof(double) * 2 * n * n + 1);
+	w->spare.G = malloc(sizeof(double) * 2 * n * n + 1);
+	w->mu_work = malloc(sizeof(double) * pn_worst_work_size(w->n_mu, w->mu, w->rows, w->cols) + 1);
+	return !w->msel || !w->cert.D || !w->cert.G || !w->spare.D || !w->spare.G || !w->mu_work ? -1 : 0;
+}
+
+int worst_init(Worst *w, const Lfr *l, int row0, int rows, int col0, int cols)
+{
+	memset(w, 0, sizeof *w);
+	w->l = l;
+	w->k = l->n_blocks;
+	w->row0 = row0, w->rows = rows, w->col0 = col0, w->cols = cols;
+	w->seed = 0x243f6a8885a308d3ull;
+	w->nominal_delta = malloc(sizeof *w->nominal_delta * (size_t)(w->k + 1));
+	w->mu = malloc(sizeof *w->mu * (size_t)(l->n_blocks + 1));
+	w->m = malloc(sizeof *w->m * (size_t)l->sys.nu * (size_t)l->sys.ny + 1);
+	w->dc = malloc(sizeof *w->dc * (size_t)(l->nd + 1));
+	w->g = malloc(sizeof *w->g * (size_t)(rows * cols + 1));
+	w->work = malloc(sizeof *w->work * pn_sigma_work_size(rows > 0 ? rows : 1, cols > 0 ? cols : 1) + 1);
+	if (!w->nominal_delta || !w->mu || !w->m || !w->dc || !w->g || !w->work)
+		return -1;
+	for (int b = 0; b < w->k; b++)
+		w->nominal_delta[b] = lfr_delta(&l->blocks[b], l->blocks[b].nominal);
+	return mu_setup(w);
+}
+
+void worst_free(Worst *w)
+{
+	free(w->nominal_delta);
+	free(w->mu);
+	free(w->m);
+	free(w->dc);
+	free(w->g);
+	free(w->work);
+	free(w->msel);
+	free(w->cert.D);
+	free(w->cert.G);
+	free(w->spare.D);
+	free(w->spare.G);
+	free(w->mu_work);
+	memset(w, 0, sizeof *w);
+}

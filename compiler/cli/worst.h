@@ -1,0 +1,80 @@
+/* worst.h — the worst-case gain of one block of an LFR over its box, one frequency at a time
+ * (worst.c), and what `portnet worst` builds on it: the band refinement and summary
+ * (worst_band.c), the robust stability margin (worst_stability.c), Monte Carlo samples
+ * (worst_samples.c). docs/ROBUST.md says what each number guarantees.
+ *
+ * A Worst is one worker: its buffers are its own (one per thread), the Lfr is shared and read
+ * only. Deltas are per block (n_blocks values in [-1, 1]); lfr_value() turns them into SI. */
+#ifndef PORTNET_WORST_H
+#define PORTNET_WORST_H
+
+#include <complex.h>
+
+#include "lfr.h"
+
+typedef struct {
+	const Lfr *l;
+	int k;                       /* blocks (uncertain params) */
+	int row0, rows, col0, cols;  /* the block of Fu asked for */
+	double *nominal_delta;       /* k: the nominal model's point of the box */
+	double complex *m;           /* M(jw) at the current frequency */
+	double *dc;                  /* delta per channel */
+	double complex *g;
+	double *work;
+	unsigned long long seed;     /* the fixed sequence of the lower bound's search */
+	long evals, freqs;           /* Fu evaluations and M(jw) evaluations, for the report */
+	/* the certified upper bound (runtime mu kernel, pn_worst_gain_upper) */
+	int n_mu;                    /* blocks with a repetition */
+	pn_mu_block *mu;
+	double complex *msel;        /* M restricted to the delta channels and the block asked for */
+	pn_mu_cert cert, spare;      /* the warm start (the last certificate kept), and a scratch */
+	int warm;                    /* cert holds a previous frequency's scalings */
+	long uncertified;            /* frequencies where no certificate was found (upper = inf) */
+	long retried;                /* frequencies where the cold search improved on the warm one */
+	double *mu_work;
+} Worst;
+
+typedef struct {
+	double hz, nominal, lower, upper;   /* upper: certified; INFINITY when robust stability is not */
+	double *delta;               /* k values: where lower is attained */
+} WorstRow;
+
+/* The worker for the block (rows outputs from row0, cols inputs from col0) of l. 0, or -1 out
+ * of memory. worst_free releases what worst_init took. */
+int worst_init(Worst *w, const Lfr *l, int row0, int rows, int col0, int cols);
+void worst_free(Worst *w);
+
+/* The gain at one delta (per block) at the current M(jw): sigma-max of the block, or |G_IJ|
+ * for one channel. -1 where I - M11 Delta is singular. */
+double worst_gain(Worst *w, const double *delta);
+
+/* M(jw) at hz, then the attained lower bound (search from the nominal point, warm: a delta
+ * to start from or NULL) and, with upper set, the certified upper bound. 0, or -1 at a pole
+ * of the LFR, a singular point of the box, or a failed mu call. */
+int worst_at(Worst *w, double hz, const double *warm, int upper, WorstRow *row);
+
+/* The certified upper bound at the current M(jw) (worst_at's, exposed for the refinement):
+ * warm from the last certificate, retried cold when the warm bound is above lower by more than
+ * WORST_RETRY (both are certified: the smaller is kept). */
+int worst_upper(Worst *w, double lower, double *upper);
+
+#define WORST_RETRY 1e-3
+
+/* ---- worst_band.c ---- */
+typedef struct {
+	WorstRow *rows;              /* cap rows, each with its delta storage (k values) */
+	int n, cap;
+} WorstBandExtra;
+
+typedef struct {
+	WorstRow worst;              /* the band's highest attained gain (delta: caller's storage) */
+	double grid_hz;              /* where the grid alone had its highest */
+} WorstBand;
+
+/* The band's worst attained gain over the grid rows (n, in frequency order, with their lower
+ * bounds and deltas) and between them: band->worst. With x, the refined points and the
+ * log-midpoints where the bounds disagree most are appended to x->rows (up to x->cap), each
+ * with its certified upper bound. 0, or -1 as worst_at. */
+int worst_band(Worst *w, const WorstRow *rows, int n, WorstBandExtra *x, WorstBand *band);
+
+#endif
