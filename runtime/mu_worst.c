@@ -7,6 +7,7 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -297,4 +298,54 @@ int pn_worst_gain_upper(int n_blocks, const pn_mu_block *blocks, int n_out, int 
 	*gamma = INFINITY;
 	cert->beta = INFINITY;
 	return pni_mu_with_work(work, pni_mu_worst_need(n_blocks, blocks, n_out, n_in), upper_run, &c);
+}
+
+/* ---- upper bound through mu of M_gamma ---------------------------------------------- */
+
+int pn_worst_gain_upper_mu(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in,
+                           const double *M, const pn_mu_opts *opts, double gamma,
+                           pn_mu_cert *cert, double *gamma_checked, double *work)
+{
+	int n = problem_ok(n_blocks, blocks, n_out, n_in, M);
+	if (n < 0 || !cert || !cert->D || !cert->G || !gamma_checked || !isfinite(gamma) ||
+	    !(gamma > 0))
+		return PN_EARG;
+	*gamma_checked = INFINITY;
+	int p = perf_size(n_out, n_in), N = n + p;
+	int failed = 0;
+	double complex *Mg = pni_storage_alloc(count(N, N), sizeof *Mg, &failed);
+	pn_mu_block *aug = pni_storage_alloc((size_t)n_blocks + 1, sizeof *aug, &failed);
+	if (failed) {
+		pni_storage_free(Mg);
+		pni_storage_free(aug);
+		return PN_ENOMEM;
+	}
+	scaled_matrix(n, n_out, n_in, (const double complex *)M, gamma, Mg);
+	memcpy(aug, blocks, sizeof *aug * (size_t)n_blocks);
+	aug[n_blocks] = (pn_mu_block){PN_MU_FULL, p};
+	/* the augmented structure's work is not the caller's (pn_worst_work_size): its own */
+	int status = pn_mu_upper(n_blocks + 1, aug, (const double *)Mg, opts, cert, NULL);
+	pni_storage_free(Mg);
+	pni_storage_free(aug);
+	if (status == PN_ECERT || (status == PN_OK && !(cert->beta <= 1.0)))
+		return PN_ECERT;
+	if (status)
+		return status;
+	/* beta <= 1: the LMI holds at 1 too (it only loses beta^2 D - D <= 0); it is homogeneous in
+	 * (D, G), so scaled to D's performance block gamma^2 I it is the gain certificate */
+	double complex *D = (double complex *)cert->D, *G = (double complex *)cert->G;
+	double dp = creal(D[n * ((size_t)N + 1)]);
+	if (!(dp > 0) || !isfinite(dp))
+		return PN_ECERT;
+	double s = gamma * gamma / dp;
+	for (size_t k = 0; k < count(N, N); k++) {
+		D[k] *= s;
+		G[k] *= s;
+	}
+	for (int i = n; i < N; i++)   /* exactly gamma^2 I (the scaling rounds) */
+		D[i * ((size_t)N + 1)] = gamma * gamma;
+	status = pn_worst_gain_certify(n_blocks, blocks, n_out, n_in, M, gamma, cert, gamma_checked,
+	                               work);
+	cert->beta = status == PN_OK ? 1.0 : INFINITY;
+	return status;
 }

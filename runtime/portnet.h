@@ -600,6 +600,22 @@ int pn_worst_gain_upper(int n_blocks, const pn_mu_block *blocks, int n_out, int 
                         const double *M, const pn_mu_opts *opts, double *gamma,
                         pn_mu_cert *cert, double *work);
 
+/* Certifies the gain bound gamma through the mu upper bound of the augmented problem itself
+ * (the robust-performance formulation): pn_mu_upper on M_gamma with the structure plus one
+ * PN_MU_FULL block of size max(n_out, n_in) (opts as for pn_mu_upper; opts->warm: cert holds
+ * a previous call's scalings on the same structure). When its certified bound is at most 1,
+ * the scalings, scaled so that D's last block is gamma^2 I (the LMI is homogeneous in D, G),
+ * go through pn_worst_gain_certify: PN_OK and *gamma_checked (>= gamma) proven, cert then
+ * the gain certificate (N x N, beta 1). PN_ECERT (*gamma_checked INFINITY) when the mu bound
+ * is above 1 or the check fails. A second route to the same guarantee as
+ * pn_worst_gain_upper: the gain search minimises gamma directly, and can stall far above the
+ * optimum where a real parameter's worst value lies inside its range (docs/ROBUST.md); the mu
+ * search at a gamma just above an attained lower bound does not. work: as for
+ * pn_worst_gain_certify (may be NULL); the mu search allocates its own (PN_ENOMEM). */
+int pn_worst_gain_upper_mu(int n_blocks, const pn_mu_block *blocks, int n_out, int n_in,
+                           const double *M, const pn_mu_opts *opts, double gamma,
+                           pn_mu_cert *cert, double *gamma_checked, double *work);
+
 /* An attained gain: *gain = sigma_max(Fu(M, Delta)) at the deltas written to deltas
  * (n_blocks values in [-1, 1]), which are the best of: every vertex of the box (2^m of them
  * for m <= opts->vertices_log2, else 2^vertices_log2 at random), the centre, opts->samples

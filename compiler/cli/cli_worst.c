@@ -119,7 +119,7 @@ static void summary(const Worst *w, const WorstRow *rows, int n, const WorstBand
 	const WorstRow *b = &band->worst;
 	fprintf(stderr, "portnet: worst: band %g .. %g Hz: worst gain attained %.9g at %.9g Hz", rows[0].hz,
 	        rows[n - 1].hz, b->lower, b->hz);
-	if (b->hz != band->grid_hz)
+	if (fabs(b->hz - band->grid_hz) > 1e-9 * b->hz)
 		fprintf(stderr, " (between the grid frequencies; the grid's highest is at %.9g Hz)", band->grid_hz);
 	for (int k = 0; k < l->n_blocks; k++)
 		fprintf(stderr, "%s %s=%.9g", k ? "," : ", at", l->blocks[k].name, lfr_value(&l->blocks[k], b->delta[k]));
@@ -170,6 +170,8 @@ static int run(const Options *opt, Diag *diag, const Lfr *l, Worst *w, const Fre
 	if (!status) {
 		qsort(rows, (size_t)n, sizeof *rows, by_frequency);
 		summary(w, rows, n, &band);
+		fprintf(stderr, "portnet: worst: %ld M(jw), %ld Fu evaluations, %ld mu route calls (%ld improved a bound)\n",
+		        w->freqs, w->evals, w->mu_calls, w->mu_used);
 		OutFile out;
 		status = outfile_open(&out, opt->output) ? EXIT_MODEL : 0;
 		if (!status) {
@@ -202,6 +204,8 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 	Worst w;
 	if (!status && worst_init(&w, &l, row0, rows, col0, cols))
 		die("out of memory");
+	if (!status)
+		w.mu_route = opt->refine;
 	if (!status) {
 		status = run(opt, diag, &l, &w, &grid);
 		worst_free(&w);

@@ -5,12 +5,16 @@
  * The lower bound: M(jw) once (lfr_eval_m), then Fu(M, Delta) = M22 + M21 Delta (I - M11 Delta)^-1
  * M12 at each candidate delta (an nd x nd solve): the nominal point, the caller's warm point, the
  * vertices (all of them up to 2^6, else 64 drawn from a fixed sequence), 16 interior points, then
- * a pattern search (coordinate steps halved from 0.5 to 1e-3, clamped to the box) from the two
- * best, and from the better of them on down to 1e-7.
- * The upper bound: pn_worst_gain_upper, warm-started from the last certificate; where that
- * bound stays above the lower by more than WORST_RETRY, a cold start too (a warm start from a
- * neighbour whose worst parameter sat inside its range keeps that parameter's d near 0, a poor
- * start where the worst is at a vertex), and the smaller certified bound is kept. */
+ * a pattern search (coordinate steps halved from 0.5 to 1e-2, clamped to the box) from the two
+ * best, and from the better of them on from 5e-3 down to 1e-7. A probe of the band refinement
+ * (lower only, warm from a neighbour's worst point) searches locally: from the better of the
+ * nominal and the warm point, steps 0.05 to 1e-7.
+ * The upper bound: pn_worst_gain_upper (the gain minimised directly), warm-started from the
+ * last certificate, and cold too where the warm start came from a tight certificate and this
+ * one is not; where that bound stays above the lower by more than WORST_RETRY and
+ * w->mu_route is set (--refine), the mu route (pn_worst_gain_upper_mu: mu of the augmented problem at gamma just above the lower
+ * bound, then higher), which does not stall where a parameter's worst value is interior. Both
+ * are certified; the smaller is kept. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -19,7 +23,7 @@
 #include "analysis.h"
 #include "worst.h"
 
-enum { WORST_VERTICES_ALL = 6, WORST_VERTICES = 64, WORST_INTERIOR = 16, WORST_STARTS = 2 };
+enum { WORST_VERTICES_ALL = 6, WORST_VERTICES = 64, WORST_INTERIOR = 16, WORST_STARTS = 2, WORST_SWEEPS = 4 };
 
 static double uniform(Worst *w)   /* [0, 1), a fixed LCG: every run draws the same points */
 {
@@ -41,12 +45,15 @@ double worst_gain(Worst *w, const double *delta)
 	return s;
 }
 
-/* Coordinate pattern search from x (gain gx), steps halved from `from` down to `to`. */
+/* Coordinate pattern search from x (gain gx), steps halved from `from` down to `to`, at most
+ * WORST_SWEEPS improving sweeps at one step (a ridge the coordinates cross obliquely would
+ * otherwise be crept along at the finest step, thousands of sweeps). */
 static double pattern_search(Worst *w, double *x, double gx, double from, double to)
 {
 	double *t = malloc(sizeof *t * (size_t)w->k + 1);
 	if (!t)
 		die("out of memory");
+	int sweeps = 0;
 	for (double step = from; step >= to;) {
 		int improved = 0;
 		for (int i = 0; i < w->k; i++)
@@ -62,8 +69,8 @@ static double pattern_search(Worst *w, double *x, double gx, double from, double
 					improved = 1;
 				}
 			}
-		if (!improved)
-			step /= 2;
+		if (!improved || ++sweeps >= WORST_SWEEPS)
+			step /= 2, sweeps = 0;
 	}
 	free(t);
 	return gx;
@@ -90,6 +97,15 @@ static int candidate(Worst *w, int c, const double *warm, double *x)
 	else
 		return 0;
 	return 1;
+}
+
+/* A local search from warm (the refinement's probes, a neighbour's worst point at hand): the
+ * nominal point and warm, then the pattern search from the better, steps 0.05 to 1e-7. */
+static void search_local(Worst *w, const double *warm, double *lower, double *at)
+{
+	double g0 = worst_gain(w, w->nominal_delta), g1 = worst_gain(w, warm);
+	memcpy(at, g1 >= g0 ? warm : w->nominal_delta, sizeof *at * (size_t)w->k);
+	*lower = pattern_search(w, at, g1 >= g0 ? g1 : g0, 0.05, 1e-7);
 }
 
 /* The worst gain found at the current M(jw) into *lower, attained at at[] (k). */
@@ -120,14 +136,14 @@ static void search(Worst *w, const double *warm, double *lower, double *at)
 	}
 	for (int s = 0; s < n_starts; s++) {
 		double *p = starts + (size_t)s * k;
-		double g = k ? pattern_search(w, p, start_gain[s], 0.5, 1e-3) : start_gain[s];
+		double g = k ? pattern_search(w, p, start_gain[s], 0.5, 1e-2) : start_gain[s];
 		if (g > *lower) {
 			*lower = g;
 			memcpy(at, p, sizeof *at * (size_t)k);
 		}
 	}
 	if (k)   /* the best one, finer */
-		*lower = pattern_search(w, at, *lower, 5e-4, 1e-7);
+		*lower = pattern_search(w, at, *lower, 5e-3, 1e-7);
 	free(starts);
 	free(x);
 }
@@ -158,23 +174,60 @@ static int kernel(Worst *w, pn_mu_cert *cert, int warm, double *gamma)
 	return status;
 }
 
+/* The mu route (pn_worst_gain_upper_mu) at gamma = lower (1 + r) for the rising r of
+ * mu_steps, while below the bound already proven: the first certified replaces it. */
+static int mu_route(Worst *w, double lower, double *upper)
+{
+	static const double mu_steps[] = {WORST_RETRY, 3e-2, 0.3, 3.0};
+	for (int s = 0; s < (int)(sizeof mu_steps / sizeof mu_steps[0]); s++) {
+		double gamma = lower * (1 + mu_steps[s]), checked;
+		if (!(gamma < *upper) || !(gamma > 0))
+			break;
+		int status = PN_ECERT;
+		for (int warm = w->mu_warm; status == PN_ECERT && warm >= 0; warm--) {   /* warm, then cold */
+			pn_mu_opts o = {0};
+			o.warm = warm;
+			status = pn_worst_gain_upper_mu(w->n_mu, w->mu, w->rows, w->cols, (const double *)w->msel, &o, gamma,
+			                                &w->spare, &checked, w->mu_work);
+			w->mu_calls++;
+		}
+		if (status == PN_OK) {
+			*upper = checked;
+			w->mu_warm = 1;
+			w->mu_used++;
+			return 0;
+		}
+		w->mu_warm = 0;   /* a failed search leaves no start worth keeping */
+		if (status != PN_ECERT)
+			return -1;
+	}
+	return 0;
+}
+
 int worst_upper(Worst *w, double lower, double *upper)
 {
 	select_m(w);
-	double a = INFINITY, b = INFINITY;
-	int status = kernel(w, &w->cert, w->warm, &a);
-	if (!status && w->warm && !(a <= lower * (1 + WORST_RETRY))) {
-		status = kernel(w, &w->spare, 0, &b);
-		if (!status && b < a) {   /* the cold one is kept, and is the next warm start */
+	double a = INFINITY;
+	int was_tight = w->tight;
+	if (kernel(w, &w->cert, w->warm, &a))
+		return -1;
+	if (w->warm && was_tight && !(a <= lower * (1 + WORST_RETRY))) {
+		/* from a tight neighbour whose worst parameter sat inside its range (d near 0), a
+		 * poor start where the worst is at a vertex: cold too, the smaller kept */
+		double b = INFINITY;
+		if (kernel(w, &w->spare, 0, &b))
+			return -1;
+		if (b < a) {
 			pn_mu_cert t = w->cert;
 			w->cert = w->spare, w->spare = t;
+			w->mu_warm = 0;   /* spare no longer holds the mu route's scalings */
 			a = b;
-			w->retried++;
 		}
 	}
-	if (status)
-		return -1;
 	w->warm = isfinite(a);
+	w->tight = a <= lower * (1 + WORST_RETRY);
+	if (w->mu_route && !(a <= lower * (1 + WORST_RETRY)) && mu_route(w, lower, &a))
+		return -1;
 	if (!isfinite(a))
 		w->uncertified++;
 	*upper = a;
@@ -188,7 +241,10 @@ int worst_at(Worst *w, double hz, const double *warm, int upper, WorstRow *row)
 	w->freqs++;
 	row->hz = hz;
 	row->nominal = worst_gain(w, w->nominal_delta);
-	search(w, warm, &row->lower, row->delta);
+	if (!upper && warm && w->k)
+		search_local(w, warm, &row->lower, row->delta);
+	else
+		search(w, warm, &row->lower, row->delta);
 	row->upper = row->lower;   /* no uncertain param: the gain is certain */
 	if (upper && w->n_mu && worst_upper(w, row->lower, &row->upper))
 		return -1;

@@ -27,10 +27,13 @@ typedef struct {
 	int n_mu;                    /* blocks with a repetition */
 	pn_mu_block *mu;
 	double complex *msel;        /* M restricted to the delta channels and the block asked for */
-	pn_mu_cert cert, spare;      /* the warm start (the last certificate kept), and a scratch */
+	pn_mu_cert cert, spare;      /* the gain search's warm start, and the mu route's */
 	int warm;                    /* cert holds a previous frequency's scalings */
+	int tight;                   /* the last bound was within WORST_RETRY of its lower bound */
+	int mu_route;                /* 1: the mu route where the gain search leaves a gap (--refine) */
+	int mu_warm;                 /* spare holds the mu route's last scalings */
+	long mu_calls, mu_used;      /* mu route calls, and the bounds it improved */
 	long uncertified;            /* frequencies where no certificate was found (upper = inf) */
-	long retried;                /* frequencies where the cold search improved on the warm one */
 	double *mu_work;
 } Worst;
 
@@ -49,13 +52,14 @@ void worst_free(Worst *w);
 double worst_gain(Worst *w, const double *delta);
 
 /* M(jw) at hz, then the attained lower bound (search from the nominal point, warm: a delta
- * to start from or NULL) and, with upper set, the certified upper bound. 0, or -1 at a pole
- * of the LFR, a singular point of the box, or a failed mu call. */
+ * to start from or NULL; without upper and with warm, a local search from warm only) and, with
+ * upper set, the certified upper bound. 0, or -1 at a pole of the LFR, a singular point of the
+ * box, or a failed mu call. */
 int worst_at(Worst *w, double hz, const double *warm, int upper, WorstRow *row);
 
-/* The certified upper bound at the current M(jw) (worst_at's, exposed for the refinement):
- * warm from the last certificate, retried cold when the warm bound is above lower by more than
- * WORST_RETRY (both are certified: the smaller is kept). */
+/* The certified upper bound at the current M(jw) (worst_at's): the gain search warm from the
+ * last certificate, then, with w->mu_route and when that is above lower by more than
+ * WORST_RETRY, the mu route (worst.c; both certified: the smaller is kept). */
 int worst_upper(Worst *w, double lower, double *upper);
 
 #define WORST_RETRY 1e-3

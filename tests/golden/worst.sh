@@ -84,7 +84,7 @@ u=netlists/rwa_isolator_uncertain.pn
 	fail "header: $(head -1 "$dir/rwa.csv")"
 back "$dir/rwa.csv" $u d F "--sigma" 2 "rad/s N/m N*s/m N/m N*s/m kg kg*m^2" || fail "rwa: lower not given back"
 # --nominal: nothing uncertain is left, and the bounds are the nominal gain.
-"$PORTNET" worst $u --from d --to F --freq 5:500:3 --nominal > "$dir/nom.csv" || fail "worst --nominal"
+"$PORTNET" worst $u --from d --to F --freq 5:500:3 --nominal > "$dir/nom.csv" 2> /dev/null || fail "worst --nominal"
 [ "$(head -1 "$dir/nom.csv")" = "freq_hz,nominal,lower,upper" ] || fail "--nominal header: $(head -1 "$dir/nom.csv")"
 awk -F, 'NR > 1 && !($2 == $3 && $3 == $4) { bad = 1 } END { exit bad }' "$dir/nom.csv" || fail "--nominal: bounds differ"
 exit 0
