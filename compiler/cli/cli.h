@@ -44,6 +44,8 @@ typedef struct {
 	int nominal;                 /* --nominal: every uncertain param at its nominal value */
 	int lfr;                     /* export --lfr: the linear-fractional representation */
 	int refine;                  /* worst --refine: rows added between the grid's frequencies */
+	const char *samples, *seed;  /* mc --samples N --seed S, as typed */
+	const char *draws;           /* mc --draws FILE.csv */
 	int n_overrides;
 	ParamOverride overrides[CLI_MAX_OVERRIDES];
 	char override_names[CLI_MAX_OVERRIDES][CLI_MAX_NAME];
@@ -78,6 +80,7 @@ int cli_emit_fmu(const Options *opt, Arena *arena, Diag *diag); /* cli_emit.c */
 int cli_fmu_package(Arena *arena, const char *path, const EmitC *e);
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
 int cli_worst(const Options *opt, Arena *arena, Diag *diag);    /* cli_worst.c */
+int cli_mc(const Options *opt, Arena *arena, Diag *diag);       /* cli_mc.c */
 /* The smallest RPE margin per axis of the pointing block a on model m (speed: the wheel
  * speed of the fixed normalisation, rad/s), found as `portnet pointing` finds it: margin,
  * its frequency (Hz) and PN_EXTREMUM_* (a band edge or inside). Returns 0, or -1 after a

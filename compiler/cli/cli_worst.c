@@ -44,23 +44,6 @@ static int by_frequency(const void *a, const void *b)
 	return x < y ? -1 : x > y;
 }
 
-static int parse_channel(const char *text, int *in, int *out)
-{
-	char *end;
-	long i = strtol(text, &end, 10), j = 0;
-	int ok = end != text && *end == ',';
-	if (ok) {
-		const char *second = end + 1;
-		j = strtol(second, &end, 10);
-		ok = end != second && *end == '\0';
-	}
-	if (!ok || i < 1 || j < 1 || i > 1000000 || j > 1000000)
-		return usage("--channel needs I,J (1-based: input I of --from, output J of --to), got '%s'", text);
-	*in = (int)i;
-	*out = (int)j;
-	return 0;
-}
-
 static void write_bound(FILE *fp, double v)
 {
 	if (isfinite(v))
@@ -87,29 +70,6 @@ static void write_rows(FILE *fp, const Lfr *l, const WorstRow *rows, int n)
 			fprintf(fp, ",%.17g", lfr_value(&l->blocks[b], r->delta[b]));
 		fputc('\n', fp);
 	}
-}
-
-/* Selects the block of Fu: the groups, or one channel of them. */
-static int select_block(Diag *diag, const Options *opt, const Lfr *l, int *row0, int *rows, int *col0, int *cols)
-{
-	const Model *m = &l->model;
-	const SignalGroup *in = analysis_group(diag, NULL, "input", opt->from, m->inputs, m->n_inputs);
-	const SignalGroup *out = analysis_group(diag, NULL, "output", opt->to, m->outputs, m->n_outputs);
-	if (!in || !out)
-		return EXIT_MODEL;
-	*col0 = in->offset, *cols = in->count, *row0 = out->offset, *rows = out->count;
-	if (opt->channel) {
-		int ci = 0, co = 0;
-		if (parse_channel(opt->channel, &ci, &co))
-			return EXIT_USAGE;
-		if (ci > in->count || co > out->count) {
-			diag_error(diag, NULL, "--channel %d,%d: input '%s' has %d channels and output '%s' %d", ci, co, in->name,
-			           in->count, out->name, out->count);
-			return EXIT_MODEL;
-		}
-		*col0 += ci - 1, *cols = 1, *row0 += co - 1, *rows = 1;
-	}
-	return 0;
 }
 
 /* The band summary on stderr: what the CSV's rows prove, and the band's worst attained gain. */
@@ -200,7 +160,7 @@ int cli_worst(const Options *opt, Arena *arena, Diag *diag)
 	if (lfr_build(arena, diag, opt->file, opt->overrides, opt->n_overrides, &l))
 		return EXIT_MODEL;
 	int row0 = 0, rows = 0, col0 = 0, cols = 0;
-	int status = select_block(diag, opt, &l, &row0, &rows, &col0, &cols);
+	int status = worst_select(diag, opt, &l, &row0, &rows, &col0, &cols);
 	Worst w;
 	if (!status && worst_init(&w, &l, row0, rows, col0, cols))
 		die("out of memory");

@@ -25,7 +25,7 @@ enum {
 	OPT_DUMP, OPT_JSON, OPT_FROM, OPT_TO, OPT_FREQ, OPT_SIGMA, OPT_CHANNEL, OPT_PEAK, OPT_BAND,
 	OPT_ANALYSIS, OPT_RTOL, OPT_ATOL, OPT_RUNTIME_PARAM, OPT_WORST, OPT_KEY, OPT_COLUMNS, OPT_GOLDEN,
 	OPT_UPDATE, OPT_JUNIT, OPT_ONLY, OPT_SIGMA_MAX, OPT_INCLUDE, OPT_DT, OPT_DISCRETE,
-	OPT_NOMINAL, OPT_LFR, OPT_TYPE, OPT_REFINE, N_OPTIONS
+	OPT_NOMINAL, OPT_LFR, OPT_TYPE, OPT_REFINE, OPT_SAMPLES, OPT_SEED, OPT_DRAWS, N_OPTIONS
 };
 
 typedef struct {
@@ -93,6 +93,10 @@ static const OptionDef options[N_OPTIONS] = {
 	             NULL, FIELD(lfr)},
 	[OPT_REFINE] = {"--refine", NULL, "rows added between the grid's frequencies: at the refined peaks and "
 	                "resonances, and where the bounds disagree most", NULL, FIELD(refine)},
+	[OPT_SAMPLES] = {"--samples", "N", "points drawn uniformly in the uncertain params' box", NULL, FIELD(samples)},
+	[OPT_SEED] = {"--seed", "S", "the draws' seed (default 0; the same draws for any --threads)", NULL, FIELD(seed)},
+	[OPT_DRAWS] = {"--draws", "FILE.csv", "also every sample's gain at every frequency, with its params", NULL,
+	               FIELD(draws)},
 };
 #undef FIELD
 
@@ -162,6 +166,11 @@ static const Command commands[] = {
 	  {OPT_REFINE, 0, NULL, NULL},
 	  {OPT_FORCE, 0, NULL, NULL}, {OPT_PARAM, 0, NULL, "fix an uncertain param (repeatable)"}, {OPT_NOMINAL, 0, NULL, NULL},
 	  {OPT_OUTPUT, 0, "FILE.csv", NULL}}},
+	{"mc", cli_mc, 1, "FILE", "Monte Carlo over the uncertain params' box: gain percentiles per frequency",
+	 {{OPT_FROM, 1, NULL, NULL}, {OPT_TO, 1, NULL, NULL}, {OPT_FREQ, 1, NULL, NULL}, {OPT_SAMPLES, 1, NULL, NULL},
+	  {OPT_SEED, 0, NULL, NULL}, {OPT_CHANNEL, 0, NULL, NULL}, {OPT_THREADS, 0, NULL, NULL}, {OPT_DRAWS, 0, NULL, NULL},
+	  {OPT_FORCE, 0, NULL, "more than 1e8 gains"}, {OPT_PARAM, 0, NULL, "fix an uncertain param (repeatable)"},
+	  {OPT_NOMINAL, 0, NULL, NULL}, {OPT_OUTPUT, 0, "FILE.csv", NULL}}},
 	{"emit-c", cli_emit_c, 1, "FILE", "DIR/NAME.h and DIR/NAME.c: the model as self-contained C99",
 	 {{OPT_OUTPUT, 1, "DIR/NAME", "the files to write; NAME prefixes every generated symbol"},
 	  {OPT_RUNTIME_PARAM, 0, NULL, NULL}, {OPT_DT, 0, NULL, NULL}, {OPT_DISCRETE, 0, NULL, NULL},

@@ -17,6 +17,7 @@
  * are certified; the smaller is kept. */
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -251,6 +252,50 @@ int worst_at(Worst *w, double hz, const double *warm, int upper, WorstRow *row)
 	if (!upper && w->n_mu)
 		row->upper = NAN;      /* not computed */
 	return row->nominal < 0 || row->lower < 0 ? -1 : 0;
+}
+
+static int parse_channel(const char *text, int *in, int *out)
+{
+	char *end;
+	long i = strtol(text, &end, 10), j = 0;
+	int ok = end != text && *end == ',';
+	if (ok) {
+		const char *second = end + 1;
+		j = strtol(second, &end, 10);
+		ok = end != second && *end == '\0';
+	}
+	if (!ok || i < 1 || j < 1 || i > 1000000 || j > 1000000)
+		{
+		fprintf(stderr, "portnet: error: --channel needs I,J (1-based: input I of --from, output J of --to), got '%s'\n"
+		                "(portnet --help lists the commands and options)\n", text);
+		return EXIT_USAGE;
+	}
+	*in = (int)i;
+	*out = (int)j;
+	return 0;
+}
+
+/* Selects the block of Fu: the groups, or one channel of them. */
+int worst_select(Diag *diag, const Options *opt, const Lfr *l, int *row0, int *rows, int *col0, int *cols)
+{
+	const Model *m = &l->model;
+	const SignalGroup *in = analysis_group(diag, NULL, "input", opt->from, m->inputs, m->n_inputs);
+	const SignalGroup *out = analysis_group(diag, NULL, "output", opt->to, m->outputs, m->n_outputs);
+	if (!in || !out)
+		return EXIT_MODEL;
+	*col0 = in->offset, *cols = in->count, *row0 = out->offset, *rows = out->count;
+	if (opt->channel) {
+		int ci = 0, co = 0;
+		if (parse_channel(opt->channel, &ci, &co))
+			return EXIT_USAGE;
+		if (ci > in->count || co > out->count) {
+			diag_error(diag, NULL, "--channel %d,%d: input '%s' has %d channels and output '%s' %d", ci, co, in->name,
+			           in->count, out->name, out->count);
+			return EXIT_MODEL;
+		}
+		*col0 += ci - 1, *cols = 1, *row0 += co - 1, *rows = 1;
+	}
+	return 0;
 }
 
 /* The structure for the mu kernel: one repeated real block per param that kept a repetition. */

@@ -9,7 +9,9 @@
 #define PORTNET_WORST_H
 
 #include <complex.h>
+#include <stdint.h>
 
+#include "cli.h"
 #include "lfr.h"
 
 typedef struct {
@@ -41,6 +43,10 @@ typedef struct {
 	double hz, nominal, lower, upper;   /* upper: certified; INFINITY when robust stability is not */
 	double *delta;               /* k values: where lower is attained */
 } WorstRow;
+
+/* The block of Fu that opt asks for (--from, --to, --channel) into row0, rows, col0, cols: 0,
+ * or EXIT_MODEL / EXIT_USAGE after a message. */
+int worst_select(Diag *diag, const Options *opt, const Lfr *l, int *row0, int *rows, int *col0, int *cols);
 
 /* The worker for the block (rows outputs from row0, cols inputs from col0) of l. 0, or -1 out
  * of memory. worst_free releases what worst_init took. */
@@ -80,5 +86,15 @@ typedef struct {
  * log-midpoints where the bounds disagree most are appended to x->rows (up to x->cap), each
  * with its certified upper bound. 0, or -1 as worst_at. */
 int worst_band(Worst *w, const WorstRow *rows, int n, WorstBandExtra *x, WorstBand *band);
+
+/* ---- worst_samples.c ---- */
+/* Coordinate i of sample s in [-1, 1): a function of (seed, s, i) alone (counter-based). */
+double worst_sample_delta(uint64_t seed, long sample, int coordinate);
+/* n_samples points uniform in the box (delta: k per sample, sample-major) and the gain of the
+ * block at each of the n_freq frequencies hz (gain: n_freq per sample), on threads workers;
+ * the numbers do not depend on threads. 0; 1 when some point made I - M11 Delta singular
+ * (its gain is -1); -1 at a pole of the LFR. */
+int worst_samples(const Lfr *l, int row0, int rows, int col0, int cols, int n_freq, const double *hz, long n_samples,
+                  uint64_t seed, int threads, double *gain, double *delta);
 
 #endif

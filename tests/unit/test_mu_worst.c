@@ -11,7 +11,10 @@
  *    bound, and lower <= upper;
  *  - the certificate pn_worst_gain_upper returns passes pn_worst_gain_certify and
  *    pn_mu_certify on M_gamma built by hand; at 0.9 gamma it fails;
- *  - a box that reaches a singular point: lower reports it, upper gives inf. */
+ *  - a box that reaches a singular point: lower reports it, upper gives inf;
+ *  - the mu route (pn_worst_gain_upper_mu) on the mass-spring-damper with k and c uncertain
+ *    (two real blocks and the performance block): at gamma 1e-3 above the closed form it
+ *    certifies, at 1e-3 below it cannot, and its certificate passes pn_worst_gain_certify. */
 #include "assert_close.h"
 #include "portnet.h"
 
@@ -232,6 +235,49 @@ static void singular_box(void **state)
 	                                     NULL), PN_EARG);
 }
 
+/* 1 / (k - m w^2 + j c w), k = k0 (1 + rk dk), c = c0 (1 + rc dc): x = g0 (u - w1 - w2),
+ * w1 = dk k0 rk x, w2 = dc j w c0 rc x. */
+static lfr spring_damper(double k0, double rk, double c0, double rc, double mass, double w)
+{
+	lfr p = {2, 2, 1, 1, {{PN_MU_REAL, 1}, {PN_MU_REAL, 1}}, {0}};
+	double complex g0 = 1.0 / (k0 - mass * w * w + I * c0 * w), a[2] = {k0 * rk, I * w * c0 * rc};
+	int ld = 3;
+	for (int i = 0; i < 2; i++) {
+		for (int j = 0; j < 2; j++)
+			p.M[i + ld * j] = -a[i] * g0;   /* M11 */
+		p.M[i + ld * 2] = a[i] * g0;        /* M12 */
+		p.M[2 + ld * i] = -g0;              /* M21 */
+	}
+	p.M[2 + ld * 2] = g0;                   /* M22 */
+	return p;
+}
+
+static void mu_route(void **state)
+{
+	(void)state;
+	double k0 = 1e5, rk = 0.2, mass = 2.0, c0 = 2 * 0.02 * sqrt(k0 * mass), rc = 0.5;
+	double wn = sqrt(k0 / mass);
+	double ws[] = {0.5 * wn, 0.93 * wn, wn, 1.04 * wn, 2 * wn};
+	for (int i = 0; i < 5; i++) {
+		lfr p = spring_damper(k0, rk, c0, rc, mass, ws[i]);
+		double mw2 = mass * ws[i] * ws[i];
+		double kstar = fmin(k0 * (1 + rk), fmax(k0 * (1 - rk), mw2));
+		double exact = 1.0 / cabs(kstar - mw2 + I * c0 * (1 - rc) * ws[i]);
+		double D[18], G[18], checked, again;
+		pn_mu_cert cert = {0, D, G};
+		assert_int_equal(pn_worst_gain_upper_mu(p.m, p.b, 1, 1, (const double *)p.M, NULL, exact * (1 + 1e-3),
+		                                        &cert, &checked, NULL), PN_OK);
+		assert_true(checked >= exact * (1 + 1e-3) && checked <= exact * (1 + 1e-3) * (1 + 1e-6));
+		assert_int_equal(pn_worst_gain_certify(p.m, p.b, 1, 1, (const double *)p.M, checked, &cert, &again, NULL),
+		                 PN_OK);
+		assert_int_equal(pn_worst_gain_upper_mu(p.m, p.b, 1, 1, (const double *)p.M, NULL, exact * (1 - 1e-3),
+		                                        &cert, &checked, NULL), PN_ECERT);
+		assert_true(isinf(checked));
+		double delta[2];   /* the attained side, to its search's accuracy (interior k: 1e-9) */
+		assert_close(lower(&p, delta), exact, 1e-8, 0);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -239,6 +285,7 @@ int main(void)
 		cmocka_unit_test(samples_below_upper),
 		cmocka_unit_test(certificate_checks),
 		cmocka_unit_test(singular_box),
+		cmocka_unit_test(mu_route),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
