@@ -414,3 +414,85 @@ int pn_mu_certify(int n_blocks, const pn_mu_block *blocks, const double *M,
 	certify_call c = {n_blocks, blocks, M, cert, beta_checked};
 	return pni_mu_with_work(work, need, certify_run, &c);
 }
+
+/* ---- the room a certificate leaves ------------------------------------------------------ */
+
+typedef struct {
+	int n_blocks;
+	const pn_mu_block *blocks;
+	const double complex *M;
+	const pn_mu_cert *cert;
+	double beta, *room, *norms;
+	int *exponents;
+} room_call;
+
+/* ||S A S^s||_F for S = diag(2^-e): s = 1 (S A S), or s = -1 (S^-1 A S). */
+static double scaled_frobenius(int n, const double complex *A, const int *e, int inverse_left)
+{
+	double sum = 0;
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++) {
+			double a = cabs(A[i + (size_t)n * j]) * ldexp(1.0, inverse_left ? e[i] - e[j] : -e[i] - e[j]);
+			sum += a * a;
+		}
+	return sqrt(sum);
+}
+
+static int room_run(void *ctx, double *work)
+{
+	room_call *c = ctx;
+	pni_mu_pool pool = {work, 0};
+	pni_mu_layout L;
+	if (pni_mu_layout_make(&pool, c->n_blocks, c->blocks, 0, &L))
+		return PN_EARG;
+	int n = L.n;
+	size_t nn = count(n, n);
+	pni_mu_eig eig;
+	double complex *H = pool_ctake(&pool, nn), *P = pool_ctake(&pool, nn);
+	double *B = pool_take(&pool, 2 * nn), *w = pool_take(&pool, (size_t)n);
+	int *e = c->exponents;
+	pni_mu_eig_carve(&pool, n, &eig);
+	const double complex *D = (const double complex *)c->cert->D, *G = (const double complex *)c->cert->G;
+	*c->room = -INFINITY;
+	if (!structure_ok(&L, D, G))
+		return PN_ECERT;
+	double dmin, excess = INFINITY;
+	scaling_exponents(n, D, e);
+	int status = smallest_eigenvalue(&L, D, e, H, w, &eig, &dmin);
+	if (status)
+		return status;
+	if (!(dmin > 0))
+		return PN_ECERT;
+	for (int pass = 0; pass < 2 && !(excess < 0); pass++) {
+		if (pass) {   /* H's own congruence, as pni_mu_check's second try */
+			for (int i = 0; i < n; i++)
+				e[i] = 0;
+			form_lmi(n, c->M, c->beta, D, G, e, H, P, B);
+			scaling_exponents(n, D, e);
+			equilibrating_exponents(n, H, e);
+		}
+		if ((status = lmi_excess(n, c->M, c->beta, D, G, e, H, P, B, w, &eig, &excess)))
+			return status;
+	}
+	*c->room = -excess;
+	c->norms[0] = scaled_frobenius(n, D, e, 0);
+	c->norms[1] = scaled_frobenius(n, G, e, 0);
+	c->norms[2] = scaled_frobenius(n, c->M, e, 1);
+	return excess < 0 ? PN_OK : PN_ECERT;
+}
+
+int pn_mu_certify_room(int n_blocks, const pn_mu_block *blocks, const double *M, const pn_mu_cert *cert,
+                       double beta, double *room, double norms[3], int *exponents, double *work)
+{
+	pni_mu_layout L;
+	size_t layout = pni_mu_layout_size(n_blocks, blocks, 0, &L);
+	if (!layout || !M || !cert || !cert->D || !cert->G || !room || !norms || !exponents || !isfinite(beta) || beta < 0)
+		return PN_EARG;
+	*room = -INFINITY;
+	size_t nn = count(L.n, L.n);
+	if (!finite_complex(nn, (const double complex *)M) || !finite_complex(nn, (const double complex *)cert->D) ||
+	    !finite_complex(nn, (const double complex *)cert->G))
+		return PN_EARG;
+	room_call c = {n_blocks, blocks, (const double complex *)M, cert, beta, room, norms, exponents};
+	return pni_mu_with_work(work, layout + pni_mu_check_need(L.n), room_run, &c);
+}

@@ -520,6 +520,17 @@ size_t pn_mu_work_size(int n_blocks, const pn_mu_block *blocks);
 int pn_mu_certify(int n_blocks, const pn_mu_block *blocks, const double *M,
                   const pn_mu_cert *cert, double *beta_checked, double *work);
 
+/* What a certificate (cert->D, cert->G; cert->beta ignored) leaves at beta: (LMI) is checked
+ * as pn_mu_certify does (S from D, then S equilibrating H), without raising beta, and
+ * *room = -(lambda_max(S H S) + margin), > 0 when it is proven; norms receive ||S D S||_F,
+ * ||S G S||_F and ||S^-1 M S||_F and exponents (n ints) the e of S = diag(2^-e). Then for any
+ * E with ||S^-1 E S||_2 <= x, where 2 norms[0] norms[2] x + norms[0] x^2 + 2 norms[1] x <= *room,
+ * (LMI) still holds for M + E at beta (the change of S H S is bounded by that sum): the room
+ * covers a neighbourhood of M (docs/ROBUST.md, Robust stability margin). PN_OK when proven,
+ * PN_ECERT otherwise (*room <= 0 then, -INFINITY for a bad structure or D not > 0). */
+int pn_mu_certify_room(int n_blocks, const pn_mu_block *blocks, const double *M, const pn_mu_cert *cert,
+                       double beta, double *room, double norms[3], int *exponents, double *work);
+
 /* An upper bound of mu(M) with its certificate: cert->beta, cert->D, cert->G are written,
  * and cert->beta is the bound pn_mu_certify returned for them (certified). The scalings are
  * searched over full Hermitian D_k, G_k on scalar blocks up to 8 x 8 (diagonal ones beyond,

@@ -81,6 +81,7 @@ int cli_fmu_package(Arena *arena, const char *path, const EmitC *e);
 int cli_pointing(const Options *opt, Arena *arena, Diag *diag); /* cli_pointing.c */
 int cli_worst(const Options *opt, Arena *arena, Diag *diag);    /* cli_worst.c */
 int cli_mc(const Options *opt, Arena *arena, Diag *diag);       /* cli_mc.c */
+int cli_robstab(const Options *opt, Arena *arena, Diag *diag);  /* cli_robstab.c */
 /* The smallest RPE margin per axis of the pointing block a on model m (speed: the wheel
  * speed of the fixed normalisation, rad/s), found as `portnet pointing` finds it: margin,
  * its frequency (Hz) and PN_EXTREMUM_* (a band edge or inside). Returns 0, or -1 after a

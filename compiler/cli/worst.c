@@ -24,7 +24,8 @@
 #include "analysis.h"
 #include "worst.h"
 
-enum { WORST_VERTICES_ALL = 6, WORST_VERTICES = 64, WORST_INTERIOR = 16, WORST_STARTS = 2, WORST_SWEEPS = 4 };
+enum { WORST_VERTICES_ALL = 6, WORST_VERTICES = 64, WORST_INTERIOR = 16, WORST_STARTS = 2, WORST_SWEEPS = 4,
+       WORST_BISECT = 2 };
 
 static double uniform(Worst *w)   /* [0, 1), a fixed LCG: every run draws the same points */
 {
@@ -176,14 +177,22 @@ static int kernel(Worst *w, pn_mu_cert *cert, int warm, double *gamma)
 }
 
 /* The mu route (pn_worst_gain_upper_mu) at gamma = lower (1 + r) for the rising r of
- * mu_steps, while below the bound already proven: the first certified replaces it. */
+ * mu_steps, while below the bound already proven: the first certified replaces it, and then
+ * WORST_BISECT geometric bisections between it and the last step that failed. */
 static int mu_route(Worst *w, double lower, double *upper)
 {
 	static const double mu_steps[] = {WORST_RETRY, 3e-2, 0.3, 3.0};
-	for (int s = 0; s < (int)(sizeof mu_steps / sizeof mu_steps[0]); s++) {
-		double gamma = lower * (1 + mu_steps[s]), checked;
-		if (!(gamma < *upper) || !(gamma > 0))
+	double failed = 0;   /* the largest gamma tried that did not certify */
+	for (int s = 0; s < (int)(sizeof mu_steps / sizeof mu_steps[0]) + WORST_BISECT; s++) {
+		int bisect = s >= (int)(sizeof mu_steps / sizeof mu_steps[0]);
+		if (bisect && !(failed > 0 && isfinite(*upper)))
 			break;
+		double gamma = bisect ? sqrt(failed * *upper) : lower * (1 + mu_steps[s]), checked;
+		if (!(gamma < *upper) || !(gamma > 0)) {
+			if (bisect)
+				break;
+			continue;   /* the bound already proven is below this step: bisect below it */
+		}
 		int status = PN_ECERT;
 		for (int warm = w->mu_warm; status == PN_ECERT && warm >= 0; warm--) {   /* warm, then cold */
 			pn_mu_opts o = {0};
@@ -193,14 +202,19 @@ static int mu_route(Worst *w, double lower, double *upper)
 			w->mu_calls++;
 		}
 		if (status == PN_OK) {
-			*upper = checked;
+			if (checked < *upper)
+				*upper = checked, w->mu_used++;
 			w->mu_warm = 1;
-			w->mu_used++;
-			return 0;
+			if (!failed)
+				return 0;   /* certified at the first step: 1e-3 above the lower */
+			if (!bisect)
+				s = (int)(sizeof mu_steps / sizeof mu_steps[0]) - 1;   /* now between failed and upper */
+			continue;
 		}
 		w->mu_warm = 0;   /* a failed search leaves no start worth keeping */
 		if (status != PN_ECERT)
 			return -1;
+		failed = gamma;
 	}
 	return 0;
 }

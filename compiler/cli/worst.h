@@ -87,6 +87,25 @@ typedef struct {
  * with its certified upper bound. 0, or -1 as worst_at. */
 int worst_band(Worst *w, const WorstRow *rows, int n, WorstBandExtra *x, WorstBand *band);
 
+/* ---- worst_stability.c ---- */
+typedef struct {
+	double k_lower;              /* certified: stable for every delta in k_lower times the box, at
+	                                every frequency of the covered band (INFINITY: no param) */
+	double peak_hz, peak_beta;   /* the point of the largest level, and its mu upper bound */
+	int covered;                 /* 1: the certificates' intervals cover the band */
+	double gap_lo, gap_hi;       /* else the first gap left, Hz */
+	int n_points;                /* frequencies certified */
+	double k_upper;              /* attained: the norm of delta (INFINITY: none found) */
+	double *delta;               /* k values (caller's): the destabilising point, per block */
+	double crossing_re, crossing_hz;   /* the LFR closed at delta: its rightmost mode */
+	long ray_evals;
+} WorstStability;
+
+/* The robust stability margin of l over the band hz[0] .. hz[n_grid - 1] (the grid's points
+ * first, then points in the gaps): out, its delta storage the caller's. 0, or -1 at a pole of
+ * the LFR or a failed mu call. */
+int worst_stability(const Lfr *l, int n_grid, const double *hz, WorstStability *out);
+
 /* ---- worst_samples.c ---- */
 /* Coordinate i of sample s in [-1, 1): a function of (seed, s, i) alone (counter-based). */
 double worst_sample_delta(uint64_t seed, long sample, int coordinate);
