@@ -693,11 +693,6 @@ int pni_mu_descent(pni_mu_pool *pool, const pni_mu_problem *P, double *d, double
 		 * only blur what is already found. */
 		for (int st = P->warm ? 3 : 0; st < 5 && budget > 0 && !(b.best_exact < P->stop_below);
 		     st++) {
-			/* the sharpness follows the value: from a poor start (the robust stability
-			 * one, far above the optimum) a scale fixed at the start would leave the
-			 * smoothing coarser than the optimum itself */
-			if (b.best_exact > 0 && b.best_exact < scale)
-				scale = b.best_exact;
 			memcpy(b.v, b.best, sizeof *b.v * (size_t)e.nv);
 			budget -= bfgs_stage(&e, &b, sharp[st] / scale, budget / (5 - st) + 1);
 		}
