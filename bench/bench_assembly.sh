@@ -7,7 +7,7 @@ dir=$BUILD/bench
 mkdir -p "$dir"
 sh bench/gen_netlists.sh "$dir" 10 100 1000
 cc -std=c11 -D_POSIX_C_SOURCE=200809L -O2 -Iruntime -Icompiler -I"$BUILD/gen" -o "$dir/assemble_time" \
-	bench/assemble_time.c "$BUILD/libpncompiler.a" "$BUILD/libportnet.a" $(sed -n 's/^LDLIBS  *:= //p' Makefile)
+	bench/assemble_time.c "$BUILD/libpncompiler.a" "$BUILD/libportnet.a" -lslicot -llapacke -llapack -lblas -lm
 for kind in chain wheels; do
 	for n in 10 100 1000; do
 		extra=
