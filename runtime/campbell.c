@@ -38,7 +38,6 @@
 
 struct pn_campbell {
 	int nx;
-	int cap;               /* modes a step may have: nx, or fewer for the modes of a band */
 	int n_tracks;          /* tracks alive at the last step */
 	int next_id;
 	int *id, *group;       /* per live track: its id, its degenerate group (-1: none) */
@@ -80,39 +79,31 @@ static void *take(size_t n, size_t size, int *failed)
 
 int pn_campbell_create(pn_campbell **out, int nx)
 {
-	return pn_campbell_create_cap(out, nx, nx);
-}
-
-/* Every array is sized by cap, the modes of one step (tracks are at most as many), and the
- * vectors by nx: 7 nx cap + O(cap²) doubles. */
-int pn_campbell_create_cap(pn_campbell **out, int nx, int cap)
-{
 	if (out == NULL)
 		return PN_EARG;
 	*out = NULL;
-	if (nx < 0 || cap < 0 || cap > nx)
+	if (nx < 0)
 		return PN_EARG;
-	int f = 0, n1 = cap + 1;
+	int f = 0, n1 = nx + 1;
 	pn_campbell *cb = pni_storage_alloc(1, sizeof *cb, &f);
 	if (!cb)
 		return PN_ENOMEM;
 	size_t vn = 2 * (size_t)nx;
 	cb->nx = nx;
-	cb->cap = cap;
-	cb->id = take((size_t)cap, sizeof(int), &f);
-	cb->group = take((size_t)cap, sizeof(int), &f);
-	cb->ref = take(vn * (size_t)cap, sizeof(double), &f);
-	cb->refl = take(vn * (size_t)cap, sizeof(double), &f);
-	cb->last_freq = take((size_t)cap, sizeof(double), &f);
-	cb->modes = take((size_t)cap, sizeof(pn_mode), &f);
-	cb->vec = take(vn * (size_t)cap, sizeof(double), &f);
-	cb->lvec = take(vn * (size_t)cap, sizeof(double), &f);
-	cb->part = take(count(nx, cap), sizeof(double), &f);
-	cb->cluster = take((size_t)cap, sizeof(int), &f);
-	cb->score = take(count(cap, cap), sizeof(double), &f);
+	cb->id = take((size_t)nx, sizeof(int), &f);
+	cb->group = take((size_t)nx, sizeof(int), &f);
+	cb->ref = take(vn * (size_t)nx, sizeof(double), &f);
+	cb->refl = take(vn * (size_t)nx, sizeof(double), &f);
+	cb->last_freq = take((size_t)nx, sizeof(double), &f);
+	cb->modes = take((size_t)nx, sizeof(pn_mode), &f);
+	cb->vec = take(vn * (size_t)nx, sizeof(double), &f);
+	cb->lvec = take(vn * (size_t)nx, sizeof(double), &f);
+	cb->part = take(count(nx, nx), sizeof(double), &f);
+	cb->cluster = take((size_t)nx, sizeof(int), &f);
+	cb->score = take(count(nx, nx), sizeof(double), &f);
 	cb->cost = take(count(n1, n1), sizeof(double), &f);
-	cb->small = take(2 * count(cap, cap + 1), sizeof(double), &f);
-	cb->gscore = take(count(cap, cap), sizeof(double), &f);
+	cb->small = take(2 * count(nx, nx + 1), sizeof(double), &f);
+	cb->gscore = take(count(nx, nx), sizeof(double), &f);
 	cb->pivot = take((size_t)n1, sizeof(int), &f);
 	cb->hu = take((size_t)n1, sizeof(double), &f);
 	cb->hv = take((size_t)n1, sizeof(double), &f);
@@ -121,12 +112,12 @@ int pn_campbell_create_cap(pn_campbell **out, int nx, int cap)
 	cb->way = take((size_t)n1, sizeof(int), &f);
 	cb->members = take((size_t)n1, sizeof(int), &f);
 	cb->used = take((size_t)n1, 1, &f);
-	cb->match = take((size_t)cap, sizeof(int), &f);
-	cb->new_id = take((size_t)cap, sizeof(int), &f);
-	cb->new_group = take((size_t)cap, sizeof(int), &f);
-	cb->new_ref = take(vn * (size_t)cap, sizeof(double), &f);
-	cb->new_refl = take(vn * (size_t)cap, sizeof(double), &f);
-	cb->new_freq = take((size_t)cap, sizeof(double), &f);
+	cb->match = take((size_t)nx, sizeof(int), &f);
+	cb->new_id = take((size_t)nx, sizeof(int), &f);
+	cb->new_group = take((size_t)nx, sizeof(int), &f);
+	cb->new_ref = take(vn * (size_t)nx, sizeof(double), &f);
+	cb->new_refl = take(vn * (size_t)nx, sizeof(double), &f);
+	cb->new_freq = take((size_t)nx, sizeof(double), &f);
 	if (f) {
 		pn_campbell_destroy(cb);
 		return PN_ENOMEM;
@@ -379,14 +370,14 @@ static void fill_costs(pn_campbell *cb, int m, int size)
 	score_groups(cb, m);
 	for (int a = 0; a < cb->n_tracks; a++)
 		for (int i = 0; i < m; i++)
-			cb->score[(size_t)a * (size_t)cb->cap + (size_t)i] = correlation(cb, m, a, i);
+			cb->score[(size_t)a * (size_t)cb->nx + (size_t)i] = correlation(cb, m, a, i);
 	for (int a = 0; a < size; a++)
 		for (int i = 0; i < size; i++) {
 			double c = 1.0;   /* padding: no track or no mode */
 			if (a < cb->n_tracks && i < m) {
 				double fa = cb->last_freq[a], fi = cb->modes[i].freq_hz;
 				double dist = fabs(fa - fi) / fmax(fmax(fa, fi), 1e-300);
-				c = 1.0 - cb->score[(size_t)a * (size_t)cb->cap + (size_t)i] + FREQ_TIE_WEIGHT * dist;
+				c = 1.0 - cb->score[(size_t)a * (size_t)cb->nx + (size_t)i] + FREQ_TIE_WEIGHT * dist;
 			}
 			cb->cost[(size_t)(a + 1) * (size_t)(size + 1) + (size_t)(i + 1)] = c;
 		}
@@ -394,7 +385,7 @@ static void fill_costs(pn_campbell *cb, int m, int size)
 
 static double track_mac(const pn_campbell *cb, int a, int i)
 {
-	return cb->score[(size_t)a * (size_t)cb->cap + (size_t)i];
+	return cb->score[(size_t)a * (size_t)cb->nx + (size_t)i];
 }
 
 /* Minimum-cost perfect matching of the size x size matrix cost (1-based, row-major, with
@@ -475,16 +466,16 @@ static void compact_groups(pn_campbell *cb, int m)
 	int next = 0;
 	for (int i = 0; i < m; i++) {
 		int code = cb->new_group[i];
-		if (code < 0 || code >= 2 * cb->cap + m)
+		if (code < 0 || code >= 2 * cb->nx + m)
 			continue;   /* alone, or already renumbered */
 		for (int k = i; k < m; k++)
 			if (cb->new_group[k] == code)
-				cb->new_group[k] = 2 * cb->cap + m + next;
+				cb->new_group[k] = 2 * cb->nx + m + next;
 		next++;
 	}
 	for (int i = 0; i < m; i++)
 		if (cb->new_group[i] >= 0)
-			cb->new_group[i] -= 2 * cb->cap + m;
+			cb->new_group[i] -= 2 * cb->nx + m;
 }
 
 /* The new live tracks: one per mode, keeping the old reference where the mode is repeated
@@ -541,9 +532,18 @@ static int axes_ok(int n_axes, const pn_whirl_axes *axes)
 	return n_axes >= 0 && (n_axes == 0 || axes != NULL);
 }
 
-/* The tracking of one step whose m modes and vectors are in cb->modes, vec, lvec, part. */
-static void track(pn_campbell *cb, int m, int n_axes, const pn_whirl_axes *axes, pn_campbell_point *points)
+int pn_campbell_step(pn_campbell *cb, const pn_ss *sys, int n_axes, const pn_whirl_axes *axes,
+                     pn_campbell_point *points, int *count)
 {
+	if (count)
+		*count = 0;
+	if (!cb || !sys || !count || sys->nx != cb->nx || !axes_ok(n_axes, axes)
+	    || (cb->nx > 0 && !points))
+		return PN_EARG;
+	int m;
+	int status = pn_modes_vectors(sys, cb->modes, cb->vec, cb->lvec, cb->part, &m);
+	if (status)
+		return status;
 	find_clusters(cb, m);
 	assign(cb, m);
 	for (int i = 0; i < m; i++) {
@@ -551,44 +551,6 @@ static void track(pn_campbell *cb, int m, int n_axes, const pn_whirl_axes *axes,
 		label_whirl(cb, i, n_axes, axes, &points[i]);
 	}
 	update_tracks(cb, m, points);
-}
-
-int pn_campbell_step(pn_campbell *cb, const pn_ss *sys, int n_axes, const pn_whirl_axes *axes,
-                     pn_campbell_point *points, int *count)
-{
-	if (count)
-		*count = 0;
-	if (!cb || !sys || !count || sys->nx != cb->nx || cb->cap != cb->nx || !axes_ok(n_axes, axes)
-	    || (cb->nx > 0 && !points))
-		return PN_EARG;
-	int m;
-	int status = pn_modes_vectors(sys, cb->modes, cb->vec, cb->lvec, cb->part, &m);
-	if (status)
-		return status;
-	track(cb, m, n_axes, axes, points);
 	*count = m;
-	return PN_OK;
-}
-
-int pn_campbell_states(const pn_campbell *cb)
-{
-	return cb ? cb->nx : -1;
-}
-
-int pn_campbell_track(pn_campbell *cb, int m, const pn_mode *modes, const double *right,
-                      const double *left, const double *participation, int n_axes,
-                      const pn_whirl_axes *axes, pn_campbell_point *points)
-{
-	if (!cb || m < 0 || m > cb->cap || !axes_ok(n_axes, axes)
-	    || (m > 0 && (!modes || !right || !left || !participation || !points)))
-		return PN_EARG;
-	size_t vn = 2 * (size_t)cb->nx;
-	if (m > 0) {
-		memcpy(cb->modes, modes, sizeof *modes * (size_t)m);
-		memcpy(cb->vec, right, sizeof(double) * vn * (size_t)m);
-		memcpy(cb->lvec, left, sizeof(double) * vn * (size_t)m);
-		memcpy(cb->part, participation, sizeof(double) * count(cb->nx, m));
-	}
-	track(cb, m, n_axes, axes, points);
 	return PN_OK;
 }

@@ -902,79 +902,22 @@ static int mode_by_damping(const void *pa, const void *pb)
 	return (a->im > b->im) - (a->im < b->im);
 }
 
-/* A mode and the collection index of its vectors: sorted together. */
-typedef struct {
-	pn_mode mode;
-	int index;
-} Sorted;
-
-/* The comparisons of modes.c, then the collection index: the order is total. */
-static int sorted_by_frequency(const void *pa, const void *pb)
-{
-	const Sorted *a = pa, *b = pb;
-	int c = mode_by_frequency(&a->mode, &b->mode);
-	return c ? c : (a->index > b->index) - (a->index < b->index);
-}
-
-static int sorted_by_damping(const void *pa, const void *pb)
-{
-	const Sorted *a = pa, *b = pb;
-	int c = mode_by_damping(&a->mode, &b->mode);
-	return c ? c : (a->index > b->index) - (a->index < b->index);
-}
-
 /* modes.c's order: frequency, then damping among frequencies equal to PN_MODE_FREQ_TIE. */
-static void sort_modes(Sorted *m, int count)
+static void sort_modes(pn_mode *m, int count)
 {
-	qsort(m, (size_t)count, sizeof *m, sorted_by_frequency);
+	qsort(m, (size_t)count, sizeof *m, mode_by_frequency);
 	for (int start = 0; start < count;) {
 		int end = start + 1;
-		double limit = m[start].mode.freq_hz * (1.0 + PN_MODE_FREQ_TIE);
-		while (end < count && m[end].mode.freq_hz <= limit)
+		double limit = m[start].freq_hz * (1.0 + PN_MODE_FREQ_TIE);
+		while (end < count && m[end].freq_hz <= limit)
 			end++;
-		qsort(m + start, (size_t)(end - start), sizeof *m, sorted_by_damping);
+		qsort(m + start, (size_t)(end - start), sizeof *m, mode_by_damping);
 		start = end;
 	}
 }
 
-/* Where the caller wants the vectors (pn_modes_band_vectors): each may be NULL. */
-typedef struct {
-	double *right, *left, *participation;
-} Vectors;
-
-/* Mode b's vectors in the model's coordinates (x = S x_bal: r = S r_bal, l = S⁻¹ l_bal), as
- * pn_modes_vectors gives them: r of unit 2-norm with its largest entry real and positive,
- * l scaled so that lᴴr stays what it was (1, or 0 for a defective eigenvalue). */
-static void put_vectors(const Op *op, const BandMode *b, const Vectors *out, int k, double *part)
-{
-	int n = op->n, big = 0;
-	double norm = 0.0, top = -1.0;
-	for (int i = 0; i < n; i++) {
-		double m = op->scale[i] * cabs(b->r[i]);
-		norm = hypot(norm, m);
-		if (m > top) {
-			top = m;
-			big = i;
-		}
-	}
-	double complex c = norm > 0.0 ? conj(op->scale[big] * b->r[big]) / (top * norm) : 1.0;
-	for (int i = 0; i < n; i++) {
-		double complex r = op->scale[i] * b->r[i] * c, l = b->l[i] / op->scale[i] / conj(c);
-		if (out->right) {
-			out->right[2 * count(n, k) + 2 * (size_t)i] = creal(r);
-			out->right[2 * count(n, k) + 2 * (size_t)i + 1] = cimag(r);
-		}
-		if (out->left) {
-			out->left[2 * count(n, k) + 2 * (size_t)i] = creal(l);
-			out->left[2 * count(n, k) + 2 * (size_t)i + 1] = cimag(l);
-		}
-	}
-	if (out->participation)
-		memcpy(out->participation + count(n, k), part, sizeof(double) * (size_t)n);
-}
-
-/* Every collected mode described; written to modes (and its vectors to out), in band order. */
-static int finish(Op *op, Collection *col, int n_zero, pn_mode *modes, const Vectors *out, int *n_out)
+/* Every collected mode described; written to modes, in band order. */
+static int finish(Op *op, Collection *col, int n_zero, pn_mode *modes, int *n_out)
 {
 	int n = op->n, m = col->count, failed = 0;
 	for (int k = 0; k < m; k++) {
@@ -985,7 +928,6 @@ static int finish(Op *op, Collection *col, int n_zero, pn_mode *modes, const Vec
 	int *idx = pni_storage_alloc((size_t)m + 1, sizeof *idx, &failed);
 	double *part = pni_storage_alloc(2 * (size_t)n, sizeof *part, &failed);
 	BandMode **order = pni_storage_alloc((size_t)m + 1, sizeof *order, &failed);
-	Sorted *sorted = pni_storage_alloc((size_t)m + 1, sizeof *sorted, &failed);
 	int status = failed ? PN_ENOMEM : PN_OK;
 	for (int i = 0; status == PN_OK && i < m; i++) {
 		cluster[i] = i;
@@ -1013,18 +955,10 @@ static int finish(Op *op, Collection *col, int n_zero, pn_mode *modes, const Vec
 	if (status == PN_OK) {
 		decide_zeros(col->m, m, n_zero, n * DBL_EPSILON * op->norm1, order);
 		for (int k = 0; k < m; k++)
-			sorted[k] = (Sorted){col->m[k].mode, k};
-		sort_modes(sorted, m);
-		for (int k = 0; k < m; k++) {
-			modes[k] = sorted[k].mode;
-			if (out) {   /* the participation again: describe's is not kept per mode */
-				describe(op, &col->m[sorted[k].index], part, part + n);
-				put_vectors(op, &col->m[sorted[k].index], out, k, part);
-			}
-		}
+			modes[k] = col->m[k].mode;
+		sort_modes(modes, m);
 		*n_out = m;
 	}
-	pni_storage_free(sorted);
 	pni_storage_free(cluster);
 	pni_storage_free(idx);
 	pni_storage_free(part);
@@ -1032,10 +966,7 @@ static int finish(Op *op, Collection *col, int n_zero, pn_mode *modes, const Vec
 	return status;
 }
 
-/* The band's modes into modes (cap entries) and their vectors into out (NULL: none); more than
- * cap of them is PN_EARG, with *n_out the number found. */
-static int arnoldi_band(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int cap, pn_mode *modes,
-                        const Vectors *out, int *n_out)
+static int arnoldi_band(const pn_ss *sys, int n_zero, double f_lo, double f_hi, pn_mode *modes, int *n_out)
 {
 	Op op;
 	int status = op_make(&op, sys);
@@ -1043,14 +974,8 @@ static int arnoldi_band(const pn_ss *sys, int n_zero, double f_lo, double f_hi, 
 	Collection col = {sys->nx, 0, 0, NULL, NULL};
 	if (status == PN_OK)
 		status = cover(&op, &band, &col);
-	if (status == PN_OK && col.count > sys->nx)
-		status = PN_ELAPACK;
-	if (status == PN_OK && col.count > cap) {
-		*n_out = col.count;
-		status = PN_EARG;
-	} else if (status == PN_OK) {
-		status = finish(&op, &col, n_zero, modes, out, n_out);
-	}
+	if (status == PN_OK)
+		status = col.count <= sys->nx ? finish(&op, &col, n_zero, modes, n_out) : PN_ELAPACK;
 	collection_free(&col);
 	op_free(&op);
 	return status;
@@ -1085,66 +1010,5 @@ int pn_modes_band(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int me
 	int arnoldi = method == PN_MODES_ARNOLDI || (method == PN_MODES_AUTO && n >= PN_MODES_ARNOLDI_MIN);
 	if (!arnoldi || n < 8)   /* ARPACK needs ncv > nev + 1 <= n: tiny models take dgeev */
 		return dense_band(sys, n_zero, f_lo, f_hi, modes, n_out);
-	return arnoldi_band(sys, n_zero, f_lo, f_hi, n, modes, NULL, n_out);
-}
-
-/* dgeevx's modes of the band with their vectors: the whole decomposition in scratch (O(nx²)). */
-static int dense_band_vectors(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int cap,
-                              pn_mode *modes, const Vectors *out, int *n_out)
-{
-	int n = sys->nx, failed = 0, all = 0, kept = 0;
-	pn_mode *every = pni_storage_alloc((size_t)n, sizeof *every, &failed);
-	double *r = pni_storage_alloc(2 * count(n, n), sizeof(double), &failed);
-	double *l = pni_storage_alloc(2 * count(n, n), sizeof(double), &failed);
-	double *part = pni_storage_alloc(count(n, n), sizeof(double), &failed);
-	int status = failed ? PN_ENOMEM : pn_modes_structural(sys, n_zero, every, r, l, part, &all);
-	for (int k = 0; status == PN_OK && k < all; k++)
-		kept += every[k].freq_hz >= f_lo && every[k].freq_hz <= f_hi;
-	if (status == PN_OK && kept > cap) {
-		*n_out = kept;
-		status = PN_EARG;
-	}
-	kept = 0;
-	for (int k = 0; status == PN_OK && k < all; k++) {
-		if (every[k].freq_hz < f_lo || every[k].freq_hz > f_hi)
-			continue;
-		modes[kept] = every[k];
-		if (out->right)
-			memcpy(out->right + 2 * count(n, kept), r + 2 * count(n, k), sizeof(double) * 2 * (size_t)n);
-		if (out->left)
-			memcpy(out->left + 2 * count(n, kept), l + 2 * count(n, k), sizeof(double) * 2 * (size_t)n);
-		if (out->participation)
-			memcpy(out->participation + count(n, kept), part + count(n, k), sizeof(double) * (size_t)n);
-		kept++;
-	}
-	if (status == PN_OK)
-		*n_out = kept;
-	pni_storage_free(every);
-	pni_storage_free(r);
-	pni_storage_free(l);
-	pni_storage_free(part);
-	return status;
-}
-
-int pn_modes_band_vectors(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int method, int cap,
-                          pn_mode *modes, double *right, double *left, double *participation,
-                          int *n_out)
-{
-	if (n_out)
-		*n_out = 0;
-	if (sys == NULL || n_out == NULL || sys->nx < 0 || cap < 0 || (sys->nx > 0 && (sys->A == NULL || modes == NULL))
-	    || !(f_lo >= 0.0) || !(f_hi > f_lo) || !isfinite(f_hi)
-	    || (method != PN_MODES_AUTO && method != PN_MODES_DENSE && method != PN_MODES_ARNOLDI))
-		return PN_EARG;
-	int n = sys->nx;
-	if (n == 0)
-		return PN_OK;
-	for (size_t i = 0; i < count(n, n); i++)
-		if (!isfinite(sys->A[i]))
-			return PN_EARG;
-	Vectors out = {right, left, participation};
-	int arnoldi = method == PN_MODES_ARNOLDI || (method == PN_MODES_AUTO && n >= PN_MODES_ARNOLDI_MIN);
-	if (!arnoldi || n < 8)
-		return dense_band_vectors(sys, n_zero, f_lo, f_hi, cap, modes, &out, n_out);
-	return arnoldi_band(sys, n_zero, f_lo, f_hi, cap, modes, &out, n_out);
+	return arnoldi_band(sys, n_zero, f_lo, f_hi, modes, n_out);
 }

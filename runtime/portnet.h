@@ -163,13 +163,6 @@ enum { PN_MODES_AUTO = 0, PN_MODES_DENSE = 1, PN_MODES_ARNOLDI = 2 };
 #define PN_MODES_ARNOLDI_MIN 800
 int pn_modes_band(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int method,
                   pn_mode *modes, int *count);
-/* pn_modes_band with, for mode k, its vectors as pn_modes_vectors gives them (right and left
- * in 2 nx k .., participation in nx k ..; each may be NULL), at most cap modes: modes holds
- * cap entries, right and left 2 nx cap doubles, participation nx cap. More than cap modes in
- * the band is PN_EARG with *count the number there (nothing else is written). */
-int pn_modes_band_vectors(const pn_ss *sys, int n_zero, double f_lo, double f_hi, int method, int cap,
-                          pn_mode *modes, double *right, double *left, double *participation,
-                          int *count);
 
 /* ---- Campbell diagrams (campbell.c) -----------------------------------------------------
  * Modes at successive parameter values, each on a track (a line of the diagram) followed by
@@ -234,19 +227,6 @@ void pn_campbell_destroy(pn_campbell *cb);
  * first step starts one track per mode. See campbell.c for the tracking rules. */
 int pn_campbell_step(pn_campbell *cb, const pn_ss *sys, int n_axes, const pn_whirl_axes *axes,
                      pn_campbell_point *points, int *count);
-/* A workspace whose steps hold at most cap modes (0 <= cap <= nx): for the modes of a band
- * (pn_modes_band_vectors), 7 nx cap doubles instead of 7 nx². pn_campbell_step needs
- * cap = nx (pn_campbell_create). */
-int pn_campbell_create_cap(pn_campbell **cb, int nx, int cap);
-/* The nx the workspace was made for (-1 for NULL). */
-int pn_campbell_states(const pn_campbell *cb);
-/* The tracking of pn_campbell_step on modes computed elsewhere (another process's
- * pn_modes_vectors, or pn_modes_band_vectors): m <= cap modes in that order with their right
- * and left vectors (2 nx doubles each, lᴴr = 1) and participations (nx each). Given the same
- * modes and vectors it gives pn_campbell_step's points, bit for bit. */
-int pn_campbell_track(pn_campbell *cb, int m, const pn_mode *modes, const double *right,
-                      const double *left, const double *participation, int n_axes,
-                      const pn_whirl_axes *axes, pn_campbell_point *points);
 
 /* ---- frequency response ----------------------------------------------------------------
  * Complex matrices are interleaved doubles, column-major: element (i, j) of an r x c matrix

@@ -45,8 +45,6 @@ typedef struct {
 	const Options *opt;
 	const char *output;
 	JobLocs locs;
-	int split;                 /* the campbell command: the steps split across MPI ranks
-	                              (an analysis block of `run` runs on rank 0 alone) */
 } CampbellJob;
 
 /* Run a job; its plot (when fig is not NULL) is added to *fig. Return an exit status

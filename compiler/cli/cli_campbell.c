@@ -12,18 +12,7 @@
  *
  * Whirl coordinates: for every flywheel, its two gyroscopic states x1, x2 (docs/MODEL.md §4:
  * e1·g and e2·g with g = −Jz Ω n × θ̇, a fixed rotation of the wheel's tilt rate in the
- * plane normal to its axis n), with the sign of its speed as the sense.
- *
- * Each step's modes and vectors (its "eigen" record) are computed apart from the tracking: by
- * dgeev (pn_modes_vectors) for every mode, or, with --band on a model of
- * PN_MODES_ARNOLDI_MIN states or more, by shift-invert Arnoldi for the modes of the band
- * widened by BAND_MARGIN on each side (pn_modes_band_vectors), at most BAND_CAP of them; the
- * tracking (pn_campbell_track) then follows them in step order. A mode that leaves the widened
- * band and comes back starts a new line on that path (dgeev's tracks every mode).
- * Under MPI (mpi_split.h) each rank computes the records of its block of steps and writes
- * them, binary, to a scratch file that mpi_split_join appends to rank 0's in rank order;
- * rank 0 then tracks them all in step order: the tracking is that of one process on the same
- * numbers, so the output is the same bytes. */
+ * plane normal to its axis n), with the sign of its speed as the sense. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -31,8 +20,6 @@
 
 #include "analysis.h"
 #include "escape.h"
-#include "mpi_split.h"
-#include "outfile.h"
 #include "resolve.h"
 #include "units.h"
 
@@ -40,63 +27,6 @@ typedef struct {
 	int n;                    /* points at this step */
 	pn_campbell_point *points;
 } Step;
-
-/* The band path's band: the job's widened by this factor below and above, so that lines are
- * followed a little outside it; at most BAND_CAP modes there. */
-#define BAND_MARGIN 1.25
-enum { BAND_CAP = 256 };
-
-/* One step's modes and vectors, as the tracking takes them (buffers reused step to step). */
-typedef struct {
-	int nx, m, n_axes, cap;
-	pn_mode *modes;
-	double *right, *left, *part;
-	pn_whirl_axes *axes;
-} Eigen;
-
-static void eigen_reserve(Eigen *e, int nx, int cap, int n_axes)
-{
-	if (nx != e->nx || cap > e->cap) {
-		free(e->modes);
-		free(e->right);
-		free(e->left);
-		free(e->part);
-		e->modes = malloc(sizeof *e->modes * (size_t)(cap + 1));
-		e->right = malloc(sizeof(double) * 2 * (size_t)nx * (size_t)cap + 1);
-		e->left = malloc(sizeof(double) * 2 * (size_t)nx * (size_t)cap + 1);
-		e->part = malloc(sizeof(double) * (size_t)nx * (size_t)cap + 1);
-		if (!e->modes || !e->right || !e->left || !e->part)
-			die("out of memory");
-		e->nx = nx;
-		e->cap = cap;
-	}
-	free(e->axes);
-	e->axes = malloc(sizeof *e->axes * (size_t)(n_axes + 1));
-	if (!e->axes)
-		die("out of memory");
-	e->n_axes = n_axes;
-}
-
-static void eigen_free(Eigen *e)
-{
-	free(e->modes);
-	free(e->right);
-	free(e->left);
-	free(e->part);
-	free(e->axes);
-	memset(e, 0, sizeof *e);
-}
-
-static int band_path(const CampbellJob *job, int nx)
-{
-	return job->has_band && nx >= PN_MODES_ARNOLDI_MIN;
-}
-
-/* The modes a step of nx states may have on its path. */
-static int step_cap(const CampbellJob *job, int nx)
-{
-	return band_path(job, nx) && nx > BAND_CAP ? BAND_CAP : nx;
-}
 
 /* One pn_whirl_axes per flywheel whose x1, x2 states are in the model. */
 static int whirl_axes(Arena *arena, const Netlist *net, const Model *m, pn_whirl_axes **out)
@@ -120,81 +50,31 @@ static int whirl_axes(Arena *arena, const Netlist *net, const Model *m, pn_whirl
 	return n;
 }
 
-/* Step k compiled into scratch (released by the caller after the step) and its eigen record
- * computed into *e. */
-static int step_eigen(const CampbellJob *job, Arena *scratch, Diag *diag, int k, Eigen *e)
+/* Step k: compiled into scratch (released by the caller after the step); its tracked
+ * points, which the diagram needs after the last step, go to arena. */
+static int step_model(const CampbellJob *job, Arena *arena, Arena *scratch, Diag *diag, int k,
+                      pn_campbell **cb, Step *step)
 {
 	Netlist net;
 	Model model;
 	if (analysis_compile_step(scratch, diag, job->file, job->opt, job->vary, k, &net, &model))
 		return EXIT_MODEL;
-	int nx = model.sys.nx, band = band_path(job, nx), status;
+	if (!*cb && pn_campbell_create(cb, model.sys.nx))
+		die("out of memory");
 	pn_whirl_axes *axes;
 	int n_axes = whirl_axes(scratch, &net, &model, &axes);
-	eigen_reserve(e, nx, step_cap(job, nx), n_axes);
-	memcpy(e->axes, axes, sizeof *axes * (size_t)n_axes);
-	if (band)
-		status = pn_modes_band_vectors(&model.sys, -1, job->band_lo / BAND_MARGIN, job->band_hi * BAND_MARGIN,
-		                               PN_MODES_AUTO, e->cap, e->modes, e->right, e->left, e->part, &e->m);
-	else
-		status = pn_modes_vectors(&model.sys, e->modes, e->right, e->left, e->part, &e->m);
-	if (band && status == PN_EARG)
-		diag_error(diag, job->locs.block, "the band holds %d modes at %s, more than the %d a Campbell diagram of a model "
-		           "this big follows: narrow --band", e->m, vary_step_text(scratch, job->vary, k), BAND_CAP);
-	else if (status)
-		diag_error(diag, job->locs.block, "eigenvalues of the model at %s: %s", vary_step_text(scratch, job->vary, k),
-		           pn_strerror(status));
+	step->points = arena_alloc(arena, sizeof *step->points * (size_t)(model.sys.nx + 1));
+	int status = pn_campbell_step(*cb, &model.sys, n_axes, axes, step->points, &step->n);
+	if (status == PN_EARG) {
+		diag_error(diag, job->locs.block, "the number of states changes along the sweep (at %s): "
+		           "a Campbell diagram needs the same model structure at every value",
+		           vary_step_text(scratch, job->vary, k));
+	} else if (status) {
+		diag_error(diag, job->locs.block, "eigenvalues of the model at %s: %s",
+		           vary_step_text(scratch, job->vary, k), pn_strerror(status));
+	}
 	model_free(&model);
 	return status ? EXIT_MODEL : 0;
-}
-
-/* Step k's record followed on its tracks (the workspace made at the first step); the points go
- * to arena, which the diagram needs after the last step. */
-static int step_track(const CampbellJob *job, Arena *arena, Arena *scratch, Diag *diag, int k, const Eigen *e,
-                      pn_campbell **cb, Step *step)
-{
-	if (!*cb && pn_campbell_create_cap(cb, e->nx, step_cap(job, e->nx)))
-		die("out of memory");
-	step->points = arena_alloc(arena, sizeof *step->points * (size_t)(e->m + 1));
-	step->n = e->m;
-	if (e->nx == pn_campbell_states(*cb)
-	    && pn_campbell_track(*cb, e->m, e->modes, e->right, e->left, e->part, e->n_axes, e->axes, step->points)
-	           == PN_OK)
-		return 0;
-	diag_error(diag, job->locs.block, "the number of states changes along the sweep (at %s): "
-	           "a Campbell diagram needs the same model structure at every value",
-	           vary_step_text(scratch, job->vary, k));
-	return EXIT_MODEL;
-}
-
-/* ---- the records between ranks ------------------------------------------------------------ */
-
-static void put_record(FILE *fp, const Eigen *e)
-{
-	int head[3] = {e->nx, e->m, e->n_axes};
-	size_t vn = 2 * (size_t)e->nx * (size_t)e->m;
-	fwrite(head, sizeof head, 1, fp);
-	fwrite(e->modes, sizeof *e->modes, (size_t)e->m, fp);
-	fwrite(e->right, sizeof(double), vn, fp);
-	fwrite(e->left, sizeof(double), vn, fp);
-	fwrite(e->part, sizeof(double), (size_t)e->nx * (size_t)e->m, fp);
-	fwrite(e->axes, sizeof *e->axes, (size_t)e->n_axes, fp);
-}
-
-static int get_record(FILE *fp, Eigen *e)
-{
-	int head[3];
-	if (fread(head, sizeof head, 1, fp) != 1 || head[0] < 0 || head[1] < 0 || head[1] > head[0] || head[2] < 0)
-		return -1;
-	eigen_reserve(e, head[0], head[1] > e->cap || head[0] != e->nx ? head[1] : e->cap, head[2]);
-	e->m = head[1];
-	size_t vn = 2 * (size_t)e->nx * (size_t)e->m;
-	if (fread(e->modes, sizeof *e->modes, (size_t)e->m, fp) != (size_t)e->m || fread(e->right, sizeof(double), vn, fp) != vn
-	    || fread(e->left, sizeof(double), vn, fp) != vn
-	    || fread(e->part, sizeof(double), (size_t)e->nx * (size_t)e->m, fp) != (size_t)e->nx * (size_t)e->m
-	    || fread(e->axes, sizeof *e->axes, (size_t)e->n_axes, fp) != (size_t)e->n_axes)
-		return -1;
-	return 0;
 }
 
 static int in_band(const CampbellJob *job, const pn_campbell_point *p)
@@ -328,51 +208,6 @@ static void campbell_figure(const CampbellJob *job, Arena *arena, const Netlist 
 	fig->n_colors += n_ids;
 }
 
-/* Every step's points: computed and tracked step by step in one process; under MPI each rank
- * computes its block's records, and rank 0 tracks them all after the join. Returns the exit
- * status (every rank's largest under MPI). */
-static int campbell_steps(const CampbellJob *job, Arena *arena, Diag *diag, Step *steps)
-{
-	int n_steps = job->vary->n, lo = 0, hi = n_steps, split = job->split && mpi_split_size() > 1, status = 0;
-	Eigen e = {0};
-	pn_campbell *cb = NULL;
-	Arena scratch;
-	arena_init(&scratch);
-	if (split)
-		mpi_split_range(n_steps, &lo, &hi);
-	FILE *records = split ? (mpi_split_rank() > 0 ? mpi_split_sink() : outfile_scratch()) : NULL;
-	if (split && !records)
-		status = EXIT_MODEL;
-	for (int k = lo; !status && k < hi; k++) {
-		status = step_eigen(job, &scratch, diag, k, &e);
-		if (!status && split)
-			put_record(records, &e);
-		else if (!status)
-			status = step_track(job, arena, &scratch, diag, k, &e, &cb, &steps[k]);
-		arena_free(&scratch);
-	}
-	if (split) {
-		if (!status && records && (fflush(records) || ferror(records)))
-			status = EXIT_MODEL;
-		status = mpi_split_join(records, status);
-		if (!status && mpi_split_rank() == 0) {
-			rewind(records);
-			for (int k = 0; !status && k < n_steps; k++) {
-				if (get_record(records, &e))
-					die("campbell: the records of the ranks are short or damaged");
-				status = step_track(job, arena, &scratch, diag, k, &e, &cb, &steps[k]);
-				arena_free(&scratch);
-			}
-		}
-		if (records)
-			fclose(records);
-	}
-	pn_campbell_destroy(cb);
-	eigen_free(&e);
-	arena_free(&scratch);
-	return status;
-}
-
 int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figure *fig)
 {
 	if (fig && fig->kind && strcmp(fig->kind, "campbell")) {
@@ -381,8 +216,15 @@ int cli_campbell_job_run(const CampbellJob *job, Arena *arena, Diag *diag, Figur
 	}
 	int n_steps = job->vary->n, status = 0;
 	Step *steps = arena_alloc(arena, sizeof *steps * (size_t)n_steps);
-	status = campbell_steps(job, arena, diag, steps);
-	if (status || (job->split && mpi_split_rank() > 0))
+	pn_campbell *cb = NULL;
+	Arena scratch;
+	arena_init(&scratch);
+	for (int k = 0; !status && k < n_steps; k++) {
+		status = step_model(job, arena, &scratch, diag, k, &cb, &steps[k]);
+		arena_free(&scratch);
+	}
+	pn_campbell_destroy(cb);
+	if (status)
 		return status;
 	int *ids, n_ids = number_tracks(job, arena, steps, n_steps, &ids);
 	status = write_csv(job, steps, n_steps, ids, n_ids);
@@ -410,7 +252,6 @@ int cli_campbell(const Options *opt, Arena *arena, Diag *diag)
 	job.file = opt->file;
 	job.opt = opt;
 	job.output = opt->output;
-	job.split = 1;
 	if (opt->band) {
 		if (analysis_parse_band(opt->band, &job.band_lo, &job.band_hi))
 			return EXIT_USAGE;

@@ -497,7 +497,7 @@ static const char *scan(int argc, char **argv, int *special)
  * command runs on rank 0 alone. */
 static int splits(const Command *cmd)
 {
-	return !strcmp(cmd->name, "sweep") || !strcmp(cmd->name, "modes") || !strcmp(cmd->name, "campbell");
+	return !strcmp(cmd->name, "sweep") || !strcmp(cmd->name, "modes");
 }
 
 static int run(int argc, char **argv)

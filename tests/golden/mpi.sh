@@ -1,5 +1,5 @@
 # The MPI build (make MPI=1, compiler/cli/mpi_split.c), built into build/mpi so that the build
-# under test stays untouched, run on 3 ranks of this machine: sweep, modes and campbell split their
+# under test stays untouched, run on 3 ranks of this machine: sweep and modes split their
 # --vary steps across the ranks and must write exactly the bytes of the one-process tool under
 # test ($PORTNET), to a file and to standard output, with more steps than ranks (not a
 # multiple of 3), fewer (a rank without a step), none (no --vary); a command that does not
@@ -35,12 +35,6 @@ same single sweep tests/golden/data/msd.pn --from F --to acc --sigma-max --freq 
 same modes modes netlists/rwa_on_spacecraft.pn --vary Omega=10Hz:5Hz:30Hz --format csv
 "$PORTNET" modes netlists/rwa_on_spacecraft.pn --vary Omega=10Hz:5Hz:30Hz > "$dir/table.one"
 mpi modes netlists/rwa_on_spacecraft.pn --vary Omega=10Hz:5Hz:30Hz | cmp -s - "$dir/table.one" || fail "modes table differs"
-# campbell: the ranks compute their steps' modes and vectors, rank 0 tracks them all
-same campbell campbell netlists/rwa_on_spacecraft.pn --vary Omega=0Hz:5Hz:60Hz
-mpi campbell netlists/rwa_on_spacecraft.pn --vary Omega=0Hz:5Hz:60Hz | cmp -s - "$dir/campbell.one" ||
-	fail "campbell: standard output of 3 ranks differs"
-same campbell_band campbell netlists/rwa_isolator_on_spacecraft.pn --vary Omega=10Hz:10Hz:30Hz --band 1:60
-same campbell_few campbell netlists/rwa_on_spacecraft.pn --vary Omega=10Hz:10Hz:20Hz
 "$PORTNET" check tests/golden/data/msd.pn > "$dir/check.one"
 mpi check tests/golden/data/msd.pn | cmp -s - "$dir/check.one" || fail "check (not split) must print its report once"
 mpi sweep tests/golden/data/msd.pn --from F --to acc --channel 1,1 --freq 3.183098861837907:4:20:lin --vary c=0.4:-0.1:0 \

@@ -9,8 +9,6 @@
  *    branch crosses an independent oscillator: identities kept, the branch that rises is
  *    labelled forward and the one that falls backward (docs/MODEL.md §4 signs), the oscillator
  *    and the rotor at rest (p = 0) are not labelled;
- *  - the band path (Arnoldi's modes and vectors, tracked in a workspace for 16 modes) on six
- *    rotors and twenty oscillators outside the band: dgeev's points, tracks and whirl;
  *  - pn_whirl_ratio on circular, planar and elliptic orbits, and pn_mac.
  * Frequencies are compared with rtol 1e-9 (simple eigenvalues of 4..6-state systems). */
 #include "assert_close.h"
@@ -173,99 +171,6 @@ static void test_whirl_labels_and_a_crossing_with_the_backward_branch(void **sta
 	pn_campbell_destroy(cb);
 }
 
-/* Six rotors (k = (10 + 3j)², 10 .. 25 rad/s at rest) and twenty oscillators at 40 .. 80 rad/s:
- * 64 states, the rotors' 12 modes inside 0.9 .. 5 Hz at every H = 0 .. 4, the oscillators
- * outside. */
-static void rotors(pn_ss *sys, double H, pn_whirl_axes *axes)
-{
-	int n = 64;
-	assert_int_equal(pn_ss_create(sys, n, 0, 0), PN_OK);
-	double *A = sys->A;
-	for (int j = 0; j < 6; j++) {
-		int x = 4 * j, y = x + 1, vx = x + 2, vy = x + 3;
-		double k = (10.0 + 3.0 * j) * (10.0 + 3.0 * j);
-		AT(A, n, x, vx) = AT(A, n, y, vy) = 1.0;
-		AT(A, n, vx, x) = AT(A, n, vy, y) = -k;
-		AT(A, n, vx, vy) = -H;
-		AT(A, n, vy, vx) = H;
-		AT(A, n, vx, vx) = AT(A, n, vy, vy) = -0.02 * (1 + j);
-		axes[j] = (pn_whirl_axes){x, y, H > 0 ? 1 : 0};
-	}
-	for (int i = 0; i < 20; i++)
-		put_oscillator(A, n, 24 + 2 * i, 40.0 + 2.0 * i, 0.003);
-}
-
-/* The band path of a Campbell diagram (pn_modes_band_vectors by Arnoldi, pn_campbell_track in
- * a workspace for 16 modes) against pn_campbell_step (dgeev, every mode): the same modes of
- * the band at every step (frequencies within 1e-10, dampings 1e-9), each band track on one
- * dgeev track from H > 0 on (the map between their ids one to one; at rest each rotor's
- * eigenvalue is double, and which twin takes which branch is arbitrary), the same whirl senses
- * and ratios within 1e-8. */
-static void test_band_path_equals_dgeev(void **state)
-{
-	(void)state;
-	enum { N = 64, CAP = 16, STEPS = 9 };
-	const double lo = 0.9, hi = 5.0;
-	pn_campbell *dense, *band;
-	assert_int_equal(pn_campbell_create(&dense, N), PN_OK);
-	assert_int_equal(pn_campbell_create_cap(&band, N, CAP), PN_OK);
-	int map[N];   /* dgeev track id -> band track id */
-	for (int i = 0; i < N; i++)
-		map[i] = -1;
-	pn_mode *modes = malloc(sizeof *modes * CAP);
-	double *r = malloc(sizeof(double) * 2 * N * CAP), *l = malloc(sizeof(double) * 2 * N * CAP);
-	double *part = malloc(sizeof(double) * N * CAP);
-	pn_campbell_point dp[N], bp[CAP];
-	for (int step = 0; step < STEPS; step++) {
-		pn_ss sys;
-		pn_whirl_axes axes[6];
-		rotors(&sys, 0.5 * step, axes);
-		int nd, nb;
-		assert_int_equal(pn_campbell_step(dense, &sys, 6, axes, dp, &nd), PN_OK);
-		assert_int_equal(pn_modes_band_vectors(&sys, -1, lo, hi, PN_MODES_ARNOLDI, CAP, modes, r, l, part, &nb),
-		                 PN_OK);
-		assert_int_equal(nb, 12);
-		assert_int_equal(pn_campbell_track(band, nb, modes, r, l, part, 6, axes, bp), PN_OK);
-		int k = 0;
-		for (int i = 0; i < nd; i++) {
-			if (dp[i].mode.freq_hz < lo || dp[i].mode.freq_hz > hi)
-				continue;
-			assert_true(k < nb);
-			const pn_campbell_point *d = &dp[i], *b = &bp[k++];
-			assert_close(b->mode.freq_hz, d->mode.freq_hz, 1e-10, 0.0);
-			assert_close(b->mode.damping, d->mode.damping, 1e-9, 0.0);
-			assert_int_equal(b->sense, d->sense);
-			assert_close(b->whirl, d->whirl, 0.0, 1e-8);
-			if (step == 0)
-				continue;   /* the twins of a rotor at rest: either may take either branch */
-			if (map[d->track] < 0) {
-				for (int t = 0; t < N; t++)
-					assert_true(map[t] != b->track);   /* one to one */
-				map[d->track] = b->track;
-			}
-			assert_int_equal(map[d->track], b->track);
-		}
-		assert_int_equal(k, nb);
-		pn_ss_destroy(&sys);
-	}
-	pn_mode few[4];
-	pn_ss sys;
-	pn_whirl_axes axes[6];
-	rotors(&sys, 1.0, axes);
-	int nb;
-	assert_int_equal(pn_modes_band_vectors(&sys, -1, lo, hi, PN_MODES_ARNOLDI, 4, few, NULL, NULL, NULL, &nb),
-	                 PN_EARG);   /* more modes than room: the count says how many */
-	assert_int_equal(nb, 12);
-	assert_int_equal(pn_campbell_track(band, CAP + 1, modes, r, l, part, 6, axes, bp), PN_EARG);
-	pn_ss_destroy(&sys);
-	free(modes);
-	free(r);
-	free(l);
-	free(part);
-	pn_campbell_destroy(dense);
-	pn_campbell_destroy(band);
-}
-
 static void test_whirl_ratio_and_mac(void **state)
 {
 	(void)state;
@@ -310,7 +215,6 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_tracks_follow_modes_through_a_crossing),
 		cmocka_unit_test(test_whirl_labels_and_a_crossing_with_the_backward_branch),
-		cmocka_unit_test(test_band_path_equals_dgeev),
 		cmocka_unit_test(test_whirl_ratio_and_mac),
 		cmocka_unit_test(test_bad_arguments),
 	};
