@@ -5,8 +5,7 @@
 #   appendage  (--appendage: 212, 512, 1012 states): a free hub with one appendage of 100 ..
 #              500 modes and the RWA; A half dense (the hub's inversion couples every mode)
 # prints, per model and path of pn_fr (bench/fr_paths.c: dense direct LU, sparse direct LU by
-# KLU on the closed A, with the assembly's border (docs/DESIGN.md), the rule's choice, modal/auto,
-# Hessenberg): setup, microseconds per point (200 log
+# KLU, the rule's choice, modal/auto, Hessenberg): setup, microseconds per point (200 log
 # frequencies 1 Hz .. 1 kHz; the dense LU on a tenth of them) and the largest relative
 # difference of an entry from the dense direct path's; then the whole process of
 # `portnet sweep --channel 1,1` (200 frequencies, 1 thread) and, when octave-cli with the
@@ -48,11 +47,8 @@ run() {   # FAMILY FILE IN OUT
 }
 for s in 204 516 1008; do run chain "$dir/chainr_$s.pn" f tip; done
 for s in 212 512 1012; do run appendage "$dir/spacecraft_$s.pn" d acc; done
-echo "cost per point ~ nnz(A)^p, least squares on logs over the three sizes (direct-bordered: against"
-echo "nnz(As) + nnz(U) + nnz(Vt), what it factors, where the model has a border):"
-awk '/border of/ { nb[$1 " " $3] = $NF; next }
-     /us_per_point/ { fam = $1; path = $7; for (i = 1; i <= NF; i++) { if ($i == "nnz(A)") z = $(i + 1); if ($i == "us_per_point") u = $(i + 1) }
-       if (path == "direct-bordered" && (fam " " $3) in nb) z = nb[fam " " $3]
+echo "cost per point ~ nnz(A)^p, least squares on logs over the three sizes:"
+awk '{ fam = $1; path = $7; for (i = 1; i <= NF; i++) { if ($i == "nnz(A)") z = $(i + 1); if ($i == "us_per_point") u = $(i + 1) }
        k = fam " " path; n[k]++; x = log(z); y = log(u); sx[k] += x; sy[k] += y; sxx[k] += x * x; sxy[k] += x * y }
      END { for (k in n) if (n[k] >= 2) printf "  %-28s p = %.2f\n", k, (n[k] * sxy[k] - sx[k] * sy[k]) / (n[k] * sxx[k] - sx[k] * sx[k]) }' \
 	"$dir/rows.txt" | sort

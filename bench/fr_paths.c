@@ -5,9 +5,6 @@
  * dense direct LU over NF_DENSE of them: it is O(n³) a point), with the largest relative
  * difference of every entry above 1e-6 of the largest from the dense direct path's.
  * Times are CPU seconds of this process (single-threaded work on a shared machine).
- * The sparse paths twice: on the closed A ("direct-sparse") and with the assembly's border
- * ("direct-bordered", pn_fr_create_bordered, as `portnet sweep --channel` runs it; the same as
- * direct-sparse when the model has none), and nnz of As + U + Vt beside nnz(A).
  * One row per path:
  *   states N nnz(A) Z path P setup_s S us_per_point U max_rel_diff E [refactored R fresh F]
  * Usage: fr_paths NETLIST IN OUT NF NF_DENSE */
@@ -27,7 +24,7 @@ static double now(void)
 	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static int compile_model(const char *file, const char *in, const char *out, pn_ss *sys, pn_border *border)
+static int compile_model(const char *file, const char *in, const char *out, pn_ss *sys)
 {
 	Arena arena;
 	Diag diag;
@@ -39,11 +36,8 @@ static int compile_model(const char *file, const char *in, const char *out, pn_s
 	const SignalGroup *y = bad ? NULL : analysis_group(&diag, NULL, "output", out, m.outputs, m.n_outputs);
 	if (u && y)
 		bad = analysis_subsystem(&m.sys, u->offset, u->count, y->offset, y->count, sys);
-	if (!bad) {
-		*border = m.border;
-		memset(&m.border, 0, sizeof m.border);
+	if (!bad)
 		model_free(&m);
-	}
 	diag_free(&diag);
 	arena_free(&arena);
 	return bad || !u || !y ? -1 : 0;
@@ -69,34 +63,25 @@ int main(int argc, char **argv)
 		return 2;
 	}
 	pn_ss sys;
-	pn_border border;
-	if (compile_model(argv[1], argv[2], argv[3], &sys, &border))
+	if (compile_model(argv[1], argv[2], argv[3], &sys))
 		return 1;
 	int nf = atoi(argv[4]), nd = atoi(argv[5]), n = sys.ny * sys.nu;
-	long nnz = 0, nnz_border = 0;
+	long nnz = 0;
 	for (size_t i = 0; i < (size_t)sys.nx * (size_t)sys.nx; i++)
 		nnz += sys.A[i] != 0.0;
-	for (size_t i = 0; border.nb > 0 && i < (size_t)sys.nx * (size_t)sys.nx; i++)
-		nnz_border += border.As[i] != 0.0;
-	for (size_t i = 0; i < (size_t)sys.nx * (size_t)border.nb; i++)
-		nnz_border += (border.U[i] != 0.0) + (border.Vt[i] != 0.0);
-	if (border.nb > 0)
-		printf("states %5d nnz(A) %8ld border of %d columns: nnz(As) + nnz(U) + nnz(Vt) %ld\n", sys.nx, nnz,
-		       border.nb, nnz_border);
 	double *omega = malloc(sizeof(double) * (size_t)nf);
 	for (int k = 0; k < nf; k++)
 		omega[k] = 2.0 * 3.141592653589793 * pow(10.0, nf > 1 ? 3.0 * k / (nf - 1) : 0.0);
 	int stride = nf / (nd > 0 ? nd : 1);
 	stride = stride > 0 ? stride : 1;
 	double *ref = malloc(sizeof(double) * 2 * (size_t)n * (size_t)nf), *G = malloc(sizeof(double) * 2 * (size_t)n);
-	static const struct { int path, bordered; const char *name; } paths[] = {
-		{PN_FR_PATH_DENSE_LU, 0, "direct-dense"}, {PN_FR_PATH_SPARSE, 0, "direct-sparse"},
-		{PN_FR_PATH_DIRECT, 1, "direct-bordered"}, {PN_FR_PATH_DIRECT, 0, "direct-rule"},
-		{PN_FR_PATH_AUTO, 0, "modal/auto"}, {PN_FR_PATH_HESSENBERG, 0, "hessenberg"}};
+	static const struct { int path; const char *name; } paths[] = {
+		{PN_FR_PATH_DENSE_LU, "direct-dense"}, {PN_FR_PATH_SPARSE, "direct-sparse"},
+		{PN_FR_PATH_DIRECT, "direct-rule"}, {PN_FR_PATH_AUTO, "modal/auto"}, {PN_FR_PATH_HESSENBERG, "hessenberg"}};
 	for (size_t p = 0; p < sizeof paths / sizeof paths[0]; p++) {
 		pn_fr *fr;
 		double t = now();
-		int status = pn_fr_create_bordered(&fr, &sys, paths[p].bordered ? &border : NULL, paths[p].path);
+		int status = pn_fr_create_path(&fr, &sys, paths[p].path);
 		double setup = now() - t;
 		if (status) {
 			printf("states %d nnz(A) %ld path %s: %s\n", sys.nx, nnz, paths[p].name, pn_strerror(status));
@@ -121,7 +106,7 @@ int main(int argc, char **argv)
 		pni_freqresp_sparse_stats(fr, &refactored, &fresh);
 		const char *took = pn_fr_get_path(fr) == PN_FR_PATH_SPARSE ? " (sparse)"
 		                   : pn_fr_get_path(fr) == PN_FR_PATH_DIRECT ? " (dense)" : "";
-		printf("states %5d nnz(A) %8ld path %-15s setup_s %8.4f us_per_point %10.1f max_rel_diff %.1e%s",
+		printf("states %5d nnz(A) %8ld path %-13s setup_s %8.4f us_per_point %10.1f max_rel_diff %.1e%s",
 		       sys.nx, nnz, paths[p].name, setup, 1e6 * per, worst, paths[p].path == PN_FR_PATH_DIRECT ? took : "");
 		if (refactored + fresh > 0)
 			printf("  refactored %ld fresh %ld", refactored, fresh);
@@ -133,6 +118,5 @@ int main(int argc, char **argv)
 	free(ref);
 	free(G);
 	pn_ss_destroy(&sys);
-	pn_border_destroy(&border);
 	return 0;
 }

@@ -7,15 +7,7 @@
  *   Dsub_e = D_aa - sum_children D_ac Dsub_child D_ca,   K_e = C_a x + sum D_ac (W_c known or -K_child).
  * At an unclamped root the super-element's channel is inverted: q''_a = Dsub^-1 (W_a - K).
  * Top-down, accelerations then wrenches of every port follow. Each port signal is kept as a
- * sparse affine form over [states; inputs]; the closed-loop matrices are gathered from them.
- *
- * The border (pn_border, for the runtime's sparse direct path). Inverting a root's channel
- * makes its q'' a form over every state its cluster's wrench depends on, and every element
- * driven by that acceleration then depends on all of them: a free hub carrying a modal
- * appendage fills half of A. When such a root's form spans many states, a second pass keeps
- * its q'' as 6 unknowns of their own (columns after [states; inputs]): A = As + U Vt, As from
- * the forms with those columns unexpanded, U their coefficients, Vt the root's form
- * Dsub^-1 (W - K) over the states. The closed model is the first pass's, unchanged. */
+ * sparse affine form over [states; inputs]; the closed-loop matrices are gathered from them. */
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,14 +40,7 @@ typedef struct {
 	unsigned char *roles;
 	double min_rcond;
 	Acc acc_scratch;
-	int nb;               /* border columns, 6 per bordered root (second pass only) */
-	int *border_of;       /* per cluster: its first border column after [x; w], or -1 */
-	Form *border_rows;    /* per cluster: the bordered root's q'' over [x; w] */
 } Tree;
-
-/* A root is bordered from this many states in its q''s form, in models of at least
- * BORDER_MIN_NX states (below it the runtime's direct path is the dense LU, which takes A). */
-enum { BORDER_MIN_FORM = 32, BORDER_MIN_NX = 100 };
 
 static const Form empty_form = {0, NULL, NULL};
 
@@ -291,20 +276,10 @@ static int invert_root(Tree *t, int e)
 	}
 	LAPACKE_dgetri(LAPACK_ROW_MAJOR, 6, inv, 6, ipiv);
 	t->min_rcond = rcond < t->min_rcond ? rcond : t->min_rcond;
-	int p = t->parent[e], k = t->a->c->cluster[e];
+	int p = t->parent[e];
 	acc_add(&t->acc_scratch, inv, 1, &t->known[p]);
 	acc_add(&t->acc_scratch, inv, -1, &t->k[e]);
 	t->acc[p] = acc_take(&t->acc_scratch, t->a->arena);
-	if (t->border_of && t->border_of[k] >= 0) {   /* q'' its own 6 unknowns: the identity */
-		t->border_rows[k] = t->acc[p];
-		Form unit = {6, arena_alloc(t->a->arena, sizeof(int) * 6), arena_alloc(t->a->arena, sizeof(double) * 36)};
-		for (int r = 0; r < 6; r++) {
-			unit.cols[r] = t->ncols + t->border_of[k] + r;
-			for (int j = 0; j < 6; j++)
-				unit.coef[r * 6 + j] = r == j;
-		}
-		t->acc[p] = unit;
-	}
 	return 0;
 }
 
@@ -365,18 +340,13 @@ static int solve_clusters(Tree *t)
 }
 
 /* ---- gathering the model ---------------------------------------------------------------------- */
-/* dst (rows x ncols, column-major, ld rows) [row0.., :] += scale * M f, M rows x 6 (col-major, ldm):
- * state columns into A, input columns into B (skipped when B is NULL), border columns (from
- * nx + nw) into U. */
-static void scatter(double *A, double *B, double *U, int ld, int nx, int nxw, int row0, const double *M,
-                    int rows, int ldm, double scale, const Form *f)
+/* dst (rows x ncols, column-major, ld rows) [row0.., :] += scale * M f, M rows x 6 (col-major, ldm). */
+static void scatter(double *A, double *B, int ld, int nx, int row0, const double *M, int rows, int ldm,
+                    double scale, const Form *f)
 {
 	for (int j = 0; j < f->n; j++) {
 		int col = f->cols[j];
-		if (!B && col >= nx && col < nxw)
-			continue;
-		double *dst = col < nx ? A + (size_t)col * (size_t)ld
-		              : col < nxw ? B + (size_t)(col - nx) * (size_t)ld : U + (size_t)(col - nxw) * (size_t)ld;
+		double *dst = col < nx ? A + (size_t)col * (size_t)ld : B + (size_t)(col - nx) * (size_t)ld;
 		for (int i = 0; i < rows; i++) {
 			double s = 0;
 			for (int r = 0; r < 6; r++)
@@ -399,88 +369,18 @@ static void gather(Tree *t)
 				sys->A[(size_t)(x0 + j) * (size_t)a->nx + (size_t)(x0 + i)] += m->A[j * m->nx + i];
 		for (int p = c->port_offset[e]; p < c->port_offset[e + 1] && m->nx; p++) {
 			const Form *u = t->roles[p] == ROLE_ACC ? &t->acc[p] : &t->wrench[p];
-			scatter(sys->A, sys->B, NULL, a->nx, a->nx, t->ncols, x0,
-			        m->B + (size_t)(6 * local_port(t, p)) * (size_t)m->nx, m->nx, m->nx, 1, u);
+			scatter(sys->A, sys->B, a->nx, a->nx, x0, m->B + (size_t)(6 * local_port(t, p)) * (size_t)m->nx,
+			        m->nx, m->nx, 1, u);
 		}
 	}
 	for (int o = 0; o < a->net->n_outputs; o++) {
 		const Probe *pr = &a->net->probes[a->net->outputs[o].probe];
 		int p = c->port_offset[pr->at.element] + pr->at.port;
 		if (pr->quantity == OUT_ACC)
-			scatter(sys->C, sys->D, NULL, a->nz, a->nx, t->ncols, 6 * o, NULL, 6, 0, 1, &t->acc[p]);
+			scatter(sys->C, sys->D, a->nz, a->nx, 6 * o, NULL, 6, 0, 1, &t->acc[p]);
 		else   /* the wrench the element applies through the port */
-			scatter(sys->C, sys->D, NULL, a->nz, a->nx, t->ncols, 6 * o, NULL, 6, 0, -1, &t->wrench[p]);
+			scatter(sys->C, sys->D, a->nz, a->nx, 6 * o, NULL, 6, 0, -1, &t->wrench[p]);
 	}
-}
-
-/* The roots to border: unclamped, their q'' a form over BORDER_MIN_FORM states or more (from
- * the first pass). Returns their count. */
-static int choose_border(Tree *t)
-{
-	AsmCommon *a = t->a;
-	int n = 0;
-	if (a->nx < BORDER_MIN_NX)
-		return 0;
-	t->border_of = arena_alloc(a->arena, sizeof(int) * (size_t)(a->c->n_clusters + 1));
-	t->border_rows = arena_alloc(a->arena, sizeof(Form) * (size_t)(a->c->n_clusters + 1));
-	for (int k = 0; k < a->c->n_clusters; k++) {
-		int p = t->parent[t->root[k]], states = 0;
-		t->border_of[k] = -1;
-		if (a->c->link[p] == LINK_CLAMP)
-			continue;
-		for (int j = 0; j < t->acc[p].n; j++)
-			states += t->acc[p].cols[j] < a->nx;
-		if (states >= BORDER_MIN_FORM) {
-			t->border_of[k] = 6 * n;
-			n++;
-		}
-	}
-	return n;
-}
-
-/* As, U and Vt from the second pass's forms (the bordered roots' q'' unexpanded). */
-static void gather_border(Tree *t, pn_border *b)
-{
-	AsmCommon *a = t->a;
-	const Causality *c = a->c;
-	for (int e = 0; e < a->net->n_elements; e++) {
-		const pn_ss *m = &a->models[e];
-		int x0 = a->state_offset[e];
-		for (int j = 0; j < m->nx; j++)
-			for (int i = 0; i < m->nx; i++)
-				b->As[(size_t)(x0 + j) * (size_t)a->nx + (size_t)(x0 + i)] += m->A[j * m->nx + i];
-		for (int p = c->port_offset[e]; p < c->port_offset[e + 1] && m->nx; p++) {
-			const Form *u = t->roles[p] == ROLE_ACC ? &t->acc[p] : &t->wrench[p];
-			scatter(b->As, NULL, b->U, a->nx, a->nx, t->ncols, x0,
-			        m->B + (size_t)(6 * local_port(t, p)) * (size_t)m->nx, m->nx, m->nx, 1, u);
-		}
-	}
-	for (int k = 0; k < c->n_clusters; k++) {
-		if (t->border_of[k] < 0)
-			continue;
-		const Form *f = &t->border_rows[k];
-		for (int j = 0; j < f->n; j++)
-			for (int r = 0; f->cols[j] < a->nx && r < 6; r++)
-				b->Vt[(size_t)f->cols[j] * (size_t)b->nb + (size_t)(t->border_of[k] + r)] = f->coef[r * f->n + j];
-	}
-}
-
-/* The second pass, when a root is worth bordering: the model's pn_border. */
-static int assemble_border(Tree *t)
-{
-	AsmCommon *a = t->a;
-	int roots = choose_border(t);
-	if (roots == 0)
-		return 0;
-	t->nb = 6 * roots;
-	if (solve_clusters(t))
-		return -1;
-	if (pn_border_create(&a->model->border, a->nx, t->nb)) {
-		diag_error(a->diag, NULL, "out of memory for a model of %d states", a->nx);
-		return -1;
-	}
-	gather_border(t, &a->model->border);
-	return 0;
 }
 
 /* ---- descriptions for info ----------------------------------------------------------------------- */
@@ -550,7 +450,7 @@ static int run(Tree *t)
 	if (assemble_build_models(a))
 		return -1;
 	t->ncols = a->nx + a->nw;
-	if (acc_init(&t->acc_scratch, t->ncols + 6 * a->c->n_clusters)) {
+	if (acc_init(&t->acc_scratch, t->ncols)) {
 		diag_error(a->diag, NULL, "out of memory in the assembly");
 		return -1;
 	}
@@ -562,8 +462,6 @@ static int run(Tree *t)
 		return -1;
 	}
 	gather(t);
-	if (assemble_border(t))
-		return -1;
 	a->model->wellposed_rcond = t->min_rcond;
 	a->descriptions = arena_alloc(a->arena, sizeof(char *) * (size_t)(ne + 1));
 	for (int e = 0; e < ne; e++)

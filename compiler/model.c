@@ -6,6 +6,5 @@
 void model_free(Model *model)
 {
 	pn_ss_destroy(&model->sys);
-	pn_border_destroy(&model->border);
 	memset(model, 0, sizeof *model);
 }

@@ -14,8 +14,6 @@ typedef struct {          /* a named group of external signals, e.g. input d (5 
 
 typedef struct {
 	pn_ss sys;                 /* owns its matrices: pn_ss_destroy in model_free */
-	pn_border border;          /* A = As + U Vt when a free cluster couples many states
-	                              (assemble_tree.c), else nb = 0; owned, freed by model_free */
 	const char **state_names;  /* nx entries, e.g. "rw1.bearing.dq.rx" (arena) */
 	const char **input_names;  /* nu entries, e.g. "d.Fx" */
 	const char **output_names; /* ny entries, e.g. "acc.ax" */

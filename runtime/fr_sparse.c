@@ -22,22 +22,7 @@
  *
  * Accuracy is that of the dense direct path: the same coordinates (no change of basis, so
  * structural zeros stay zero), one step of iterative refinement with the residual from the
- * stored pattern (freqresp.c), the same condition estimate and refusal of a pole.
- *
- * The bordered form (pn_border: A = As + U Vt, nb border columns). KLU cannot make a dense A
- * sparse: a free hub carrying a modal appendage couples every modal state to every modal
- * acceleration through the hub's six, and half of A is nonzero. Given the assembly's border,
- * the workspace factors instead the (n + nb)-square
- *     M = [ jωI − As0   −U0 S ]      (As0 = T⁻¹ As T, U0 = T⁻¹ U, Vt0 = Vt T: the closed A's
- *         [ −S⁻¹ Vt0     I    ]       balancing T, and S a power-of-two scaling of the border)
- * whose Schur complement on the border block is jωI − A0 itself, so that (M⁻¹)₁₁ = (jωI − A0)⁻¹
- * and (M⁻ᴴ)₁₁ = (jωI − A0)⁻ᴴ: a solve pads its right-hand side with nb zeros and keeps the first
- * n entries, and the condition estimate, the refinement and the output map of freqresp.c are
- * those of the closed model, unchanged. The residual of the refinement is that of the closed
- * jωI − A0 too, formed through the border (A0 x = As0 x + U0 (Vt0 x)) in O(nnz(M)). KLU pivots
- * on the whole of M (AMD orders the dense border rows and columns last), so the elimination
- * does not need As to be invertible, which it is not near a cantilevered mode. The 1-norm
- * returned by the factorisation is that of jωI − A0, from its column sums kept at creation. */
+ * stored pattern (freqresp.c), the same condition estimate and refusal of a pole. */
 #include "fr_sparse.h"
 
 #include "portnet.h"
@@ -56,16 +41,11 @@ enum { FIRST_DECADE = -8, DECADES = 18, SLOTS = DECADES + 1 };
 #define GROWTH_LIMIT 100.0
 
 struct FrSparse {
-	int n, nnz;              /* n: the model's states */
-	int nb, N;               /* border columns (0: the closed A0), N = n + nb: the order */
-	int *Ap, *Ai;            /* N + 1, nnz: the pattern in compressed columns */
-	int *diag;               /* N: where (j, j) is in Ai */
-	double *Av;              /* nnz: −A0 in the pattern's order (0 on an empty diagonal), or
-	                            M at ω = 0 when bordered */
-	double *Ax;              /* 2 nnz: this point's jωI − A0 (or M), interleaved */
-	double *offsum, *adiag;  /* n each, bordered only: the closed A0's column sums of |a_ij|,
-	                            i ≠ j, and its diagonal, for the 1-norm of jωI − A0 */
-	double complex *pad;     /* N, bordered only: a right-hand side padded with zeros */
+	int n, nnz;
+	int *Ap, *Ai;            /* n + 1, nnz: the pattern in compressed columns */
+	int *diag;               /* n: where (j, j) is in Ai */
+	double *Av;              /* nnz: −A0 in the pattern's order (0 on an empty diagonal) */
+	double *Ax;              /* 2 nnz: this point's jωI − A0, interleaved */
 	klu_common common;
 	klu_symbolic *sym;
 	klu_numeric *slot[SLOTS];   /* one decade's (or ω = 0's) kept order, NULL until needed */
@@ -74,36 +54,6 @@ struct FrSparse {
 	klu_numeric *cur;        /* this point's factors: a slot's or fresh */
 	long refactored, fresh_count;
 };
-
-int pn_border_create(pn_border *b, int nx, int nb)
-{
-	if (b == NULL)
-		return PN_EARG;
-	memset(b, 0, sizeof *b);
-	if (nx < 0 || nb < 0)
-		return PN_EARG;
-	int failed = 0;
-	b->As = pni_storage_alloc(count(nx, nx), sizeof(double), &failed);
-	b->U = pni_storage_alloc(count(nx, nb), sizeof(double), &failed);
-	b->Vt = pni_storage_alloc(count(nb, nx), sizeof(double), &failed);
-	b->nx = nx;
-	b->nb = nb;
-	if (failed) {
-		pn_border_destroy(b);
-		return PN_ENOMEM;
-	}
-	return PN_OK;
-}
-
-void pn_border_destroy(pn_border *b)
-{
-	if (b == NULL)
-		return;
-	pni_storage_free(b->As);
-	pni_storage_free(b->U);
-	pni_storage_free(b->Vt);
-	memset(b, 0, sizeof *b);
-}
 
 void pni_fr_sparse_destroy(FrSparse *s)
 {
@@ -121,9 +71,6 @@ void pni_fr_sparse_destroy(FrSparse *s)
 	pni_storage_free(s->diag);
 	pni_storage_free(s->Av);
 	pni_storage_free(s->Ax);
-	pni_storage_free(s->offsum);
-	pni_storage_free(s->adiag);
-	pni_storage_free(s->pad);
 	pni_storage_free(s);
 }
 
@@ -154,259 +101,44 @@ static void fill_pattern(FrSparse *s, const double *A0)
 	s->Ap[n] = at;
 }
 
-/* A workspace for an order-N pattern of size entries, n of them states; NULL when memory
- * ran out. */
-static FrSparse *new_sparse(int n, int nb, int size)
+int pni_fr_sparse_create(FrSparse **out, int n, const double *A0, double *lu_nnz, double *nnz)
 {
-	int failed = 0, N = n + nb;
+	*out = NULL;
+	int size = pattern_size(n, A0), failed = 0;
+	if (n <= 0 || size < 0)
+		return PN_OK;
 	FrSparse *s = pni_storage_alloc(1, sizeof *s, &failed);
 	if (s == NULL)
-		return NULL;
+		return PN_ENOMEM;
 	s->n = n;
-	s->nb = nb;
-	s->N = N;
 	s->nnz = size;
-	s->Ap = pni_storage_alloc((size_t)N + 1, sizeof(int), &failed);
+	s->Ap = pni_storage_alloc((size_t)n + 1, sizeof(int), &failed);
 	s->Ai = pni_storage_alloc((size_t)size, sizeof(int), &failed);
-	s->diag = pni_storage_alloc((size_t)N, sizeof(int), &failed);
+	s->diag = pni_storage_alloc((size_t)n, sizeof(int), &failed);
 	s->Av = pni_storage_alloc((size_t)size, sizeof(double), &failed);
 	s->Ax = pni_storage_alloc(2 * (size_t)size, sizeof(double), &failed);
-	if (nb > 0) {
-		s->offsum = pni_storage_alloc((size_t)n, sizeof(double), &failed);
-		s->adiag = pni_storage_alloc((size_t)n, sizeof(double), &failed);
-		s->pad = pni_storage_alloc((size_t)N, sizeof(double complex), &failed);
-	}
 	if (failed) {
 		pni_fr_sparse_destroy(s);
-		return NULL;
+		return PN_ENOMEM;
 	}
-	return s;
-}
-
-/* KLU's symbolic analysis of s's pattern; on failure s is destroyed and *out stays NULL. */
-static int analyze(FrSparse *s, FrSparse **out, double *lu_nnz, double *nnz)
-{
+	fill_pattern(s, A0);
 	klu_defaults(&s->common);
-	s->sym = klu_analyze(s->N, s->Ap, s->Ai, &s->common);
+	s->sym = klu_analyze(n, s->Ap, s->Ai, &s->common);
 	if (s->sym == NULL) {
 		int status = s->common.status == KLU_OUT_OF_MEMORY ? PN_ENOMEM : PN_OK;
 		pni_fr_sparse_destroy(s);
 		return status;
 	}
-	if (lu_nnz)
-		*lu_nnz = s->sym->lnz + s->sym->unz;
-	if (nnz)
-		*nnz = s->nnz;
+	*lu_nnz = s->sym->lnz + s->sym->unz;
+	*nnz = size;
 	*out = s;
 	return PN_OK;
 }
 
-int pni_fr_sparse_create(FrSparse **out, int n, const double *A0, double *lu_nnz, double *nnz)
-{
-	*out = NULL;
-	int size = pattern_size(n, A0);
-	if (n <= 0 || size < 0)
-		return PN_OK;
-	FrSparse *s = new_sparse(n, 0, size);
-	if (s == NULL)
-		return PN_ENOMEM;
-	fill_pattern(s, A0);
-	return analyze(s, out, lu_nnz, nnz);
-}
-
-int pni_fr_sparse_copy(FrSparse **out, const FrSparse *src)
-{
-	*out = NULL;
-	if (src == NULL)
-		return PN_OK;
-	FrSparse *s = new_sparse(src->n, src->nb, src->nnz);
-	if (s == NULL)
-		return PN_ENOMEM;
-	memcpy(s->Ap, src->Ap, sizeof(int) * ((size_t)src->N + 1));
-	memcpy(s->Ai, src->Ai, sizeof(int) * (size_t)src->nnz);
-	memcpy(s->diag, src->diag, sizeof(int) * (size_t)src->N);
-	memcpy(s->Av, src->Av, sizeof(double) * (size_t)src->nnz);
-	if (src->nb > 0) {
-		memcpy(s->offsum, src->offsum, sizeof(double) * (size_t)src->n);
-		memcpy(s->adiag, src->adiag, sizeof(double) * (size_t)src->n);
-	}
-	/* the same pattern analysed again (deterministic): the same factors */
-	int status = analyze(s, out, NULL, NULL);
-	return *out == NULL && status == PN_OK ? PN_ENOMEM : status;
-}
-
-/* ---- the bordered form ---------------------------------------------------------------------- */
-
-/* The border balanced as the closed A0 is: T e_j = d_j e_from(j), with to[i] the balanced index
- * of state i and d[j] the scale of balanced index j (freqresp.c's balance). U0 (n x nb) and
- * Vt0 (nb x n) are made in balanced order, As0 is read through from[] where it is needed
- * (an n x n copy would cost more than the rest of the setup). */
-typedef struct {
-	const pn_border *b;
-	const double *d;
-	int *from;               /* n: the state of each balanced index */
-	double *U0, *Vt0;
-	double *scale;           /* nb: S, powers of two */
-} Balanced;
-
-/* As0(i, j), balanced indices. */
-static double as0(int n, const Balanced *z, int i, int j)
-{
-	return z->b->As[z->from[i] + count(n, z->from[j])] * z->d[j] / z->d[i];
-}
-
-static void balance_border(int n, const int *to, const double *d, const pn_border *b, Balanced *z)
-{
-	int nb = b->nb;
-	z->b = b;
-	z->d = d;
-	for (int ic = 0; ic < n; ic++) {
-		int jc = to[ic];
-		z->from[jc] = ic;
-		for (int k = 0; k < nb; k++)
-			z->Vt0[k + count(nb, jc)] = b->Vt[k + count(nb, ic)] * d[jc];
-	}
-	for (int k = 0; k < nb; k++)
-		for (int i = 0; i < n; i++)
-			z->U0[to[i] + count(n, k)] = b->U[i + count(n, k)] / d[to[i]];
-	for (int k = 0; k < nb; k++) {   /* |U0 e_k s|₁ ≈ |e_kᵀ Vt0 / s|₁, by a power of two */
-		double cu = 0.0, rv = 0.0;
-		for (int i = 0; i < n; i++) {
-			cu += fabs(z->U0[i + count(n, k)]);
-			rv += fabs(z->Vt0[k + count(nb, i)]);
-		}
-		z->scale[k] = cu > 0.0 && rv > 0.0 ? ldexp(1.0, (int)lround(0.5 * log2(rv / cu))) : 1.0;
-	}
-}
-
-static long bordered_size(int n, int nb, const Balanced *z)
-{
-	long size = nb;
-	for (size_t i = 0; i < count(n, n); i++)
-		size += z->b->As[i] != 0.0;
-	for (int j = 0; j < n; j++)
-		size += z->b->As[j + count(n, j)] == 0.0;   /* the whole diagonal */
-	for (size_t i = 0; i < count(n, nb); i++)
-		size += (z->U0[i] != 0.0) + (z->Vt0[i] != 0.0);
-	return size;
-}
-
-/* M at ω = 0 in compressed columns (see the top of the file). */
-static void fill_bordered(FrSparse *s, const Balanced *z)
-{
-	int n = s->n, nb = s->nb, at = 0;
-	for (int j = 0; j < n; j++) {
-		s->Ap[j] = at;
-		for (int i = 0; i < n; i++) {
-			double a = as0(n, z, i, j);
-			if (i != j && a == 0.0)
-				continue;
-			if (i == j)
-				s->diag[j] = at;
-			s->Ai[at] = i;
-			s->Av[at++] = -a;
-		}
-		for (int k = 0; k < nb; k++)
-			if (z->Vt0[k + count(nb, j)] != 0.0) {
-				s->Ai[at] = n + k;
-				s->Av[at++] = -z->Vt0[k + count(nb, j)] / z->scale[k];
-			}
-	}
-	for (int k = 0; k < nb; k++) {
-		s->Ap[n + k] = at;
-		for (int i = 0; i < n; i++)
-			if (z->U0[i + count(n, k)] != 0.0) {
-				s->Ai[at] = i;
-				s->Av[at++] = -z->U0[i + count(n, k)] * z->scale[k];
-			}
-		s->diag[n + k] = at;
-		s->Ai[at] = n + k;
-		s->Av[at++] = 1.0;
-	}
-	s->Ap[n + nb] = at;
-}
-
-static void closed_sums(FrSparse *s, const double *A0)
-{
-	int n = s->n;
-	for (int j = 0; j < n; j++) {
-		double sum = 0.0;
-		for (int i = 0; i < n; i++)
-			sum += i == j ? 0.0 : fabs(A0[i + count(n, j)]);
-		s->offsum[j] = sum;
-		s->adiag[j] = A0[j + count(n, j)];
-	}
-}
-
-/* The bordered workspace when its pattern is smaller than the closed A0's (then *bordered = 1),
- * else NULL and PN_OK; PN_ENOMEM when memory ran out. */
-static int try_bordered(FrSparse **out, int n, const double *A0, const int *to, const double *d,
-                        const pn_border *b, double *lu_nnz, double *nnz)
-{
-	int failed = 0, nb = b->nb;
-	Balanced z;
-	z.from = pni_storage_alloc((size_t)n, sizeof(int), &failed);
-	z.U0 = pni_storage_alloc(count(n, nb), sizeof(double), &failed);
-	z.Vt0 = pni_storage_alloc(count(nb, n), sizeof(double), &failed);
-	z.scale = pni_storage_alloc((size_t)nb, sizeof(double), &failed);
-	int status = failed ? PN_ENOMEM : PN_OK;
-	if (status == PN_OK) {
-		balance_border(n, to, d, b, &z);
-		long size = bordered_size(n, nb, &z), closed = pattern_size(n, A0);
-		if (size <= 2147483647L && (closed < 0 || size < closed)) {
-			FrSparse *s = new_sparse(n, nb, (int)size);
-			if (s == NULL)
-				status = PN_ENOMEM;
-			else {
-				fill_bordered(s, &z);
-				closed_sums(s, A0);
-				status = analyze(s, out, lu_nnz, nnz);
-			}
-		}
-	}
-	pni_storage_free(z.from);
-	pni_storage_free(z.U0);
-	pni_storage_free(z.Vt0);
-	pni_storage_free(z.scale);
-	return status;
-}
-
-int pni_fr_sparse_create_bordered(FrSparse **out, int n, const double *A0, const int *to,
-                                  const double *d, const pn_border *border, double *lu_nnz,
-                                  double *nnz)
-{
-	*out = NULL;
-	if (n <= 0)
-		return PN_OK;
-	if (border && border->nb > 0 && border->nx == n) {
-		int status = try_bordered(out, n, A0, to, d, border, lu_nnz, nnz);
-		if (status != PN_OK || *out)
-			return status;
-	}
-	return pni_fr_sparse_create(out, n, A0, lu_nnz, nnz);
-}
-
-int pni_fr_sparse_border(const FrSparse *s)
-{
-	return s ? s->nb : 0;
-}
-
-/* Ax = jωI − A0 (or M); returns the 1-norm of jωI − A0. */
+/* Ax = jωI − A0; returns its 1-norm. */
 static double shift(FrSparse *s, double omega)
 {
 	double norm = 0.0;
-	if (s->nb > 0) {
-		for (int p = 0; p < s->nnz; p++) {
-			s->Ax[2 * p] = s->Av[p];
-			s->Ax[2 * p + 1] = 0.0;
-		}
-		for (int j = 0; j < s->n; j++) {
-			s->Ax[2 * s->diag[j] + 1] = omega;
-			double col = s->offsum[j] + hypot(s->adiag[j], omega);
-			norm = col > norm ? col : norm;
-		}
-		return norm;
-	}
 	for (int j = 0; j < s->n; j++) {
 		double col = 0.0;
 		for (int p = s->Ap[j]; p < s->Ap[j + 1]; p++) {
@@ -480,81 +212,20 @@ int pni_fr_sparse_factor(FrSparse *s, double omega, double *anorm)
 	return status;
 }
 
-/* The first n entries of M⁻¹ [x; 0] (conj: of M⁻ᴴ [x; 0]) into x. */
-static void solve_padded(FrSparse *s, double complex *x, int conj)
-{
-	memcpy(s->pad, x, sizeof(double complex) * (size_t)s->n);
-	memset(s->pad + s->n, 0, sizeof(double complex) * (size_t)s->nb);
-	if (conj)
-		klu_z_tsolve(s->sym, s->cur, s->N, 1, (double *)s->pad, 1, &s->common);
-	else
-		klu_z_solve(s->sym, s->cur, s->N, 1, (double *)s->pad, &s->common);
-	memcpy(x, s->pad, sizeof(double complex) * (size_t)s->n);
-}
-
 void pni_fr_sparse_solve(FrSparse *s, double complex *X, int nrhs)
 {
-	if (s->nb == 0) {
-		klu_z_solve(s->sym, s->cur, s->n, nrhs, (double *)X, &s->common);
-		return;
-	}
-	for (int c = 0; c < nrhs; c++)
-		solve_padded(s, X + count(s->n, c), 0);
+	klu_z_solve(s->sym, s->cur, s->n, nrhs, (double *)X, &s->common);
 }
 
 void pni_fr_sparse_solve_h(FrSparse *s, double complex *x)
 {
-	if (s->nb == 0)
-		klu_z_tsolve(s->sym, s->cur, s->n, 1, (double *)x, 1, &s->common);
-	else
-		solve_padded(s, x, 1);
+	klu_z_tsolve(s->sym, s->cur, s->n, 1, (double *)x, 1, &s->common);
 }
 
-/* The bordered residual r = b − (jωI − A0) x = b − jω x + As0 x + (U0 S)(S⁻¹ Vt0 x), from the
- * stored −As0, −S⁻¹ Vt0 and −U0 S: first y = S⁻¹ Vt0 x (nb entries, in the tail of s->pad,
- * which no solve uses meanwhile), then U0 S y. */
-static void residual_bordered(FrSparse *s, double omega, const double *b, const double *x,
-                              double *restrict r)
-{
-	int n = s->n;
-	double *y = (double *)(s->pad + n);
-	memset(y, 0, sizeof(double) * 2 * (size_t)s->nb);
-	for (int i = 0; i < n; i++) {   /* b − jω x */
-		r[2 * i] = b[i] + omega * x[2 * i + 1];
-		r[2 * i + 1] = -omega * x[2 * i];
-	}
-	for (int j = 0; j < n; j++) {
-		double xr = x[2 * j], xi = x[2 * j + 1];
-		for (int p = s->Ap[j]; p < s->Ap[j + 1]; p++) {
-			int i = s->Ai[p];
-			double *t = i < n ? r + 2 * i : y + 2 * (i - n);
-			t[0] -= s->Av[p] * xr;
-			t[1] -= s->Av[p] * xi;
-		}
-	}
-	for (int k = 0; k < s->nb; k++) {
-		int j = n + k;
-		double yr = y[2 * k], yi = y[2 * k + 1];
-		for (int p = s->Ap[j]; p < s->Ap[j + 1]; p++) {
-			int i = s->Ai[p];
-			if (i >= n)
-				continue;
-			r[2 * i] -= s->Av[p] * yr;
-			r[2 * i + 1] -= s->Av[p] * yi;
-		}
-	}
-}
-
-void pni_fr_sparse_residual(FrSparse *s, double omega, const double *B0,
+void pni_fr_sparse_residual(const FrSparse *s, double omega, const double *B0,
                             const double complex *X, double complex *R, int nrhs)
 {
 	int n = s->n;
-	if (s->nb > 0) {
-		for (int c = 0; c < nrhs; c++)
-			residual_bordered(s, omega, B0 + count(n, c), (const double *)(X + count(n, c)),
-			                  (double *)(R + count(n, c)));
-		return;
-	}
 	for (int c = 0; c < nrhs; c++) {   /* real arithmetic on the interleaved parts */
 		const double *x = (const double *)(X + count(n, c)), *b = B0 + count(n, c);
 		double *restrict r = (double *)(R + count(n, c));

@@ -15,19 +15,6 @@ typedef struct FrSparse FrSparse;
  * out. *lu_nnz receives KLU's estimate of nnz(L) + nnz(U), *nnz the pattern's entries. */
 int pni_fr_sparse_create(FrSparse **out, int n, const double *A0, double *lu_nnz, double *nnz);
 void pni_fr_sparse_destroy(FrSparse *s);
-/* The workspace for the bordered form (portnet.h, pn_border) of the closed A0: border (in the
- * model's coordinates) balanced as A0 is, with to[i] A0's index of state i and d[j] the
- * power-of-two scale of A0's index j (A0 = T⁻¹ A T, T e_j = d_j e_i where to[i] = j); taken
- * when its pattern is smaller than the closed A0's, else (border NULL or nb = 0 too) the plain
- * workspace of pni_fr_sparse_create. Solves, residuals and norms are the closed model's. */
-int pni_fr_sparse_create_bordered(FrSparse **out, int n, const double *A0, const int *to,
-                                  const double *d, const pn_border *border, double *lu_nnz,
-                                  double *nnz);
-/* *out = the same workspace again (pattern, values, analysis), for another thread: the same
- * factors. NULL src gives NULL. */
-int pni_fr_sparse_copy(FrSparse **out, const FrSparse *src);
-/* The border columns the workspace factors with (0: the closed A0). */
-int pni_fr_sparse_border(const FrSparse *s);
 
 /* Factors jωI − A0 (see fr_sparse.c for the pivot orders) and writes its 1-norm to *anorm.
  * Returns PN_OK, 1 when a pivot is zero (singular to working precision) or PN_ENOMEM. */
@@ -36,8 +23,8 @@ int pni_fr_sparse_factor(FrSparse *s, double omega, double *anorm);
 void pni_fr_sparse_solve(FrSparse *s, double complex *X, int nrhs);
 void pni_fr_sparse_solve_h(FrSparse *s, double complex *x);
 /* R = B0 − (jωI − A0) X for nrhs columns (B0 real n x nrhs), from the stored pattern:
- * O(nnz) per column (bordered: of the closed jωI − A0, through the border). */
-void pni_fr_sparse_residual(FrSparse *s, double omega, const double *B0,
+ * O(nnz) per column. */
+void pni_fr_sparse_residual(const FrSparse *s, double omega, const double *B0,
                             const double complex *X, double complex *R, int nrhs);
 
 /* Counters for benchmarks and tests: points refactored in a kept pivot order, and points
@@ -45,7 +32,5 @@ void pni_fr_sparse_residual(FrSparse *s, double omega, const double *B0,
 void pni_fr_sparse_counts(const FrSparse *s, long *refactored, long *fresh);
 /* The same for the sparse direct path of a workspace (0, 0 when it has none); freqresp.c. */
 void pni_freqresp_sparse_stats(const pn_fr *fr, long *refactored, long *fresh);
-/* The border columns of that path (0: closed A0, or no sparse path); freqresp.c. */
-int pni_freqresp_sparse_border(const pn_fr *fr);
 
 #endif

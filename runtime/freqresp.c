@@ -48,8 +48,6 @@ struct pn_fr {
 	int reduced;            /* 1: H, B, C hold the Hessenberg form (and modal is made);
 	                           0: a workspace for the direct path only (pn_fr_create_path) */
 	FrSparse *sparse;       /* the direct path by sparse LU (fr_sparse.c), or NULL */
-	int *to;                /* nx: the balanced index of each state (dgebal's permutation) */
-	double *tscale;         /* nx: the power-of-two scale of each balanced index */
 	int sparse_pays;        /* the cost rule chose it for PN_FR_PATH_DIRECT */
 	double eta;             /* the Hessenberg form's measured accuracy (fr_error.h) */
 	long fallbacks;         /* points where PN_FR_PATH_AUTO took the direct path */
@@ -93,16 +91,6 @@ static int ss_ok(const pn_ss *s)
 	       && all_finite(s->C, count(s->ny, s->nx)) && all_finite(s->D, count(s->ny, s->nu));
 }
 
-/* No border, or one of A's size with finite matrices. */
-static int border_ok(const pn_border *b, int nx)
-{
-	if (b == NULL || b->nb == 0)
-		return 1;
-	return b->nb > 0 && b->nx == nx && matrix_ok(b->As, nx, nx) && matrix_ok(b->U, nx, b->nb)
-	       && matrix_ok(b->Vt, b->nb, nx) && all_finite(b->As, count(nx, nx))
-	       && all_finite(b->U, count(nx, b->nb)) && all_finite(b->Vt, count(b->nb, nx));
-}
-
 static int response_to_user(int ny, int nu, const double complex *G, double *out)
 {
 	size_t n = count(ny, nu);
@@ -135,11 +123,10 @@ static void output_map(int nx, int nu, int ny, const double *C, const double com
  * change no entry's digits and keep every structural zero (an orthogonal reduction keeps
  * neither), and make the condition of jωI − A that of the balanced matrix: unbalanced, it is
  * up to 1e5 times worse on the netlists, and points far from any pole were refused. */
-static void keep_balanced(struct pn_fr *fr, int reduce)
+static void keep_balanced(struct pn_fr *fr)
 {
 	int n = fr->nx;
-	if (reduce)   /* else dgebal balanced A0 itself: H is not used */
-		memcpy(fr->A0, fr->H, sizeof(double) * count(n, n));
+	memcpy(fr->A0, fr->H, sizeof(double) * count(n, n));
 	if (fr->nu > 0)
 		memcpy(fr->B0, fr->B, sizeof(double) * count(n, fr->nu));
 	if (fr->ny > 0)
@@ -208,8 +195,8 @@ static int balance(struct pn_fr *fr, const pn_ss *sys, int reduce)
 	lapack_int ilo, ihi;
 	int status = failed ? PN_ENOMEM : PN_OK;
 	if (status == PN_OK)
-		status = from_lapack(LAPACKE_dgebal(LAPACK_COL_MAJOR, 'B', n, reduce ? fr->H : fr->A0, n,
-		                                    &ilo, &ihi, scale));
+		status = from_lapack(LAPACKE_dgebal(LAPACK_COL_MAJOR, 'B', n, fr->H, n, &ilo, &ihi,
+		                                    scale));
 	for (int i = 0; status == PN_OK && i < n; i++)
 		where[i] = i;
 	if (status == PN_OK)
@@ -218,8 +205,6 @@ static int balance(struct pn_fr *fr, const pn_ss *sys, int reduce)
 	for (int i = 0; status == PN_OK && i < n; i++) {
 		int j = (int)where[i];   /* (P v)_i = v_j: row i of P is e_j, i.e. perm(j) = i */
 		double d = j >= ilo - 1 && j <= ihi - 1 ? scale[j] : 1.0;
-		fr->to[i] = j;   /* for a border, balanced as A is (fr_sparse.c) */
-		fr->tscale[j] = d;
 		for (int c = 0; c < fr->nu; c++)
 			fr->B[j + count(n, c)] = sys->B[i + count(n, c)] / d;
 		for (int r = 0; r < fr->ny; r++)
@@ -228,7 +213,7 @@ static int balance(struct pn_fr *fr, const pn_ss *sys, int reduce)
 	pni_storage_free(scale);
 	pni_storage_free(where);
 	if (status == PN_OK)
-		keep_balanced(fr, reduce);
+		keep_balanced(fr);
 	if (status == PN_OK && reduce)
 		status = hessenberg(fr, ilo, ihi);
 	return status;
@@ -500,8 +485,6 @@ void pn_fr_destroy(pn_fr *fr)
 	pni_storage_free(fr->piv);
 	pni_storage_free(fr->R);
 	pni_fr_sparse_destroy(fr->sparse);
-	pni_storage_free(fr->to);
-	pni_storage_free(fr->tscale);
 	pni_storage_free(fr);
 }
 
@@ -524,8 +507,6 @@ static int allocate(struct pn_fr *fr)
 	fr->C0 = pni_storage_alloc(count(fr->ny, n), sizeof(double), &failed);
 	fr->piv = pni_storage_alloc((size_t)n, sizeof(int), &failed);
 	fr->R = pni_storage_alloc(count(n, fr->nu), sizeof(double complex), &failed);
-	fr->to = pni_storage_alloc((size_t)n, sizeof(int), &failed);
-	fr->tscale = pni_storage_alloc((size_t)n, sizeof(double), &failed);
 	return failed ? PN_ENOMEM : PN_OK;
 }
 
@@ -558,13 +539,11 @@ static int new_workspace(struct pn_fr **out, int nx, int nu, int ny)
  * goldens) bit for bit. */
 #define PNI_SPARSE_MIN_STATES 100
 
-/* fr->sparse for the balanced A0 (bordered when border pays, fr_sparse.c), and whether the
- * rule takes it for PN_FR_PATH_DIRECT. */
-static int make_sparse(struct pn_fr *fr, const pn_border *border)
+/* fr->sparse for the balanced A0, and whether the rule takes it for PN_FR_PATH_DIRECT. */
+static int make_sparse(struct pn_fr *fr)
 {
 	double lu_nnz = 0.0, nnz = 0.0;
-	int status = pni_fr_sparse_create_bordered(&fr->sparse, fr->nx, fr->A0, fr->to, fr->tscale, border,
-	                                           &lu_nnz, &nnz);
+	int status = pni_fr_sparse_create(&fr->sparse, fr->nx, fr->A0, &lu_nnz, &nnz);
 	fr->sparse_pays = fr->sparse && fr->nx >= PNI_SPARSE_MIN_STATES;
 	return status;
 }
@@ -580,7 +559,7 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 	int n = src->nx, status = new_workspace(&fr, src->nx, src->nu, src->ny);
 	if (status == PN_OK) {
 		const struct { double *dst; const double *src; size_t n; } parts[7] = {
-			{fr->H, src->H, src->reduced ? count(n, n) : 0}, {fr->B, src->B, count(n, fr->nu)},
+			{fr->H, src->H, count(n, n)}, {fr->B, src->B, count(n, fr->nu)},
 			{fr->C, src->C, count(fr->ny, n)}, {fr->D, src->D, count(fr->ny, fr->nu)},
 			{fr->A0, src->A0, count(n, n)}, {fr->B0, src->B0, count(n, fr->nu)},
 			{fr->C0, src->C0, count(fr->ny, n)}};
@@ -592,10 +571,8 @@ int pn_fr_copy(pn_fr **out, const pn_fr *src)
 				memcpy(parts[i].dst, parts[i].src, sizeof(double) * parts[i].n);
 		status = pni_fr_modal_copy(&fr->modal, src->modal);
 		/* the same pattern and analysis again (deterministic): the same factors */
-		if (status == PN_OK && src->sparse) {
-			status = pni_fr_sparse_copy(&fr->sparse, src->sparse);
-			fr->sparse_pays = src->sparse_pays;
-		}
+		if (status == PN_OK && src->sparse)
+			status = make_sparse(fr);
 		if (status != PN_OK)
 			pn_fr_destroy(fr);
 	}
@@ -613,7 +590,7 @@ int pn_fr_set_path(pn_fr *fr, int path)
 	if (!fr->reduced && fr->nx > 0 && (path == PN_FR_PATH_AUTO || path == PN_FR_PATH_HESSENBERG))
 		return PN_EARG;   /* made for the direct path alone: no Hessenberg form, no modes */
 	if (path == PN_FR_PATH_SPARSE && !fr->sparse && fr->nx > 0) {
-		int status = make_sparse(fr, NULL);
+		int status = make_sparse(fr);
 		if (status != PN_OK || !fr->sparse)
 			return status != PN_OK ? status : PN_EARG;
 	}
@@ -650,22 +627,21 @@ static int calibrate(struct pn_fr *fr)
 	return PN_OK;
 }
 
-int pn_fr_create_bordered(pn_fr **out, const pn_ss *sys, const pn_border *border, int path)
+int pn_fr_create_path(pn_fr **out, const pn_ss *sys, int path)
 {
 	if (out == NULL)
 		return PN_EARG;
 	*out = NULL;
 	int direct_only = path == PN_FR_PATH_DIRECT || path == PN_FR_PATH_SPARSE || path == PN_FR_PATH_DENSE_LU;
-	if (!ss_ok(sys) || (!direct_only && path != PN_FR_PATH_AUTO && path != PN_FR_PATH_HESSENBERG)
-	    || !border_ok(border, sys->nx))
+	if (!ss_ok(sys) || (!direct_only && path != PN_FR_PATH_AUTO && path != PN_FR_PATH_HESSENBERG))
 		return PN_EARG;
 	struct pn_fr *fr;
 	int status = new_workspace(&fr, sys->nx, sys->nu, sys->ny);
 	if (status != PN_OK)
 		return status;
 	fr->reduced = !direct_only;
-	if (fr->nx > 0)   /* balanced in place: H, or A0 for the direct path alone */
-		memcpy(fr->reduced ? fr->H : fr->A0, sys->A, sizeof(double) * count(fr->nx, fr->nx));
+	if (fr->nx > 0)
+		memcpy(fr->H, sys->A, sizeof(double) * count(fr->nx, fr->nx));
 	if (fr->ny > 0 && fr->nu > 0)
 		memcpy(fr->D, sys->D, sizeof(double) * count(fr->ny, fr->nu));
 	if (fr->nx > 0)
@@ -676,7 +652,7 @@ int pn_fr_create_bordered(pn_fr **out, const pn_ss *sys, const pn_border *border
 	if (status == PN_OK && fr->nx > 0 && fr->reduced)
 		status = calibrate(fr);
 	if (status == PN_OK && fr->nx >= PNI_SPARSE_MIN_STATES && path != PN_FR_PATH_DENSE_LU)
-		status = make_sparse(fr, border);
+		status = make_sparse(fr);
 	if (status == PN_OK)
 		status = pn_fr_set_path(fr, path);
 	if (status != PN_OK) {
@@ -685,11 +661,6 @@ int pn_fr_create_bordered(pn_fr **out, const pn_ss *sys, const pn_border *border
 	}
 	*out = fr;
 	return PN_OK;
-}
-
-int pn_fr_create_path(pn_fr **out, const pn_ss *sys, int path)
-{
-	return pn_fr_create_bordered(out, sys, NULL, path);
 }
 
 int pn_fr_create(pn_fr **out, const pn_ss *sys)
@@ -796,11 +767,6 @@ static int fall_back(struct pn_fr *fr, double omega, double *G, double *rcond)
 long pni_freqresp_fallbacks(const pn_fr *fr)
 {
 	return fr ? fr->fallbacks : 0;
-}
-
-int pni_freqresp_sparse_border(const pn_fr *fr)
-{
-	return pni_fr_sparse_border(fr ? fr->sparse : NULL);
 }
 
 int pn_fr_eval(pn_fr *fr, double omega, double *G, double *rcond)

@@ -309,28 +309,6 @@ int pn_fr_get_path(const pn_fr *fr);
  * 1012 states, 0.1 s left). */
 int pn_fr_create_path(pn_fr **fr, const pn_ss *sys, int path);
 
-/* A bordered form of A: A = As + U Vt, with As (nx x nx) sparse and U (nx x nb), Vt
- * (nb x nx) a border of nb columns and rows, in dense column-major storage. The assembly
- * gives one when a free rigid cluster couples many states (a hub carrying a modal appendage:
- * every modal acceleration depends on every modal state through the hub's 6 accelerations,
- * so half of A is nonzero while As holds a few entries a column). The sparse direct path then
- * factors the sparse (nx + nb)-square [jωI − As, −U; −Vt, I] instead of the closed jωI − A,
- * whose Schur complement it is: O(nnz(As) + nb nx) a point instead of O(nnz(A)).
- * pn_border_create allocates zeroed matrices (nb = 0: none); pn_border_destroy frees them and
- * zeroes *b, and is safe on a zeroed pn_border. */
-typedef struct {
-	int nx, nb;
-	double *As, *U, *Vt;
-} pn_border;
-int pn_border_create(pn_border *b, int nx, int nb);
-void pn_border_destroy(pn_border *b);
-/* pn_fr_create_path with the border of sys's A (NULL or nb = 0: none; else border->nx must be
- * sys->nx and As + U Vt must equal A to rounding, which is not checked). The direct path by
- * sparse LU takes the bordered form when its pattern is smaller than the closed A's; the
- * results have the direct path's accuracy either way (the same balancing, refinement and
- * condition estimate, of jωI − A). The border is copied: it may be freed afterwards. */
-int pn_fr_create_bordered(pn_fr **fr, const pn_ss *sys, const pn_border *border, int path);
-
 /* G(j omega) = C (j omega I - A)^-1 B + D into G (ny*nu complex, 2*ny*nu doubles).
  * *rcond (may be NULL) receives the estimated reciprocal 1-norm condition number of
  * j omega I - A in the path's coordinates: H, the balanced Hessenberg form, on the
@@ -396,11 +374,6 @@ int pn_sweep_width(int what, int ny, int nu);
 int pn_sweep(int n_models, const pn_ss *models, int n_freq, const double *omega,
              const pn_sweep_opts *opts, double *values, double *rcond, int *bad_model,
              int *bad_freq);
-/* pn_sweep with the borders of the models' A (borders NULL, or n_models of them, nb = 0 for
- * none), which the direct path of PN_SWEEP_RESPONSE takes (pn_fr_create_bordered). */
-int pn_sweep_bordered(int n_models, const pn_ss *models, const pn_border *borders, int n_freq,
-                      const double *omega, const pn_sweep_opts *opts, double *values, double *rcond,
-                      int *bad_model, int *bad_freq);
 
 /* What pn_sweep_peak measures, and on how many threads. */
 typedef struct {

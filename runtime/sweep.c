@@ -113,7 +113,6 @@ typedef struct {
 
 typedef struct {
 	const pn_ss *models;
-	const pn_border *borders;  /* NULL, or one per model */
 	const double *omega;
 	int n_freq, what, width;
 	double *values, *rcond;
@@ -174,8 +173,7 @@ static void make_workspaces(Sweep *s)
 		int path = s->what == PN_SWEEP_RESPONSE ? PN_FR_PATH_DIRECT : PN_FR_PATH_AUTO;
 		int status = s->dense || stop ? PN_OK
 		             : copy ? pn_fr_copy(&it->fr, before->fr)
-		                    : pn_fr_create_bordered(&it->fr, &s->models[it->model],
-		                                            s->borders ? &s->borders[it->model] : NULL, path);
+		                    : pn_fr_create_path(&it->fr, &s->models[it->model], path);
 		pthread_mutex_lock(&s->lock);
 		if (status)
 			note_failure(s, i, it->first, status);
@@ -242,8 +240,7 @@ static void run_workers(Sweep *s, int threads)
 static int make_items(Sweep *s, int n_models, int threads, int dense)
 {
 	s->dense = dense;
-	/* one thread: one block a model, no copies of its workspace to make */
-	int blocks = dense || threads == 1 || n_models >= 2 * threads ? 1 : (2 * threads + n_models - 1) / n_models;
+	int blocks = dense || n_models >= 2 * threads ? 1 : (2 * threads + n_models - 1) / n_models;
 	if (blocks > s->n_freq)
 		blocks = s->n_freq > 0 ? s->n_freq : 1;
 	s->n_items = n_models * blocks;
@@ -282,14 +279,6 @@ int pn_sweep(int n_models, const pn_ss *models, int n_freq, const double *omega,
              const pn_sweep_opts *opts, double *values, double *rcond, int *bad_model,
              int *bad_freq)
 {
-	return pn_sweep_bordered(n_models, models, NULL, n_freq, omega, opts, values, rcond, bad_model,
-	                         bad_freq);
-}
-
-int pn_sweep_bordered(int n_models, const pn_ss *models, const pn_border *borders, int n_freq,
-                      const double *omega, const pn_sweep_opts *opts, double *values, double *rcond,
-                      int *bad_model, int *bad_freq)
-{
 	if (bad_model)
 		*bad_model = -1;
 	if (bad_freq)
@@ -299,7 +288,6 @@ int pn_sweep_bordered(int n_models, const pn_ss *models, const pn_border *border
 		return PN_EARG;
 	Sweep s = {0};
 	s.models = models;
-	s.borders = opts->what == PN_SWEEP_RESPONSE ? borders : NULL;
 	s.omega = omega;
 	s.n_freq = n_freq;
 	s.what = opts->what;

@@ -83,7 +83,7 @@ static int check_signals(const SweepJob *job, Diag *diag, const Model *m, Steps 
  * the job's arena, because its netlist and model names label the whole job (Steps); every
  * other step into scratch, which the caller releases after the step. */
 static int build_step(const SweepJob *job, Arena *arena, Arena *scratch, Diag *diag, int k, Steps *st,
-                      pn_ss *sys, pn_border *border)
+                      pn_ss *sys)
 {
 	Netlist net;
 	Model model;
@@ -100,8 +100,6 @@ static int build_step(const SweepJob *job, Arena *arena, Arena *scratch, Diag *d
 	int ci = job->channel_in, co = job->channel_out;
 	int status = analysis_subsystem(&model.sys, st->in->offset + (ci ? ci - 1 : 0), ci ? 1 : st->in->count,
 	                                st->out->offset + (co ? co - 1 : 0), co ? 1 : st->out->count, sys);
-	*border = model.border;   /* A's border is the subsystem's too: taken, not copied */
-	memset(&model.border, 0, sizeof model.border);
 	model_free(&model);
 	if (status)
 		die("subsystem: %s", pn_strerror(status));
@@ -353,7 +351,7 @@ static int sweep_peaks(const SweepJob *job, int first, int nm, const pn_ss *sys,
  * grid at a time, streaming each chunk's rows when the plan has a CSV; on a failure fills *f
  * and returns its status. */
 static int sweep_batch(const SweepJob *job, const Plan *plan, int first, int nm, const pn_ss *sys,
-                       const pn_border *borders, Results *r, Failure *f)
+                       Results *r, Failure *f)
 {
 	if (job->peak)
 		return sweep_peaks(job, first, nm, sys, r, f);
@@ -362,8 +360,7 @@ static int sweep_batch(const SweepJob *job, const Plan *plan, int first, int nm,
 	for (int f0 = 0; f0 < nf; f0 += plan->chunk) {
 		int fc = nf - f0 < plan->chunk ? nf - f0 : plan->chunk;
 		double *values = plan->csv ? r->values : r->values + (size_t)first * nf * (size_t)r->width;
-		int status = pn_sweep_bordered(nm, sys, borders, fc, r->omega + f0, &o, values, NULL, &bad_model,
-		                               &bad_freq);
+		int status = pn_sweep(nm, sys, fc, r->omega + f0, &o, values, NULL, &bad_model, &bad_freq);
 		if (status) {
 			*f = (Failure){status, bad_model >= 0 ? first + bad_model : -1, bad_freq >= 0 ? r->hz[f0 + bad_freq] : 0.0};
 			return status;
@@ -390,8 +387,7 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, const 
 	if (plan->csv)   /* streamed: this MPI rank's steps (all of them in one process) */
 		mpi_split_range(n, &st->first, &last);
 	pn_ss *sys = calloc((size_t)batch, sizeof *sys);
-	pn_border *borders = calloc((size_t)batch, sizeof *borders);
-	if (!sys || !borders)
+	if (!sys)
 		die("out of memory");
 	Arena scratch;
 	arena_init(&scratch);
@@ -400,7 +396,7 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, const 
 	for (int first = st->first; !status && first < last; first += batch) {
 		int nm = last - first < batch ? last - first : batch, built;
 		for (built = 0; !status && built < nm; built++) {
-			status = build_step(job, arena, &scratch, diag, first + built, st, &sys[built], &borders[built]);
+			status = build_step(job, arena, &scratch, diag, first + built, st, &sys[built]);
 			arena_free(&scratch);
 		}
 		built -= status != 0;   /* the failed step made no model */
@@ -410,16 +406,13 @@ static int build_and_sweep(const SweepJob *job, Arena *arena, Diag *diag, const 
 				status = csv_open(plan->csv, job, r->width);
 		}
 		if (!status && !failed.status)
-			sweep_batch(job, plan, first, nm, sys, borders, r, &failed);
+			sweep_batch(job, plan, first, nm, sys, r, &failed);
 		for (int m = 0; !status && job->worst && m < nm; m++)
 			cli_sweep_worst_follow(tracks, n, first + m, &sys[m]);
-		for (int m = 0; m < built; m++) {
+		for (int m = 0; m < built; m++)
 			pn_ss_destroy(&sys[m]);
-			pn_border_destroy(&borders[m]);
-		}
 	}
 	free(sys);
-	free(borders);
 	if (plan->csv)
 		free(r->values);
 	if (!status && failed.status)

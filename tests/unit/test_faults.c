@@ -19,7 +19,6 @@
  * LAPACK_WORK_MEMORY_ERROR, mapped to PN_ENOMEM by ss.c, freqresp.c and modes.c) are not
  * reached by the hook. Everything runs on the calling thread (threads = 1): the hook's counters
  * are plain. */
-#include "fr_sparse.h"
 #include "portnet.h"
 #include "storage.h"
 
@@ -85,38 +84,8 @@ static void double_integrator(pn_ss *sys)
 	sys->C[0] = 1.0;
 }
 
-/* 50 oscillators (100 states: the sparse direct path's size) coupled through a rank-2 border:
- * A = As + U Vt, every velocity row fed by every state, as a free hub's appendage. */
-static void bordered(pn_ss *sys, pn_border *b)
-{
-	int n = 100;
-	assert_int_equal(pn_ss_create(sys, n, 2, 2), PN_OK);
-	assert_int_equal(pn_border_create(b, n, 2), PN_OK);
-	for (int k = 0; k < n / 2; k++) {
-		double w = two_pi * (1.0 + 0.3 * k);
-		AT(b->As, n, 2 * k, 2 * k + 1) = 1.0;
-		AT(b->As, n, 2 * k + 1, 2 * k) = -w * w;
-		AT(b->As, n, 2 * k + 1, 2 * k + 1) = -0.02 * w;
-		for (int c = 0; c < 2; c++) {
-			AT(b->U, n, 2 * k + 1, c) = 0.01 * (1 + c + k % 3);
-			AT(b->Vt, 2, c, 2 * k) = -1e-3 * w * w * (c ? 1 : -1);
-			AT(b->Vt, 2, c, 2 * k + 1) = 1e-4 * w;
-		}
-		AT(sys->B, n, 2 * k + 1, k % 2) = 1.0;
-		AT(sys->C, 2, k % 2, 2 * k) = 1.0;
-	}
-	for (int j = 0; j < n; j++)
-		for (int i = 0; i < n; i++) {
-			double a = AT(b->As, n, i, j);
-			for (int c = 0; c < 2; c++)
-				a += AT(b->U, n, i, c) * AT(b->Vt, 2, c, j);
-			AT(sys->A, n, i, j) = a;
-		}
-}
-
 typedef struct {
-	pn_ss osc, osc2, jordan, big;
-	pn_border border;   /* big's */
+	pn_ss osc, osc2, jordan;
 	pn_fr *fr;   /* a workspace of osc, made without faults, for pn_fr_copy */
 } Models;
 
@@ -303,27 +272,6 @@ static int run_fr_create_defective(Result *r)
 	return run_fr_create(r, &models.jordan, PN_FR_PATH_HESSENBERG);
 }
 
-static int run_fr_create_bordered(Result *r)
-{
-	pn_fr *fr = garbage_fr();
-	int status = pn_fr_create_bordered(&fr, &models.big, &models.border, PN_FR_PATH_DIRECT);
-	if (status) {
-		assert_null(fr);
-		return status;
-	}
-	assert_int_equal(pn_fr_get_path(fr), PN_FR_PATH_SPARSE);
-	assert_int_equal(pni_freqresp_sparse_border(fr), 2);
-	status = put_response(r, fr);
-	pn_fr *copy = NULL;
-	if (status == PN_OK)
-		status = pn_fr_copy(&copy, fr);
-	if (status == PN_OK)
-		status = put_response(r, copy);
-	pn_fr_destroy(copy);
-	pn_fr_destroy(fr);
-	return status;
-}
-
 static int run_fr_copy(Result *r)
 {
 	pn_fr *fr = garbage_fr();
@@ -390,8 +338,8 @@ static int sweep(Result *r, int n_models, int what, int dense)
 	return status;
 }
 
-/* Two models: one item each. One model on one thread: one item too (no copy of its
- * workspace is made for a thread that does not exist; pn_fr_copy has its own entry). */
+/* Two models: one item each. One model: its frequencies cut into two items, the second
+ * workspace a pn_fr_copy of the first. */
 static int run_sweep_sigma(Result *r) { return sweep(r, 2, PN_SWEEP_SIGMA, 0); }
 static int run_sweep_sigma_max_one_model(Result *r) { return sweep(r, 1, PN_SWEEP_SIGMA_MAX, 0); }
 static int run_sweep_response(Result *r) { return sweep(r, 2, PN_SWEEP_RESPONSE, 0); }
@@ -439,12 +387,11 @@ static const Entry entries[] = {
 	{"pn_fr_create_modal", run_fr_create_modal, 38, 0},
 	{"pn_fr_create_defective", run_fr_create_defective, 29, 0},
 	{"pn_fr_copy", run_fr_copy, 26, 0},
-	{"pn_fr_create_bordered", run_fr_create_bordered, 62, 0},
 	{"pn_fr_dense", run_fr_dense, 4, 0},
 	{"pn_sigma", run_sigma, 2, 0},
 	{"pn_sigma_small_max", run_sigma_small_and_max, 2, 0},
 	{"pn_sweep_sigma", run_sweep_sigma, 80, 1},
-	{"pn_sweep_sigma_max_one_model", run_sweep_sigma_max_one_model, 44, 1},
+	{"pn_sweep_sigma_max_one_model", run_sweep_sigma_max_one_model, 68, 1},
 	{"pn_sweep_response", run_sweep_response, 42, 1},   /* the direct path alone: no modal setup */
 	{"pn_sweep_dense", run_sweep_dense, 52, 1},
 	{"pn_sweep_peak_sigma", run_sweep_peak_sigma, 90, 1},
@@ -508,7 +455,6 @@ static int make_models(void **state)
 	oscillators(&models.osc, 0.01);
 	oscillators(&models.osc2, 0.02);
 	double_integrator(&models.jordan);
-	bordered(&models.big, &models.border);
 	return pn_fr_create(&models.fr, &models.osc);
 }
 
@@ -518,8 +464,6 @@ static int free_models(void **state)
 	pn_ss_destroy(&models.osc);
 	pn_ss_destroy(&models.osc2);
 	pn_ss_destroy(&models.jordan);
-	pn_ss_destroy(&models.big);
-	pn_border_destroy(&models.border);
 	pn_fr_destroy(models.fr);
 	return 0;
 }
